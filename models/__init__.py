@@ -1,0 +1,1 @@
+"""Model files (SDF/URDF/meshes/scenes), addressed as package://groundplan/...."""

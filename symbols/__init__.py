@@ -1,0 +1,1 @@
+"""Learned symbols: demonstrations, change-point segmentation, clustering, symbol classifiers and planning."""

@@ -1,0 +1,1 @@
+"""Drake Systems: sensors, state projection, the planner LeafSystem, controllers, scenarios, Meshcat helpers."""
