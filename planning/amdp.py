@@ -38,8 +38,9 @@ class Invocation:
 class AMDPNode:
     """One subtask of the hierarchy and the abstract MDP that solves it.
 
-    ``project`` maps a ground state to this node's abstract state (the
-    composition of the projections below it); ``task(args, s)`` builds the
+    ``project(args, s)`` maps a ground state to this node's abstract state
+    (the composition of the projections below it, keeping only what the
+    subtask with these arguments depends on); ``task(args, s)`` builds the
     reward and termination set for the arguments, given the abstract state
     the subtask starts in; ``heuristic(args, task)`` may return an optimistic
     value bound for the node's planner; ``planner(budget)`` makes a planner
@@ -48,7 +49,7 @@ class AMDPNode:
 
     name: str
     level: int
-    project: Callable[[State], State]
+    project: Callable[[tuple, State], State]
     domain: Domain
     task: Callable[[tuple, State], Task]
     planner: Callable[[BackupBudget], Planner]
@@ -148,7 +149,7 @@ class OnlineAMDPSolver:
                 return None
         for _ in range(self.max_descent):
             top = self.stack[-1]
-            abstract = top.node.project(ground_state)
+            abstract = top.node.project(top.invocation.args, ground_state)
             action = top.policy.action(abstract)
             top.action = action
             if not isinstance(action, Invocation):
@@ -160,7 +161,7 @@ class OnlineAMDPSolver:
 
     def _frame(self, invocation: Invocation, ground_state: State, parent_state: State | None) -> Frame | None:
         node = self.hierarchy.nodes[invocation.node]
-        start = node.project(ground_state)
+        start = node.project(invocation.args, ground_state)
         task = node.task(invocation.args, start)
         if task.is_terminal(start):
             if parent_state is None:
@@ -185,7 +186,7 @@ class OnlineAMDPSolver:
     def _prune(self, ground_state: State) -> None:
         """Pop every subtask that terminated or whose parent's abstract state changed."""
         for i, frame in enumerate(self.stack):
-            abstract = frame.node.project(ground_state)
+            abstract = frame.node.project(frame.invocation.args, ground_state)
             if frame.task.is_terminal(abstract):
                 if i == 0:
                     success = frame.task.is_goal(abstract)

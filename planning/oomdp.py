@@ -91,9 +91,16 @@ class OOState:
     def replace(self, *objects: ObjectInstance) -> "OOState":
         """A copy of this state with the named objects replaced (or added)."""
         merged = dict(self._objects)
+        added = False
         for obj in objects:
+            added = added or obj.name not in merged
             merged[obj.name] = obj
-        return OOState(merged.values())
+        if added:
+            return OOState(merged.values())
+        state = OOState.__new__(OOState)  # same names, already in order: skip the sort
+        state._objects = merged
+        state._hash = hash(tuple(merged.values()))
+        return state
 
     def with_values(self, name: str, **changes: Any) -> "OOState":
         """A copy with attributes of one object changed."""

@@ -30,6 +30,11 @@ class PlanningScenario:
     ``max_steps`` primitive steps. ``state_count`` is computed from the
     configuration, never by enumeration. ``draw(trajectory, path)`` saves a
     picture of an episode when the domain can draw itself.
+
+    ``default_budgets`` are the total backup budgets ``groundplan bench
+    planning`` sweeps for this scenario (the x axis of the ICAPS 2017
+    completion curves); ``benchmark_methods`` are the methods it compares by
+    default (empty: every method in ``methods``).
     """
 
     name: str
@@ -43,13 +48,23 @@ class PlanningScenario:
     optimal_steps: int | None = None
     draw: Callable[[list[State], str], None] | None = None
     describe_state: Callable[[State], str] = field(default=repr)
+    default_budgets: tuple[int, ...] = (10, 100, 1_000, 10_000, 100_000)
+    benchmark_methods: tuple[str, ...] = ()
 
-    def run(self, method: str, budget: int | None, seed: int, **kwargs) -> EpisodeResult:
-        """One seeded episode of ``method`` under a total backup budget."""
+    def run(self, method: str, budget: int | None, seed: int,
+            prepare: Callable[[Actor], None] | None = None, **kwargs) -> EpisodeResult:
+        """One seeded episode of ``method`` under a total backup budget (``None``: unlimited).
+
+        ``prepare(actor)`` is called before the first step, e.g. to watch an
+        AMDP solver's task stack through its ``on_push``; the remaining
+        keyword arguments go to :func:`run_episode` (``on_step``, ``perturb``).
+        """
         if method not in self.methods:
             raise KeyError(f"scenario {self.name!r} has no method {method!r}; it has {', '.join(self.methods)}")
         rng = np.random.default_rng(seed)
         state = self.start(rng)
         actor = self.methods[method](BackupBudget(budget), seed)
+        if prepare is not None:
+            prepare(actor)
         return run_episode(self.domain, state, actor, self.goal.is_goal, rng, self.max_steps,
                            backups=lambda: actor.backups, **kwargs)

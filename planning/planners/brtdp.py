@@ -4,8 +4,11 @@ Keeps an upper bound U (from the problem's optimistic heuristic) and a
 lower bound L (pessimistic) on the optimal value. Trials act greedily on U
 and move to the successor drawn in proportion to ``P(s'|s,a) (U(s') -
 L(s'))``, the widest weighted gap; a trial stops where the expected gap
-below it falls under ``gap(s0) / tau``. Planning stops when
-``U(s0) - L(s0) < epsilon`` or the budget runs out.
+below it falls under ``gap(s0) / tau``. Planning from a state stops when
+``U(s0) - L(s0) < epsilon``, after ``max_trials`` trials, or when the
+budget runs out; the greedy policy on U then plans again, once, from each
+state it meets that no backup has reached yet or whose gap is still wide,
+so a small ``max_trials`` gives the online, real-time use of BRTDP.
 """
 
 from __future__ import annotations
@@ -33,8 +36,9 @@ class BRTDP(Planner):
     def plan(self, problem: Problem) -> Policy:
         upper: dict[State, float] = {}
         lower: dict[State, float] = {}
-
-        goal_seen = []
+        goal_seen: list[State] = []
+        planned_from: set[State] = set()
+        backed_up: set[State] = set()
 
         def u(s: State) -> float:
             v = upper.get(s)
@@ -64,6 +68,7 @@ class BRTDP(Planner):
                 if ql > best_l:
                     best_l = ql
             self._spend(1)
+            backed_up.add(s)
             if best_outs is None:
                 upper[s] = lower[s] = problem.v_min
                 return None
@@ -71,6 +76,7 @@ class BRTDP(Planner):
             return best_outs
 
         def solve_from(start: State) -> None:
+            planned_from.add(start)
             with Timer(self.stats):
                 self.stats.plans += 1
                 trials = 0
@@ -83,7 +89,9 @@ class BRTDP(Planner):
                 raise PlanningFailure(f"goal unreachable from {start!r}: the bounds converged without meeting a goal state")
 
         def needs_planning(s: State) -> bool:
-            return not problem.is_terminal(s) and u(s) - l(s) > self.epsilon and not self.budget.exhausted
+            if s in planned_from or self.budget.exhausted or problem.is_terminal(s):
+                return False
+            return s not in backed_up or u(s) - l(s) > self.epsilon
 
         solve_from(problem.initial_state)
         return ValuePolicy(problem, u, refine=solve_from, needs_planning=needs_planning)

@@ -1,0 +1,457 @@
+"""Planning benchmarks: completion rate, steps, backups and wall time against a backup budget.
+
+Reproduces the experiments of Gopalan et al., "Planning with Abstract Markov
+Decision Processes" (ICAPS 2017, section 5; dissertation section 3.5): every
+method of a scenario runs ``trials`` seeded episodes at each total backup
+budget, and a trial *completes* when the scenario's goal holds within its
+``max_steps`` primitive steps. Trial ``i`` uses seed ``seed + i`` for every
+method and budget, so all of them start from the same states and see the
+same noise: like is compared with like.
+
+:func:`summarise` then finds, per domain and method, the smallest budget that
+reaches the target completion rate (99 %) and the median wall time per
+episode there, and the ratio of each flat method's wall time to the AMDP's at
+the same completion level (the ICAPS 2017 claim: flat BRTDP needs at least
+ten times AMDP's wall time to complete as often).
+
+A domain is named as ``--domain`` names it: a registered scenario
+(``taxi``, ``cleanup-3rm``, ...), or ``module:function`` / ``path/to/file.py:function``
+for a function that returns a :class:`PlanningScenario`. With ``workers > 1``
+the episodes run in a spawned process pool; each worker rebuilds the
+scenarios from these names, so nothing unpicklable crosses processes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.util
+import json
+import math
+import statistics
+import sys
+from collections import Counter
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+from .scenario import PlanningScenario
+
+#: Completion rate that counts as "solved" in the summary (99 of 100 trials).
+TARGET_COMPLETION = 0.99
+#: The hierarchical method every flat method is compared with.
+BASELINE_METHOD = "amdp"
+#: The ICAPS 2017 claim: a flat planner needs at least this factor of AMDP's wall time.
+CLAIM_FACTOR = 10.0
+#: How many distinct failure reasons a record keeps (the rest are counted as "other").
+MAX_REASONS = 5
+_REASON_CHARS = 160
+
+
+# --------------------------------------------------------------------------- scenarios by name
+
+class UnknownDomain(KeyError):
+    """No scenario has this name (the message lists the known ones)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+class UnknownMethod(KeyError):
+    """No chosen scenario has this method (the message lists theirs)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def load_scenario(spec: str) -> PlanningScenario:
+    """Build the scenario ``spec`` names.
+
+    ``spec`` is a registered name (see :data:`groundplan.planning.domains.SCENARIOS`),
+    ``package.module:function`` or ``path/to/file.py:function``; the function
+    is called without arguments and must return a :class:`PlanningScenario`.
+    Raises :class:`UnknownDomain` when nothing has that name; a registered
+    scenario whose module fails to import raises that ``ImportError``.
+    """
+    from .domains import SCENARIOS, scenario
+
+    if spec in SCENARIOS:
+        return scenario(spec)
+    if ":" not in spec:
+        raise UnknownDomain(f"unknown domain {spec!r}; choose one of: {', '.join(SCENARIOS)} "
+                            "(or module:function, path/to/file.py:function)")
+    where, _, function = spec.rpartition(":")
+    if where.endswith(".py"):
+        if not Path(where).is_file():
+            raise UnknownDomain(f"unknown domain {spec!r}: no such file {where}")
+        module = _module_from_file(Path(where))
+    else:
+        try:
+            module = importlib.import_module(where)
+        except ModuleNotFoundError as missing:
+            if missing.name is None or not where.startswith(missing.name):
+                raise
+            raise UnknownDomain(f"unknown domain {spec!r}: no module named {missing.name!r}") from None
+    build = getattr(module, function, None)
+    if build is None:
+        raise UnknownDomain(f"unknown domain {spec!r}: {where} defines no function {function!r}")
+    result = build()
+    if not isinstance(result, PlanningScenario):
+        raise TypeError(f"{spec} returned a {type(result).__name__}, not a PlanningScenario")
+    return result
+
+
+def _module_from_file(path: Path):
+    path = path.resolve()
+    name = "_groundplan_scenario_" + hashlib.sha1(str(path).encode()).hexdigest()[:12]
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    try:
+        spec.loader.exec_module(module)
+    except BaseException:
+        del sys.modules[name]
+        raise
+    return module
+
+
+# --------------------------------------------------------------------------- records
+
+@dataclass
+class Record:
+    """The outcome of ``trials`` episodes of one method at one budget in one domain.
+
+    ``completion`` is the fraction of trials that reached the goal within
+    the scenario's ``max_steps``; ``mean_steps`` averages the primitive steps
+    of the completed trials only (``None`` when none completed); ``backups``
+    and ``wall_s`` are means over all trials and ``wall_s_median`` the median
+    wall time per episode. ``failures`` counts the reasons the other trials
+    ended, most common first. ``budget`` ``None`` means unlimited.
+    """
+
+    domain: str
+    method: str
+    budget: int | None
+    trials: int
+    completion: float
+    mean_steps: float | None
+    backups: float
+    wall_s: float
+    wall_s_median: float
+    failures: dict[str, int] = field(default_factory=dict)
+    seed: int = 0
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "Record":
+        return cls(**{k: data[k] for k in cls.__dataclass_fields__ if k in data})
+
+
+@dataclass
+class _Trial:
+    success: bool
+    steps: int
+    backups: int
+    wall_s: float
+    reason: str
+
+
+def _run_trial(scenario: PlanningScenario, method: str, budget: int | None, seed: int) -> _Trial:
+    """One episode. An exception in a planner is that trial's failure, not the benchmark's."""
+    try:
+        result = scenario.run(method, budget, seed)
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except Exception as error:  # noqa: BLE001 - reported in the record's failures
+        return _Trial(False, 0, 0, 0.0, f"{type(error).__name__}: {error}")
+    return _Trial(result.success, result.steps, result.backups, result.wall_s, result.reason)
+
+
+def _record(domain: str, method: str, budget: int | None, seed: int, trials: list[_Trial]) -> Record:
+    done = [t for t in trials if t.success]
+    walls = [t.wall_s for t in trials]
+    reasons = Counter(_short(t.reason) for t in trials if not t.success)
+    failures = dict(reasons.most_common(MAX_REASONS))
+    other = sum(reasons.values()) - sum(failures.values())
+    if other:
+        failures["other reasons"] = other
+    return Record(
+        domain=domain,
+        method=method,
+        budget=budget,
+        trials=len(trials),
+        completion=len(done) / len(trials),
+        mean_steps=statistics.fmean(t.steps for t in done) if done else None,
+        backups=statistics.fmean(t.backups for t in trials),
+        wall_s=statistics.fmean(walls),
+        wall_s_median=statistics.median(walls),
+        failures=failures,
+        seed=seed,
+    )
+
+
+def _short(reason: str) -> str:
+    reason = " ".join(reason.split())
+    return reason if len(reason) <= _REASON_CHARS else reason[: _REASON_CHARS - 1] + "…"
+
+
+# --------------------------------------------------------------------------- the benchmark
+
+def _budget_key(budget: int | None) -> float:
+    return math.inf if budget is None else budget
+
+
+def benchmark_plan(
+    scenarios: dict[str, PlanningScenario],
+    methods: Sequence[str] | None = None,
+    budgets: Sequence[int | None] | None = None,
+) -> list[tuple[str, str, int | None]]:
+    """The ``(domain spec, method, budget)`` cells a benchmark runs, in report order.
+
+    Methods default to each scenario's ``benchmark_methods`` (else all its
+    methods) and budgets to its ``default_budgets``. A requested method is
+    skipped in domains that lack it; one that no domain has is an error.
+    """
+    if methods is not None:
+        unknown = [m for m in methods if not any(m in s.methods for s in scenarios.values())]
+        if unknown:
+            known = sorted({m for s in scenarios.values() for m in s.methods})
+            raise UnknownMethod(f"unknown method {unknown[0]!r}; the chosen domains have: {', '.join(known)}")
+    cells = []
+    for spec, scen in scenarios.items():
+        chosen = list(methods) if methods is not None else list(scen.benchmark_methods or scen.methods)
+        for m in chosen:
+            if m not in scen.methods:
+                if methods is None:
+                    raise ValueError(f"scenario {scen.name!r} lists benchmark method {m!r} but has no such method")
+                continue
+            for b in sorted(dict.fromkeys(budgets if budgets is not None else scen.default_budgets),
+                            key=_budget_key):
+                cells.append((spec, m, b))
+    return cells
+
+
+def run_planning_benchmark(
+    domains: Iterable[str | PlanningScenario],
+    methods: Sequence[str] | None = None,
+    budgets: Sequence[int | None] | None = None,
+    trials: int = 100,
+    seed: int = 0,
+    workers: int = 1,
+    progress: bool = True,
+) -> list[Record]:
+    """Run every method at every budget for ``trials`` seeded episodes per domain.
+
+    ``domains`` are scenario names (see :func:`load_scenario`) or, with
+    ``workers == 1``, scenario objects. ``methods`` and ``budgets`` default
+    per scenario (see :func:`benchmark_plan`). Trial ``i`` uses seed
+    ``seed + i``. ``workers > 1`` runs episodes in a spawned process pool
+    (wall times are then per episode in a worker, still comparable between
+    methods). ``progress`` shows a rich progress bar on stderr.
+    """
+    if trials < 1:
+        raise ValueError(f"trials must be at least 1, got {trials}")
+    if workers < 1:
+        raise ValueError(f"workers must be at least 1, got {workers}")
+    scenarios: dict[str, PlanningScenario] = {}
+    for d in domains:
+        if isinstance(d, PlanningScenario):
+            if workers > 1:
+                raise ValueError("with workers > 1 pass domains by name, so that each worker can rebuild them")
+            scenarios[d.name] = d
+        else:
+            scenarios[d] = load_scenario(d)
+    cells = benchmark_plan(scenarios, methods, budgets)
+    jobs = [(spec, m, b, seed + i) for spec, m, b in cells for i in range(trials)]
+    results: dict[tuple, list[_Trial]] = {cell: [None] * trials for cell in cells}
+
+    with _Progress(progress, len(jobs)) as bar:
+        if workers == 1:
+            for spec, m, b, s in jobs:
+                bar.describe(f"{scenarios[spec].name} {m} @ {_fmt_budget(b)}")
+                results[(spec, m, b)][s - seed] = _run_trial(scenarios[spec], m, b, s)
+                bar.advance()
+        else:
+            import multiprocessing
+
+            with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs)) or 1) as pool:
+                bar.describe(f"{len(jobs)} episodes on {workers} workers")
+                for (spec, m, b, s), trial in pool.imap_unordered(_pool_trial, jobs):
+                    results[(spec, m, b)][s - seed] = trial
+                    bar.describe(f"{scenarios[spec].name} {m} @ {_fmt_budget(b)}")
+                    bar.advance()
+
+    return [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells]
+
+
+_WORKER_SCENARIOS: dict[str, PlanningScenario] = {}
+
+
+def _pool_trial(job: tuple[str, str, int | None, int]) -> tuple[tuple, _Trial]:
+    """A pool worker's unit of work: rebuild the scenario once per process, run one episode."""
+    spec, method, budget, seed = job
+    scen = _WORKER_SCENARIOS.get(spec)
+    if scen is None:
+        scen = _WORKER_SCENARIOS[spec] = load_scenario(spec)
+    return job, _run_trial(scen, method, budget, seed)
+
+
+class _Progress:
+    """A rich progress bar on stderr, or nothing."""
+
+    def __init__(self, enabled: bool, total: int):
+        self.enabled = enabled
+        self.total = total
+
+    def __enter__(self) -> "_Progress":
+        if self.enabled:
+            from rich.console import Console
+            from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
+                                       TimeRemainingColumn)
+
+            self._bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                                 TimeElapsedColumn(), TimeRemainingColumn(), console=Console(stderr=True),
+                                 transient=True)
+            self._bar.__enter__()
+            self._task = self._bar.add_task("benchmark", total=self.total)
+        return self
+
+    def describe(self, text: str) -> None:
+        if self.enabled:
+            self._bar.update(self._task, description=text)
+
+    def advance(self) -> None:
+        if self.enabled:
+            self._bar.advance(self._task)
+
+    def __exit__(self, *exc) -> None:
+        if self.enabled:
+            self._bar.__exit__(*exc)
+
+
+def _fmt_budget(budget: int | None) -> str:
+    return "unlimited" if budget is None else f"{budget:,}"
+
+
+# --------------------------------------------------------------------------- summary
+
+@dataclass
+class MethodSummary:
+    """The smallest budget at which ``method`` completes ``target`` of its trials in ``domain``.
+
+    ``budget`` and ``wall_s_median`` are ``None`` when no budget reached
+    the target; ``best_completion`` is the highest rate any budget reached.
+    """
+
+    domain: str
+    method: str
+    target: float
+    budget: int | None
+    wall_s_median: float | None
+    reached: bool
+    best_completion: float
+
+
+@dataclass
+class WallTimeRatio:
+    """Median wall time of ``method`` over ``baseline``'s, each at its smallest budget reaching ``level``.
+
+    ``level`` is the target completion rate when both methods reach it, else
+    the highest rate both reach (``at_target`` says which); ``meets_claim``
+    is whether the ratio is at least the claim factor (10 in ICAPS 2017).
+    """
+
+    domain: str
+    method: str
+    baseline: str
+    level: float
+    at_target: bool
+    budget: int | None
+    baseline_budget: int | None
+    wall_s_median: float
+    baseline_wall_s_median: float
+    ratio: float | None
+    meets_claim: bool
+
+
+@dataclass
+class Summary:
+    target: float
+    baseline: str
+    claim_factor: float
+    methods: list[MethodSummary]
+    ratios: list[WallTimeRatio]
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _smallest_reaching(records: list[Record], level: float) -> Record | None:
+    for r in sorted(records, key=lambda r: _budget_key(r.budget)):
+        if r.completion >= level - 1e-9:
+            return r
+    return None
+
+
+def summarise(
+    records: Sequence[Record],
+    target: float = TARGET_COMPLETION,
+    baseline: str = BASELINE_METHOD,
+    claim_factor: float = CLAIM_FACTOR,
+) -> Summary:
+    """Budget to ``target`` completion per domain and method, and wall-time ratios to ``baseline``.
+
+    Every method other than ``baseline`` gets a ratio in each domain where
+    both ran and both completed at least one trial: the median per-episode
+    wall time at the smallest budget reaching the completion level, over the
+    baseline's at its own smallest such budget (budgets may differ: the
+    comparison is at equal completion, as in ICAPS 2017 figure 3).
+    """
+    groups: dict[tuple[str, str], list[Record]] = {}
+    for r in records:
+        groups.setdefault((r.domain, r.method), []).append(r)
+    methods = []
+    for (domain, method), rs in groups.items():
+        hit = _smallest_reaching(rs, target)
+        methods.append(MethodSummary(domain, method, target, hit.budget if hit else None,
+                                     hit.wall_s_median if hit else None, hit is not None,
+                                     max(r.completion for r in rs)))
+    ratios = []
+    for (domain, method), rs in groups.items():
+        base = groups.get((domain, baseline))
+        if method == baseline or base is None:
+            continue
+        level = min(target, max(r.completion for r in rs), max(r.completion for r in base))
+        if level <= 0.0:
+            continue
+        mine, theirs = _smallest_reaching(rs, level), _smallest_reaching(base, level)
+        ratio = mine.wall_s_median / theirs.wall_s_median if theirs.wall_s_median > 0 else None
+        ratios.append(WallTimeRatio(domain, method, baseline, level, level >= target - 1e-9, mine.budget,
+                                    theirs.budget, mine.wall_s_median, theirs.wall_s_median, ratio,
+                                    ratio is not None and ratio >= claim_factor))
+    return Summary(target, baseline, claim_factor, methods, ratios)
+
+
+# --------------------------------------------------------------------------- JSON
+
+def to_json(records: Sequence[Record], summary: Summary | None = None, **meta: Any) -> dict[str, Any]:
+    """The JSON document: ``records`` (one per domain, method and budget), ``summary``, ``meta``."""
+    summary = summary if summary is not None else summarise(records)
+    return {"records": [r.to_dict() for r in records], "summary": summary.to_dict(), "meta": meta}
+
+
+def write_json(path: str | Path, records: Sequence[Record], summary: Summary | None = None, **meta: Any) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(to_json(records, summary, **meta), indent=2) + "\n")
+    return path
+
+
+def read_json(path: str | Path) -> tuple[list[Record], dict[str, Any]]:
+    """The records of a benchmark JSON file and its summary (as a plain dict)."""
+    data = json.loads(Path(path).read_text())
+    return [Record.from_dict(r) for r in data["records"]], data.get("summary", {})
