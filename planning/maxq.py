@@ -75,10 +75,10 @@ class MaxNode:
     value_abstraction: Callable[[tuple, Any], Hashable] | None = None
     pseudo_reward: Callable[[tuple, Any], float] | None = None
     exploration_decay: float = 0.99
+    primitive: bool = field(init=False)
 
-    @property
-    def primitive(self) -> bool:
-        return self.action is not None
+    def __post_init__(self) -> None:
+        self.primitive = self.action is not None
 
 
 @dataclass
@@ -113,6 +113,14 @@ class MAXQQ:
     each node's ``exploration_decay``. With no budget limit it learns
     ``episodes`` episodes (default 1000); ``max_episode_steps`` cuts a
     learning episode short.
+
+    All-states updating moves ``C(i, s, a)`` for every state the child
+    visited; under state abstraction many of them share one table cell.
+    Undiscounted, they share the target too, so with ``collapse_repeats``
+    the ``k`` updates of one cell are made as the single equivalent update
+    (step ``1 - (1 - alpha) ** k``) and counted as one backup; the learning
+    is the same, only the count differs from a literal reading of table 4
+    (``collapse_repeats=False``).
     """
 
     def __init__(
@@ -130,6 +138,7 @@ class MAXQQ:
         epsilon_min: float = 0.01,
         episodes: int | None = None,
         max_episode_steps: int = 1000,
+        collapse_repeats: bool = True,
     ):
         self.hierarchy = hierarchy
         self.domain = domain
@@ -144,6 +153,7 @@ class MAXQQ:
         self.epsilon_min = epsilon_min
         self.episodes = episodes if episodes is not None else (1000 if self.budget.limit is None else None)
         self.max_episode_steps = max_episode_steps
+        self.collapse_repeats = collapse_repeats
         self.stats = PlannerStats()
         self.status = SolverStatus()
         self.values: dict[tuple, float] = {}       # V(primitive, cell)
@@ -231,7 +241,7 @@ class MAXQQ:
             return [obs], nxt
         stack = ancestors + [inv]
         seq: list = []
-        gamma, alpha = self.gamma, self.alpha
+        gamma = self.gamma
         while not any(self._terminal(j, obs) for j in stack):
             child = self._explore(inv, node, obs)
             child_seq, state = self._maxq_q(child, state, stack)
@@ -247,26 +257,40 @@ class MAXQQ:
                     v = self._value(best, nxt)
                     target_c = self._c(self.completion, inv, node, nxt, best) + v
                     target_x = self._c(self.exploring, inv, node, nxt, best) + v if node.pseudo_reward else target_c
-            discount = gamma
-            for s in child_seq:
-                cell = (inv, node.abstraction(inv.args, s, child) if node.abstraction else s, child)
-                self._update(self.completion, cell, discount * target_c)
-                if node.pseudo_reward:
-                    old = self.exploring.get(cell, self.initial_value)
-                    self.exploring[cell] = (1.0 - alpha) * old + alpha * discount * target_x
-                discount *= gamma
+            cells = [(inv, node.abstraction(inv.args, s, child) if node.abstraction else s, child) for s in child_seq]
+            if self.collapse_repeats and gamma == 1.0:
+                # undiscounted, every visited state has the same target: k updates of one cell are one
+                # update with step 1 - (1 - alpha) ** k
+                repeats: dict[tuple, int] = {}
+                for cell in cells:
+                    repeats[cell] = repeats.get(cell, 0) + 1
+                for cell, k in repeats.items():
+                    self._update(self.completion, cell, target_c, k)
+                    if node.pseudo_reward:
+                        self._blend(self.exploring, cell, target_x, k)
+            else:
+                discount = gamma
+                for cell in cells:
+                    self._update(self.completion, cell, discount * target_c)
+                    if node.pseudo_reward:
+                        self._blend(self.exploring, cell, discount * target_x)
+                    discount *= gamma
             child_seq.extend(seq)
             seq = child_seq
             obs = nxt
         return seq, state
 
-    def _update(self, table: dict, cell: tuple, target: float) -> None:
+    def _update(self, table: dict, cell: tuple, target: float, repeats: int = 1) -> None:
+        """One backup: move a table entry towards ``target`` (``repeats`` times at once)."""
         if self.budget.exhausted:
             raise _BudgetSpent
         self.budget.spend(1)
         self.stats.backups += 1
-        old = table.get(cell, self.initial_value)
-        table[cell] = (1.0 - self.alpha) * old + self.alpha * target
+        self._blend(table, cell, target, repeats)
+
+    def _blend(self, table: dict, cell: tuple, target: float, repeats: int = 1) -> None:
+        keep = (1.0 - self.alpha) ** repeats
+        table[cell] = keep * table.get(cell, self.initial_value) + (1.0 - keep) * target
 
     # --- values and choices ---------------------------------------------------------------------------------------
 

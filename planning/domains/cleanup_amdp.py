@@ -6,8 +6,10 @@
   ``blockToRegion(b, g)`` into an adjacent region, the latter only with the
   agent beside the object's region.
 - L0, the grid: each L1 action is solved over the ground domain, restricted
-  to the regions it starts and ends in (leaving them is failure), by BRTDP or
-  A* with a Manhattan heuristic.
+  to the regions it starts and ends in (leaving them, or moving another
+  object to another region, is failure: it would change the abstract state
+  the parent chose the action in), by A* or BRTDP with a Manhattan
+  heuristic.
 
 Each subtask abstracts away the objects it does not concern (AMDP state
 abstraction): ``blockToRoom(b, r)`` at L1 sees only the agent and ``b``.
@@ -169,19 +171,27 @@ def cleanup_hierarchy(
         obj = s.object(name)
         return layout.region_at.get((obj[X], obj[Y]))
 
+    blocks = [o.name for o in layout.config.objects]
+
+    def regions(s: OOState, names) -> tuple:
+        return tuple(region(s, n) for n in names)
+
     def agent_to_region_task(args, s):
         target, start = args[0], region(s, agent)
-        allowed = {start, target}
-        return PredicateTask(goal=lambda t: region(t, agent) == target,
-                             failure=lambda t: region(t, agent) not in allowed,
+        allowed, still = {start, target}, regions(s, blocks)
+        return PredicateTask(goal=lambda t: region(t, agent) == target and regions(t, blocks) == still,
+                             failure=lambda t: region(t, agent) not in allowed or regions(t, blocks) != still,
                              description=f"{agent} to {target}")
 
     def block_to_region_task(args, s):
         block, target = args
         block_allowed = {region(s, block), target}
         agent_allowed = block_allowed | {region(s, agent)}
-        return PredicateTask(goal=lambda t: region(t, block) == target,
-                             failure=lambda t: region(t, block) not in block_allowed or region(t, agent) not in agent_allowed,
+        others = [b for b in blocks if b != block]
+        still = regions(s, others)
+        return PredicateTask(goal=lambda t: region(t, block) == target and regions(t, others) == still,
+                             failure=lambda t: (region(t, block) not in block_allowed or region(t, agent) not in agent_allowed
+                                                or regions(t, others) != still),
                              description=f"{block} to {target}")
 
     def agent_steps(args):

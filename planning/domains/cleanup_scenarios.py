@@ -71,10 +71,10 @@ TASKS: dict[str, CleanupTask] = {
         goal=(("block0", "room1"),), optimal_steps=None, budgets=(500, 1000, 2000, 5000, 10000, 20000)),
     "cleanup-4rm": CleanupTask(
         "4 rooms, 3 objects: take the chair from the red room to the yellow room and return to the green room.",
-        _grid_rooms(2, 2, 6, ("red", "green", "blue", "yellow"), [(6, 3), (3, 6), (9, 6), (6, 9)],
-                    [ObjectSpec("block0", 3, 3, "chair", "yellow"), ObjectSpec("block1", 9, 2, "basket", "red"),
-                     ObjectSpec("block2", 2, 9, "bag", "blue")],
-                    AgentSpec(9, 10, "south")),
+        _grid_rooms(2, 2, 7, ("red", "green", "blue", "yellow"), [(7, 3), (3, 7), (10, 7), (7, 10)],
+                    [ObjectSpec("block0", 3, 3, "chair", "yellow"), ObjectSpec("block1", 10, 2, "basket", "red"),
+                     ObjectSpec("block2", 2, 10, "bag", "blue")],
+                    AgentSpec(10, 11, "south")),
         goal=(("block0", "room3"), ("agent0", "room1")), optimal_steps=None,
         budgets=(1000, 2500, 5000, 10000, 20000, 40000, 80000)),
     "cleanup-6rm": CleanupTask(
@@ -125,8 +125,10 @@ def flat_steps_bound(layout: CleanupLayout, pairs: Sequence[tuple[str, str]]):
 
 def cleanup_scenario(name: str, move_noise: float | None = None, gamma: float = 0.99) -> PlanningScenario:
     """The named configuration as a planning scenario with methods
-    ``amdp`` (BRTDP leaves), ``amdp-astar``, ``amdp-nh`` (no heuristic), and the
-    flat baselines ``brtdp`` (no heuristic, as published), ``brtdp-h`` and ``astar``."""
+    ``amdp`` (A* at L0 with the Manhattan heuristic), ``amdp-brtdp`` (BRTDP at
+    L0), ``amdp-nh`` (A* at L0 without the heuristic), and the flat baselines
+    ``brtdp`` (no heuristic, as published), ``brtdp-h`` (Manhattan bounds) and
+    ``astar``."""
     spec = TASKS[name]
     config = spec.config if move_noise is None else CleanupConfig(
         spec.config.rooms, spec.config.doors, spec.config.objects, spec.config.agent, move_noise)
@@ -150,7 +152,7 @@ def cleanup_scenario(name: str, move_noise: float | None = None, gamma: float = 
             return PolicyActor(planner, problem)
         return make
 
-    methods = {"amdp": amdp("brtdp", True), "amdp-astar": amdp("astar", True), "amdp-nh": amdp("brtdp", False),
+    methods = {"amdp": amdp("astar", True), "amdp-brtdp": amdp("brtdp", True), "amdp-nh": amdp("astar", False),
                "brtdp": flat("brtdp"), "brtdp-h": flat("brtdp-h"), "astar": flat("astar")}
     optimal = spec.optimal_steps
     return PlanningScenario(

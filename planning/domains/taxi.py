@@ -35,7 +35,6 @@ propositional functions) is defined here once.
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
@@ -372,9 +371,11 @@ def draw(domain: TaxiDomain, trajectory: Sequence[OOState], path: str) -> None:
         ax.plot(*pts[-1], marker="s", ms=9, color="black", zorder=5)
         dx, dy = LOCATION_CELLS[keys[-1][3]]
         ax.add_patch(Rectangle((dx + 0.05, dy + 0.05), 0.9, 0.9, fill=False, lw=2.5, ls=":", ec="black", zorder=4))
-        start = keys[0]
-        title = f"{len(keys) - 1} steps; passenger {LOCATION_NAMES[start[2]] if start[2] < _IN_TAXI else 'riding'}" \
-                f" to {LOCATION_NAMES[keys[-1][3]]}"
+        start, first, last = keys[0], LOCATION_NAMES[keys[0][3]], LOCATION_NAMES[keys[-1][3]]
+        where = LOCATION_NAMES[start[2]] if start[2] < _IN_TAXI else "the taxi"
+        title = f"{len(keys) - 1} steps; passenger at {where} for {first}"
+        if last != first:
+            title += f", changed to {last}"
         ax.set_title(title, fontsize=10)
     ax.set_xlim(-0.05, WIDTH + 0.05)
     ax.set_ylim(-0.05, HEIGHT + 0.05)

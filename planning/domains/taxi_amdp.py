@@ -33,8 +33,8 @@ from ..mdp import Domain, PredicateTask, steps_heuristic
 from ..oomdp import ObjectInstance, OOState
 from ..planners import AStar, BRTDP, ValueIteration
 from ..planners.base import BackupBudget
-from .taxi import (AT, DESTINATION, HEIGHT, IN_TAXI, LOCATION_CELLS, LOCATION_NAMES, MOVES, PASSENGER,
-                   PASSENGER_NAME, PERPENDICULAR, PICKUP, PUTDOWN, TAXI, TAXI_NAME, WIDTH, X, Y, TaxiDomain,
+from .taxi import (AT, DESTINATION, IN_TAXI, LOCATION_CELLS, LOCATION_NAMES, MOVES, PASSENGER,
+                   PASSENGER_NAME, PERPENDICULAR, PICKUP, PUTDOWN, TAXI, TAXI_NAME, X, Y, TaxiDomain,
                    manhattan, move)
 
 ROOT, GET, PUT, NAV = "root", "get", "put", "nav"

@@ -6,9 +6,10 @@ and move to the successor drawn in proportion to ``P(s'|s,a) (U(s') -
 L(s'))``, the widest weighted gap; a trial stops where the expected gap
 below it falls under ``gap(s0) / tau``. Planning from a state stops when
 ``U(s0) - L(s0) < epsilon``, after ``max_trials`` trials, or when the
-budget runs out; the greedy policy on U then plans again, once, from each
-state it meets that no backup has reached yet or whose gap is still wide,
-so a small ``max_trials`` gives the online, real-time use of BRTDP.
+budget runs out. While acting, the greedy policy on U plans again at every
+state whose gap is still wide: ``max_trials`` trials from a state no backup
+has reached, one trial from a known one. A small ``max_trials`` gives the
+online, real-time use of BRTDP.
 """
 
 from __future__ import annotations
@@ -37,7 +38,6 @@ class BRTDP(Planner):
         upper: dict[State, float] = {}
         lower: dict[State, float] = {}
         goal_seen: list[State] = []
-        planned_from: set[State] = set()
         backed_up: set[State] = set()
 
         def u(s: State) -> float:
@@ -76,12 +76,12 @@ class BRTDP(Planner):
             return best_outs
 
         def solve_from(start: State) -> None:
-            planned_from.add(start)
+            """Trials from ``start``: up to ``max_trials`` from a new state, one from a known one."""
+            limit = self.max_trials if start not in backed_up else 1
             with Timer(self.stats):
                 self.stats.plans += 1
                 trials = 0
-                while (u(start) - l(start) > self.epsilon and not self.budget.exhausted
-                       and trials < self.max_trials):
+                while (u(start) - l(start) > self.epsilon and not self.budget.exhausted and trials < limit):
                     self._trial(problem, start, u, l, backup)
                     trials += 1
                 self.stats.trials += trials
@@ -89,9 +89,7 @@ class BRTDP(Planner):
                 raise PlanningFailure(f"goal unreachable from {start!r}: the bounds converged without meeting a goal state")
 
         def needs_planning(s: State) -> bool:
-            if s in planned_from or self.budget.exhausted or problem.is_terminal(s):
-                return False
-            return s not in backed_up or u(s) - l(s) > self.epsilon
+            return not (self.budget.exhausted or problem.is_terminal(s)) and u(s) - l(s) > self.epsilon
 
         solve_from(problem.initial_state)
         return ValuePolicy(problem, u, refine=solve_from, needs_planning=needs_planning)

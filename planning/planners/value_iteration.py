@@ -1,5 +1,8 @@
 """Value iteration over the states reachable from the start (Bellman 1957).
 
+A state met later that was not reachable from the start (the world changed
+under the plan) is solved the same way when the policy is asked about it.
+
 The reachable states are enumerated once into sparse matrices, so a sweep is
 one sparse product and one segmented max in numpy; each sweep counts one
 backup per non-terminal state.
@@ -24,16 +27,21 @@ class ValueIteration(Planner):
         self.max_sweeps = max_sweeps
 
     def plan(self, problem: Problem) -> Policy:
-        with Timer(self.stats):
-            self.stats.plans += 1
-            states, index = self._reachable(problem)
-            if not any(problem.task.is_goal(s) for s in states):
-                raise PlanningFailure(
-                    f"goal unreachable: none of the {len(states)} states reachable from the start satisfies {problem.task}"
-                )
-            values = self._solve(problem, states, index)
-        table = dict(zip(states, values.tolist()))
-        return ValuePolicy(problem, lambda s: table[s] if s in table else problem.upper(s))
+        table: dict = {}
+
+        def solve_from(start) -> None:
+            with Timer(self.stats):
+                self.stats.plans += 1
+                states, index = self._reachable(problem.with_initial_state(start))
+                if not any(problem.task.is_goal(s) for s in states):
+                    raise PlanningFailure(
+                        f"goal unreachable: none of the {len(states)} states reachable from {start!r} satisfies {problem.task}"
+                    )
+                table.update(zip(states, self._solve(problem, states, index).tolist()))
+
+        solve_from(problem.initial_state)
+        return ValuePolicy(problem, lambda s: table[s] if s in table else problem.upper(s),
+                           refine=solve_from, needs_planning=lambda s: s not in table)
 
     def _reachable(self, problem: Problem) -> tuple[list, dict]:
         states = [problem.initial_state]
