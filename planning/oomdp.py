@@ -49,6 +49,8 @@ class ObjectInstance:
         return ObjectInstance(self.name, self.cls, values)
 
     def __eq__(self, other: object) -> bool:
+        if self is other:
+            return True
         return isinstance(other, ObjectInstance) and self._hash == other._hash and self._key == other._key
 
     def __hash__(self) -> int:
@@ -62,7 +64,7 @@ class ObjectInstance:
 class OOState:
     """An immutable, hashable OO-MDP state: objects addressed by name."""
 
-    __slots__ = ("_objects", "_hash")
+    __slots__ = ("_objects", "_key", "_hash")
 
     def __init__(self, objects: Iterable[ObjectInstance]):
         by_name: dict[str, ObjectInstance] = {}
@@ -71,7 +73,8 @@ class OOState:
                 raise ValueError(f"two objects are named {obj.name!r}")
             by_name[obj.name] = obj
         self._objects = by_name
-        self._hash = hash(tuple(by_name.values()))
+        self._key = tuple(by_name.values())
+        self._hash = hash(self._key)
 
     def object(self, name: str) -> ObjectInstance:
         try:
@@ -99,7 +102,8 @@ class OOState:
             return OOState(merged.values())
         state = OOState.__new__(OOState)  # same names, already in order: skip the sort
         state._objects = merged
-        state._hash = hash(tuple(merged.values()))
+        state._key = tuple(merged.values())
+        state._hash = hash(state._key)
         return state
 
     def with_values(self, name: str, **changes: Any) -> "OOState":
@@ -125,7 +129,10 @@ class OOState:
         return cls(objects)
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, OOState) and self._hash == other._hash and self._objects == other._objects
+        # Tuple comparison checks identity first: unchanged objects (rooms, doors) are shared, so this is cheap.
+        if self is other:
+            return True
+        return isinstance(other, OOState) and self._hash == other._hash and self._key == other._key
 
     def __hash__(self) -> int:
         return self._hash

@@ -198,9 +198,10 @@ def draw_cleanup(layout: CleanupLayout, trajectory: Sequence[OOState], path: str
     tracks = {agent: [(s.object(agent)[X], s.object(agent)[Y]) for s in trajectory]}
     for obj in trajectory[0].objects_of_class("block"):
         tracks[obj.name] = [(s.object(obj.name)[X], s.object(obj.name)[Y]) for s in trajectory]
-    for name, track in tracks.items():
+    palette = plt.get_cmap("tab10").colors
+    for i, (name, track) in enumerate(tracks.items()):
         xs, ys = zip(*track)
-        style = dict(color="black", lw=2) if name == agent else dict(color="#b05000", lw=2, ls="--")
+        style = dict(color="black", lw=2) if name == agent else dict(color=palette[i % len(palette)], lw=2, ls="--")
         ax.plot(xs, ys, **style, label=name)
         ax.plot(xs[0], ys[0], "o", color=style["color"], ms=8)
         ax.plot(xs[-1], ys[-1], "s", color=style["color"], ms=8)
