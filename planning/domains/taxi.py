@@ -393,7 +393,7 @@ def taxi_scenario(
     putdown_anywhere: bool = False,
     gamma: float = 0.99,
     nav_planner: str = "brtdp",
-    brtdp_epsilon: float = 0.01,
+    brtdp_epsilon: float = 0.5,
 ) -> "PlanningScenario":
     """Fickle Taxi from Gymnasium's random starts, and the methods of the ICAPS 2017 comparison.
 

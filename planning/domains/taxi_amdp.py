@@ -174,14 +174,17 @@ def taxi_hierarchy(
     domain: TaxiDomain,
     nav_planner: str = "brtdp",
     gamma: float = 0.99,
-    brtdp_epsilon: float = 0.01,
+    brtdp_epsilon: float = 0.5,
     seed: int = 0,
     grid: GridDomain | None = None,
 ) -> AMDPHierarchy:
     """The Taxi AMDP over ``domain``; ``nav_planner`` is ``"brtdp"`` or ``"astar"``.
 
     ``grid`` may share one L0 domain (and its transition cache) between
-    hierarchies built for the same ground domain.
+    hierarchies built for the same ground domain. ``brtdp_epsilon`` is the
+    bound gap at which a ``nav`` stops planning: half a step's cost picks
+    the same moves as 0.01 on fickle Taxi at about 60% of the backups
+    (716 against 1190 an episode on average).
     """
     if nav_planner not in ("brtdp", "astar"):
         raise ValueError(f"nav_planner must be 'brtdp' or 'astar', got {nav_planner!r}")
