@@ -57,14 +57,36 @@ class Task(Protocol):
     def is_goal(self, state: State) -> bool: ...
 
 
-@dataclass(frozen=True)
-class Goal:
-    """A conjunction of grounded propositions as a task (BURLAP's goal-based reward).
+class GoalReward(ABC):
+    """The goal-based reward scheme (BURLAP's): entering a goal state earns
+    ``goal_reward``, entering a failure state ``failure_reward``, any other
+    step ``step_reward``; goal and failure states are absorbing. Subclasses
+    say what ``is_goal`` and ``is_failure`` are."""
 
-    Entering a goal state earns ``goal_reward``, entering a state of the
-    optional ``failure`` set earns ``failure_reward``; every other step earns
-    ``step_reward``. Goal and failure states are absorbing.
-    """
+    goal_reward: float
+    step_reward: float
+    failure_reward: float
+
+    @abstractmethod
+    def is_goal(self, state: State) -> bool: ...
+
+    @abstractmethod
+    def is_failure(self, state: State) -> bool: ...
+
+    def is_terminal(self, state: State) -> bool:
+        return self.is_goal(state) or self.is_failure(state)
+
+    def reward(self, state: State, action: Action, next_state: State) -> float:
+        if self.is_goal(next_state):
+            return self.goal_reward
+        if self.is_failure(next_state):
+            return self.failure_reward
+        return self.step_reward
+
+
+@dataclass(frozen=True)
+class Goal(GoalReward):
+    """A conjunction of grounded propositions as a task, with an optional failure set."""
 
     propositions: tuple[GroundedProposition, ...]
     goal_reward: float = 0.0
@@ -78,23 +100,13 @@ class Goal:
     def is_failure(self, state: State) -> bool:
         return self.failure is not None and self.failure(state)
 
-    def is_terminal(self, state: State) -> bool:
-        return self.is_goal(state) or self.is_failure(state)
-
-    def reward(self, state: State, action: Action, next_state: State) -> float:
-        if self.is_goal(next_state):
-            return self.goal_reward
-        if self.is_failure(next_state):
-            return self.failure_reward
-        return self.step_reward
-
     def __str__(self) -> str:
         return " & ".join(map(str, self.propositions)) or "true"
 
 
 @dataclass(frozen=True)
-class PredicateTask:
-    """A task from plain predicates, for abstract levels and adapters."""
+class PredicateTask(GoalReward):
+    """A goal-reward task from plain predicates, for abstract levels and adapters."""
 
     goal: Callable[[State], bool]
     failure: Callable[[State], bool] = lambda s: False
@@ -106,15 +118,8 @@ class PredicateTask:
     def is_goal(self, state: State) -> bool:
         return self.goal(state)
 
-    def is_terminal(self, state: State) -> bool:
-        return self.goal(state) or self.failure(state)
-
-    def reward(self, state: State, action: Action, next_state: State) -> float:
-        if self.goal(next_state):
-            return self.goal_reward
-        if self.failure(next_state):
-            return self.failure_reward
-        return self.step_reward
+    def is_failure(self, state: State) -> bool:
+        return self.failure(state)
 
     def __str__(self) -> str:
         return self.description or "predicate task"
