@@ -16,7 +16,7 @@ solver completes its task when the world changes under it.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable, Hashable
 
 from .mdp import Domain, Problem, State, Task
@@ -94,16 +94,38 @@ class SolverStatus:
     reason: str = ""
 
 
+class WithoutActions(Domain):
+    """A domain with some actions ruled out in some states (children found infeasible there)."""
+
+    def __init__(self, domain: Domain, excluded: dict):
+        self.domain = domain
+        self.excluded = excluded
+
+    def actions(self, state: State):
+        actions = self.domain.actions(state)
+        ruled_out = self.excluded.get(state)
+        return [a for a in actions if a not in ruled_out] if ruled_out else actions
+
+    def transitions(self, state: State, action: Any):
+        return self.domain.transitions(state, action)
+
+
 class OnlineAMDPSolver:
     """Algorithm 1 of ICAPS 2017, stepped: ``act(ground_state)`` returns the next primitive.
 
     ``task_stack`` is the current chain of subtasks from the root down,
     inspectable at every step; ``stats`` sums the planners' backups and wall
-    time; ``status`` says whether the root task ended and how.
+    time; ``status`` says whether the root task ended and how. When a child's
+    planner proves its subtask infeasible, the parent rules that action out in
+    its current abstract state and plans again (the failure climbs the stack
+    until some level has an alternative, or reaches the root). Ruled-out
+    actions stay ruled out for the solver's life, for every later invocation
+    of the same subtask, so the abstract planners route around them instead
+    of oscillating (a doorway an object blocks, say).
     """
 
     def __init__(self, hierarchy: AMDPHierarchy, budget: BackupBudget | int | None = None,
-                 max_descent: int = 64):
+                 max_descent: int = 256):
         self.hierarchy = hierarchy
         self.budget = as_budget(budget)
         self.max_descent = max_descent
@@ -111,6 +133,7 @@ class OnlineAMDPSolver:
         self.status = SolverStatus()
         self.stats = PlannerStats()
         self._planners: list[Planner] = []
+        self._ruled_out: dict[Invocation, dict[State, set]] = {}
         self.on_push: Callable[[list[Frame]], None] | None = None
 
     @property
@@ -150,14 +173,49 @@ class OnlineAMDPSolver:
         for _ in range(self.max_descent):
             top = self.stack[-1]
             abstract = top.node.project(top.invocation.args, ground_state)
-            action = top.policy.action(abstract)
+            try:
+                action = top.policy.action(abstract)
+            except PlanningFailure as failure:
+                self._abandon(len(self.stack) - 1, ground_state, str(failure))
+                continue
             top.action = action
             if not isinstance(action, Invocation):
                 return action
-            child = self._frame(action, ground_state, abstract)
+            try:
+                child = self._frame(action, ground_state, abstract)
+            except PlanningFailure as failure:
+                self._rule_out(len(self.stack) - 1, abstract, action, ground_state, f"{action}: {failure}")
+                continue
             if child is None:
                 return None
-        raise RuntimeError(f"the hierarchy descended {self.max_descent} times without reaching a primitive: {self._where()}")
+        raise PlanningFailure(f"no primitive action after {self.max_descent} descents and re-plans")
+
+    def _abandon(self, index: int, ground_state: State, reason: str) -> None:
+        """The subtask at ``index`` cannot be completed: its parent rules it out, or the root fails."""
+        if index == 0:
+            raise PlanningFailure(reason)
+        frame = self.stack[index]
+        self._rule_out(index - 1, frame.parent_state, frame.invocation, ground_state, f"{frame.invocation}: {reason}")
+
+    def _rule_out(self, index: int, abstract: State, invocation: Invocation, ground_state: State, reason: str) -> None:
+        """Forbid ``invocation`` in ``abstract`` for the frame at ``index`` and plan that frame again."""
+        del self.stack[index + 1:]
+        frame = self.stack[index]
+        self._ruled_out.setdefault(frame.invocation, {}).setdefault(abstract, set()).add(invocation)
+        current = frame.node.project(frame.invocation.args, ground_state)
+        try:
+            frame.policy = self._plan(frame.node, frame.invocation, frame.task, current)
+        except PlanningFailure as failure:
+            self._abandon(index, ground_state, f"{reason}; then {failure}")
+
+    def _plan(self, node: AMDPNode, invocation: Invocation, task: Task, start: State) -> Policy:
+        heuristic = node.heuristic(invocation.args, task) if node.heuristic else None
+        excluded = self._ruled_out.get(invocation)
+        domain = WithoutActions(node.domain, excluded) if excluded else node.domain
+        planner = node.planner(self.budget)
+        self._planners.append(planner)
+        self.stats.plans += 1
+        return planner.plan(Problem(domain, task, start, node.gamma, heuristic=heuristic))
 
     def _frame(self, invocation: Invocation, ground_state: State, parent_state: State | None) -> Frame | None:
         node = self.hierarchy.nodes[invocation.node]
@@ -168,17 +226,10 @@ class OnlineAMDPSolver:
                 self.status = SolverStatus(done=True, success=task.is_goal(start),
                                            reason="the goal already holds" if task.is_goal(start) else "the task failed at once")
                 return None
-            raise RuntimeError(
-                f"subtask {invocation} ended as soon as it began under {self._where()}: "
-                "its parent's abstract model disagrees with its termination set"
-            )
-        heuristic = node.heuristic(invocation.args, task) if node.heuristic else None
-        problem = Problem(node.domain, task, start, node.gamma, heuristic=heuristic)
-        planner = node.planner(self.budget)
-        self._planners.append(planner)
-        frame = Frame(invocation, node, task, planner.plan(problem), parent_state)
+            raise PlanningFailure(f"subtask {invocation} ended as soon as it began: "
+                                  "the parent's abstract model disagrees with its termination set")
+        frame = Frame(invocation, node, task, self._plan(node, invocation, task, start), parent_state)
         self.stack.append(frame)
-        self.stats.plans += 1
         if self.on_push is not None:
             self.on_push(self.stack)
         return frame

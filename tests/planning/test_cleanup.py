@@ -118,3 +118,13 @@ def test_unreachable_goal_fails_explicitly_within_budget():
                          backups=lambda: solver.backups)
     assert not result.success and result.steps == 0
     assert "unreachable" in result.reason and solver.backups <= 10_000
+
+
+def test_infeasible_subtask_is_ruled_out_and_the_parent_routes_around_it():
+    """Seed 45 of the six-room world: the basket ends up in a doorway the plan needs;
+    the L0 subtask through it is infeasible, so L1 rules it out and takes another door."""
+    sc = scenario("cleanup-6rm")
+    solvers = []
+    result = sc.run("amdp", None, 45, prepare=solvers.append)
+    assert result.success, result.reason
+    assert solvers[0]._ruled_out, "no subtask was ruled out: the regression scenario no longer exercises the path"
