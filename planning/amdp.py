@@ -9,8 +9,9 @@ actions, a task (reward and termination set) for each set of arguments, and
 a planner. The solver runs Algorithm 1 one primitive step at a time: project
 the state to the node's level, plan there, descend into the chosen child,
 and when a subtask terminates (or the abstract state it was chosen in
-changes) re-project and plan again. Because every step re-projects, the
-solver completes its task when the world changes under it.
+changes) re-project and plan again; a child the parent chooses again
+continues with its plan. Because every step re-projects, the solver
+completes its task when the world changes under it.
 """
 
 from __future__ import annotations
@@ -134,6 +135,7 @@ class OnlineAMDPSolver:
         self.stats = PlannerStats()
         self._planners: list[Planner] = []
         self._ruled_out: dict[Invocation, dict[State, set]] = {}
+        self._suspended: list[Frame] = []
         self.on_push: Callable[[list[Frame]], None] | None = None
 
     @property
@@ -163,6 +165,7 @@ class OnlineAMDPSolver:
         return " > ".join(self.task_stack) or str(self.hierarchy.root)
 
     def _act(self, ground_state: State) -> Any:
+        self._suspended = []
         self._prune(ground_state)
         if self.status.done:
             return None
@@ -181,6 +184,8 @@ class OnlineAMDPSolver:
             top.action = action
             if not isinstance(action, Invocation):
                 return action
+            if self._resume(action, ground_state, abstract):
+                continue
             try:
                 child = self._frame(action, ground_state, abstract)
             except PlanningFailure as failure:
@@ -189,6 +194,23 @@ class OnlineAMDPSolver:
             if child is None:
                 return None
         raise PlanningFailure(f"no primitive action after {self.max_descent} descents and re-plans")
+
+    def _resume(self, invocation: Invocation, ground_state: State, parent_state: State) -> bool:
+        """Keep the subtask a re-planning parent chose again, with its policy, if it has not ended.
+
+        Re-invoking the same subtask with the same arguments continues it; its
+        planner's work is reused instead of being thrown away.
+        """
+        if not self._suspended or self._suspended[0].invocation != invocation:
+            self._suspended = []
+            return False
+        frame = self._suspended.pop(0)
+        if frame.task.is_terminal(frame.node.project(frame.invocation.args, ground_state)):
+            self._suspended = []
+            return False
+        frame.parent_state = parent_state
+        self.stack.append(frame)
+        return True
 
     def _abandon(self, index: int, ground_state: State, reason: str) -> None:
         """The subtask at ``index`` cannot be completed: its parent rules it out, or the root fails."""
@@ -246,5 +268,6 @@ class OnlineAMDPSolver:
                 del self.stack[i:]
                 return
             if i + 1 < len(self.stack) and self.stack[i + 1].parent_state != abstract:
+                self._suspended = self.stack[i + 1:]
                 del self.stack[i + 1:]
                 return
