@@ -96,11 +96,11 @@ class MAXQHierarchy:
 
 
 class _BudgetSpent(Exception):
-    pass
+    """The update budget ran out mid-episode."""
 
 
 class _EpisodeOver(Exception):
-    pass
+    """The learning episode hit its step limit."""
 
 
 class MAXQQ:
