@@ -133,7 +133,7 @@ class OnlineAMDPSolver:
         self.stack: list[Frame] = []
         self.status = SolverStatus()
         self.stats = PlannerStats()
-        self._planners: list[Planner] = []
+        self._spent_before = self.budget.spent  # the budget may be shared: count only our planners' backups
         self._ruled_out: dict[Invocation, dict[State, set]] = {}
         self._suspended: list[Frame] = []
         self.on_push: Callable[[list[Frame]], None] | None = None
@@ -155,7 +155,7 @@ class OnlineAMDPSolver:
             return None
         finally:
             self.stats.wall_s += time.perf_counter() - t0
-            self.stats.backups = sum(p.stats.backups for p in self._planners)
+            self.stats.backups = self.budget.spent - self._spent_before
 
     @property
     def backups(self) -> int:
@@ -235,7 +235,6 @@ class OnlineAMDPSolver:
         excluded = self._ruled_out.get(invocation)
         domain = WithoutActions(node.domain, excluded) if excluded else node.domain
         planner = node.planner(self.budget)
-        self._planners.append(planner)
         self.stats.plans += 1
         return planner.plan(Problem(domain, task, start, node.gamma, heuristic=heuristic))
 

@@ -72,13 +72,18 @@ def check_planner(make: Callable[[BackupBudget | None], Planner], deterministic_
 
     walled = frozenset({(4, 5), (5, 4), (4, 4)})
     unreachable = grid_problem(noise=noise, walls=walled)
-    try:
-        make(BackupBudget(200_000)).plan(unreachable).action((0, 0))
-    except PlanningFailure:
-        pass
-    else:
-        raise AssertionError("an unreachable goal must end in PlanningFailure within the budget")
+    assert _fails(lambda: make(BackupBudget(200_000)).plan(unreachable).action((0, 0))), \
+        "an unreachable goal must end in PlanningFailure within the budget"
 
     first = [make(None).plan(grid_problem(noise=noise)).action((x, y)) for x in range(3) for y in range(3)]
     again = [make(None).plan(grid_problem(noise=noise)).action((x, y)) for x in range(3) for y in range(3)]
     assert first == again, "the same seed must give the same policy"
+
+
+def _fails(plan: Callable[[], object]) -> bool:
+    """Whether planning ends in an explicit PlanningFailure."""
+    try:
+        plan()
+    except PlanningFailure:
+        return True
+    return False

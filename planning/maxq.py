@@ -214,10 +214,10 @@ class MAXQQ:
             episodes += 1
             try:
                 self._maxq_q(self.hierarchy.root, state, [])
-            except _EpisodeOver:
-                pass
             except _BudgetSpent:
                 break
+            except _EpisodeOver:
+                continue  # the step limit ends this learning episode; the next one starts
             finally:
                 self.learning_steps += self._steps
         self.stats.trials += episodes
