@@ -28,7 +28,7 @@ from ..planning.mdp import Goal, PredicateTask, Problem, steps_heuristic
 from ..planning.planners import AStar, BRTDP
 from ..planning.planners.base import BackupBudget, as_budget
 from .dataset import corpus_layout
-from .reward_functions import STEPS, parse_reward_function
+from ..planning.task_spec import STEPS, parse_reward_function
 
 PLANNERS = ("amdp", "nh", "base")
 GAMMA = 0.99

@@ -17,7 +17,7 @@ from typing import Callable
 
 from ..planning.domains.cleanup import AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, RIGHT, ROOM, SHAPE, TOP, X, Y
 from ..planning.oomdp import ObjectInstance, OOState
-from .reward_functions import Atom, RewardFunction, parse_reward_function
+from ..planning.task_spec import Atom, RewardFunction, parse_reward_function
 
 
 class BindingError(ValueError):

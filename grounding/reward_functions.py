@@ -16,13 +16,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
 
+from ..planning.task_spec import (AGENT_IN_REGION, AGENT_IN_ROOM, BLOCK_IN_REGION, BLOCK_IN_ROOM, Atom,
+                                   RewardFunction, parse_reward_function)
 from .corpus import CorpusError, Example, load_parallel, read_lines
 
-AGENT_IN_ROOM, BLOCK_IN_ROOM = "agentInRoom", "blockInRoom"
-AGENT_IN_REGION, BLOCK_IN_REGION = "agentInRegion", "blockInRegion"
-STEPS = {"goNorth": "north", "goSouth": "south", "goEast": "east", "goWest": "west"}
-# Function name -> number of arguments in the grounded form.
-ARITY = {AGENT_IN_ROOM: 2, BLOCK_IN_ROOM: 2, AGENT_IN_REGION: 2, BLOCK_IN_REGION: 2, **{s: 0 for s in STEPS}}
 # Level-0 names of the functions that also exist at the higher levels (README of cleanup-rss2017).
 ACROSS_LEVELS = {AGENT_IN_ROOM: AGENT_IN_REGION, BLOCK_IN_ROOM: BLOCK_IN_REGION}
 LEVEL_GROUP = re.compile(r"^L(\d+)$")
@@ -30,54 +27,6 @@ LEVEL_GROUP = re.compile(r"^L(\d+)$")
 
 class LabelError(CorpusError):
     """A label that is not a reward function of its level; the message names file and line."""
-
-
-@dataclass(frozen=True)
-class Atom:
-    """One conjunct: ``agentInRegion agent0 room1`` (grounded) or ``agentInRegion roomIsGreen`` (lifted)."""
-
-    function: str
-    args: tuple[str, ...]
-
-    def __str__(self) -> str:
-        return " ".join((self.function, *self.args))
-
-
-@dataclass(frozen=True)
-class RewardFunction:
-    """A conjunction of atoms in the order written."""
-
-    atoms: tuple[Atom, ...]
-
-    def __str__(self) -> str:
-        return " ".join(map(str, self.atoms))
-
-    def tokens(self) -> list[str]:
-        return str(self).split()
-
-
-def parse_reward_function(text: str, grounded: bool = True) -> RewardFunction:
-    """Parse a flat reward function; a token that is not a known function starts no atom.
-
-    With ``grounded``, each atom must have its function's arity. Raises
-    :class:`ValueError` saying what is wrong.
-    """
-    tokens = text.split()
-    if not tokens:
-        raise ValueError("an empty reward function")
-    if tokens[0] not in ARITY:
-        raise ValueError(f"{tokens[0]!r} is not a reward function name (known: {', '.join(ARITY)})")
-    atoms: list[Atom] = []
-    for token in tokens:
-        if token in ARITY:
-            atoms.append(Atom(token, ()))
-        else:
-            atoms[-1] = Atom(atoms[-1].function, atoms[-1].args + (token,))
-    if grounded:
-        for atom in atoms:
-            if len(atom.args) != ARITY[atom.function]:
-                raise ValueError(f"{atom.function} takes {ARITY[atom.function]} arguments, got {len(atom.args)} in {text!r}")
-    return RewardFunction(tuple(atoms))
 
 
 def level_of(group: str) -> int:

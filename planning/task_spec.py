@@ -1,0 +1,161 @@
+"""The task spec: the one typed value grounding produces and planning consumes (design card, Key interfaces).
+
+Every grounder (the multi-level classifiers, seq2seq, the semantic parser,
+learned symbols) returns a :data:`TaskSpec`; the planner LeafSystem's
+``task`` port carries one; strings become one only at the edges (CLI,
+files) through :func:`parse_goal` or :func:`parse_formula_spec`. Its kinds:
+
+- :class:`GoalSpec`: a conjunction of goal propositions, written as a
+  reward function (Arumugam et al., RSS 2017: ``blockInRoom block0
+  roomIsBlue``), each argument an object id or a lifted description, with the
+  AMDP level it was grounded at (dissertation 4.3).
+- :class:`FormulaSpec`: an LTL formula over the scenario's propositions,
+  planned exactly (LTLf automaton x environment) or as GLTL (dissertation ch. 5).
+- :class:`SymbolSequenceSpec`: a sequence of learned symbols to reach in
+  turn (dissertation ch. 7); filled in by the symbol-learning pipeline.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Collection, Mapping, Union
+
+from .ltl.formula import Formula, to_prefix
+
+AGENT_IN_ROOM, BLOCK_IN_ROOM = "agentInRoom", "blockInRoom"
+AGENT_IN_REGION, BLOCK_IN_REGION = "agentInRegion", "blockInRegion"
+STEPS = {"goNorth": "north", "goSouth": "south", "goEast": "east", "goWest": "west"}
+"""The level-0 single-step goals of the RSS 2017 corpus and the grid heading each names."""
+CLEANUP_GOAL_ARITY = {AGENT_IN_ROOM: 2, BLOCK_IN_ROOM: 2, AGENT_IN_REGION: 2, BLOCK_IN_REGION: 2,
+                      **{s: 0 for s in STEPS}}
+"""Goal function name -> number of arguments in the grounded form (the Cleanup World goals of the
+RSS 2017 corpus README: ``In Room`` at L2 and L0, ``In Region`` (room or doorway) at L1)."""
+
+
+class TaskSpecError(ValueError):
+    """Text that is no task spec of its kind; the message names the token."""
+
+
+@dataclass(frozen=True)
+class Atom:
+    """One conjunct: ``agentInRegion agent0 room1`` (grounded) or ``agentInRegion roomIsGreen`` (lifted)."""
+
+    function: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return " ".join((self.function, *self.args))
+
+
+@dataclass(frozen=True)
+class RewardFunction:
+    """A conjunction of atoms in the order written: the goal of a reward function that pays on reaching it."""
+
+    atoms: tuple[Atom, ...]
+
+    def __str__(self) -> str:
+        return " ".join(map(str, self.atoms))
+
+    def tokens(self) -> list[str]:
+        return str(self).split()
+
+
+def parse_reward_function(text: str, grounded: bool = True,
+                          functions: Mapping[str, int] = CLEANUP_GOAL_ARITY) -> RewardFunction:
+    """Parse a flat reward function; a token that is not a known function continues the atom before it.
+
+    ``&`` and ``and`` between atoms are accepted and dropped. With
+    ``grounded``, each atom must have its function's arity. Raises
+    :class:`TaskSpecError` (a ``ValueError``) saying what is wrong.
+    """
+    tokens = [t for t in text.replace("&", " & ").split() if t not in ("&", "and")]
+    if not tokens:
+        raise TaskSpecError("an empty reward function")
+    if tokens[0] not in functions:
+        raise TaskSpecError(f"{tokens[0]!r} is not a reward function name (known: {', '.join(functions)})")
+    atoms: list[Atom] = []
+    for token in tokens:
+        if token in functions:
+            atoms.append(Atom(token, ()))
+        else:
+            atoms[-1] = Atom(atoms[-1].function, atoms[-1].args + (token,))
+    if grounded:
+        for atom in atoms:
+            if len(atom.args) != functions[atom.function]:
+                raise TaskSpecError(f"{atom.function} takes {functions[atom.function]} arguments, "
+                                    f"got {len(atom.args)} in {text!r}")
+    return RewardFunction(tuple(atoms))
+
+
+@dataclass(frozen=True)
+class GoalSpec:
+    """Goal propositions at an AMDP level; arguments are object ids or lifted descriptions (bound later).
+
+    ``level`` is the hierarchy level the goal was grounded at (0 grid, 1
+    regions, 2 rooms), or None when the planner may choose.
+    """
+
+    goal: RewardFunction
+    level: int | None = None
+    kind = "goal"
+
+    def __str__(self) -> str:
+        return str(self.goal)
+
+    @property
+    def step(self) -> str | None:
+        """The heading of a single level-0 step goal (``goNorth``), else None."""
+        atoms = self.goal.atoms
+        return STEPS.get(atoms[0].function) if len(atoms) == 1 else None
+
+
+EXACT, GLTL = "exact", "gltl"
+
+
+@dataclass(frozen=True)
+class FormulaSpec:
+    """An LTL formula to satisfy: ``exact`` (LTLf, Spot's automaton) or ``gltl`` with discount ``mu``."""
+
+    formula: Formula
+    semantics: str = EXACT
+    mu: float = 0.99
+    kind = "formula"
+
+    def __post_init__(self) -> None:
+        if self.semantics not in (EXACT, GLTL):
+            raise TaskSpecError(f"semantics must be {EXACT!r} or {GLTL!r}, not {self.semantics!r}")
+        if not 0.0 < self.mu < 1.0:
+            raise TaskSpecError(f"GLTL's mu must lie in (0, 1), got {self.mu}")
+
+    def __str__(self) -> str:
+        return to_prefix(self.formula)
+
+
+@dataclass(frozen=True)
+class SymbolSequenceSpec:
+    """Learned symbols to reach one after another (dissertation ch. 7)."""
+
+    symbols: tuple[str, ...]
+    kind = "symbols"
+
+    def __str__(self) -> str:
+        return " -> ".join(self.symbols)
+
+
+TaskSpec = Union[GoalSpec, FormulaSpec, SymbolSequenceSpec]
+TASK_KINDS = (GoalSpec.kind, FormulaSpec.kind, SymbolSequenceSpec.kind)
+
+
+def parse_goal(text: str, level: int | None = None,
+               functions: Mapping[str, int] = CLEANUP_GOAL_ARITY) -> GoalSpec:
+    """A goal spec from its flat text (``blockInRoom block0 roomIsBlue & agentInRoom agent0 roomIsRed``)."""
+    return GoalSpec(parse_reward_function(text, grounded=True, functions=functions), level)
+
+
+def parse_formula_spec(text: str, propositions: Collection[str] | None = None, semantics: str = EXACT,
+                       mu: float = 0.99) -> FormulaSpec:
+    """A formula spec from prefix (``& F B G ! R``) or infix (``F B & G !R``) text; see
+    :func:`groundplan.planning.ltl.planner.parse_formula` for the errors."""
+    from .ltl.planner import parse_formula
+
+    return FormulaSpec(parse_formula(text, propositions), semantics, mu)
