@@ -19,11 +19,12 @@ from rich.markup import escape
 from rich.table import Table
 
 from ..cli import _fail, _fmt_seconds, console
+from ..datasets import RSS2017_CORPUS
 from . import Apps
 
 CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
-# The shared data folder beside the repository (../shared/datasets/ in a checkout), unless the env var says otherwise.
-DEFAULT_CORPUS = Path(os.environ.get(CORPUS_ENV, Path(__file__).resolve().parents[2] / "shared/datasets/cleanup-rss2017"))
+# The RSS 2017 corpus shipped in the package (datasets/README.md), unless the env var says otherwise.
+DEFAULT_CORPUS = Path(os.environ.get(CORPUS_ENV, RSS2017_CORPUS))
 DEFAULT_MODEL = Path("out/grounding/model.pt")
 CORPUS_HELP = f"Corpus directory (L0.en/L0.ml, ...). Default: {DEFAULT_CORPUS} (or ${CORPUS_ENV})."
 

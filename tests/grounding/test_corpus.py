@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from groundplan.grounding.corpus import CorpusError, find_parallel_files, load_parallel
@@ -82,12 +84,12 @@ def test_reward_function_grammar_and_levels():
     assert across_levels("agentInRegion agent0 room1", 0) == "agentInRoom agent0 room1"
 
 
-def test_the_shared_corpus_loads_if_present():
-    from pathlib import Path
+def test_the_shipped_corpus_loads_from_the_package():
+    import groundplan
+    from groundplan.datasets import RSS2017_CORPUS
 
-    folder = Path(__file__).resolve().parents[3] / "shared/datasets/cleanup-rss2017"
-    if not folder.is_dir():
-        pytest.skip("the shared cleanup-rss2017 corpus is not on this machine")
-    examples = load_grounding_corpus(folder)
+    assert RSS2017_CORPUS.is_relative_to(Path(groundplan.__file__).parent)
+    assert (RSS2017_CORPUS / "README.md").is_file() and (RSS2017_CORPUS.parent / "README.md").is_file()
+    examples = load_grounding_corpus(RSS2017_CORPUS)
     assert len(examples) == 1309 + 872 + 866
     assert {e.level for e in examples} == {0, 1, 2}
