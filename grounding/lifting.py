@@ -1,4 +1,4 @@
-"""Lifted reward functions: object ids replaced by the attributes a person would name.
+"""Lifted goals: object ids replaced by the attributes a person would name, and the one binder back.
 
 Arumugam et al. (RSS 2017) and dissertation 4.3: a classifier predicts a
 *lifted* reward function (``agentInRegion roomIsGreen``), which transfers to
@@ -9,19 +9,27 @@ Rooms lift to their colour (``roomIsGreen``), objects to their shape
 (``blockIsChair``), doorways to the colours of the rooms they join
 (``doorJoinsBlueRed``, colours in alphabetical order). A binding that
 matches no object, or more than one, is reported, never guessed.
+
+Binding is done here once, for every user: :func:`bind` keeps the corpus's
+function names (to compare a prediction with a gold label), :func:`bind_goal`
+turns a :class:`GoalSpec` into the Cleanup domain's propositions for the
+planner. Each argument may be an object id of the state or a lifted
+description, and atoms about the agent may name it or not.
 """
 
 from __future__ import annotations
 
-from typing import Callable
+from typing import Sequence
 
-from ..planning.domains.cleanup import AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, RIGHT, ROOM, SHAPE, TOP, X, Y
-from ..planning.oomdp import ObjectInstance, OOState
-from ..planning.task_spec import Atom, RewardFunction, parse_reward_function
+from ..planning.domains.cleanup import (AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, PROPOSITIONAL_FUNCTIONS, RIGHT, ROOM,
+                                        SHAPE, TOP, X, Y)
+from ..planning.oomdp import GroundedProposition, ObjectInstance, OOState, PropositionalFunction
+from ..planning.task_spec import (AGENT_IN_REGION, BLOCK_IN_REGION, STEPS, Atom, GoalSpec, RewardFunction,
+                                  parse_reward_function)
 
 
 class BindingError(ValueError):
-    """A lifted reward function that cannot be bound to the current state."""
+    """A goal (lifted or grounded) that cannot be bound to the current state."""
 
 
 class AmbiguousBinding(BindingError):
@@ -73,40 +81,101 @@ def lift(reward: str | RewardFunction, state: OOState) -> RewardFunction:
     return RewardFunction(tuple(atoms))
 
 
-def _matcher(token: str) -> tuple[str, Callable[[OOState, ObjectInstance], bool]]:
-    for prefix, cls in (("roomIs", ROOM), ("blockIs", BLOCK), ("doorJoins", DOOR)):
-        if token.startswith(prefix):
-            return cls, lambda state, obj, token=token: describe(state, obj.name) == token
-    raise ImpossibleBinding(f"{token!r} is not a lifted description (roomIs<Colour>, blockIs<Shape>, doorJoins<Colours>)")
+REGION = (ROOM, DOOR)
+SIGNATURES: dict[str, tuple[tuple[str, ...], ...]] = {
+    **{name: tuple((cls,) for cls in pf.parameter_classes) for name, pf in PROPOSITIONAL_FUNCTIONS.items()},
+    AGENT_IN_REGION: ((AGENT,), REGION), BLOCK_IN_REGION: ((BLOCK,), REGION),
+    **{step: () for step in STEPS},
+}
+"""Goal function -> the classes each argument may have: the Cleanup domain's propositional functions,
+the corpus's L1/L2 ``In Region`` (a room or a doorway) and the level-0 steps, which take none."""
+GOAL_ARITY = {name: len(signature) for name, signature in SIGNATURES.items()}
+"""The ``functions`` to parse a Cleanup goal with (:func:`parse_reward_function`), door functions included."""
+_BY_CLASSES: dict[tuple[str, ...], PropositionalFunction] = {
+    pf.parameter_classes: pf for pf in PROPOSITIONAL_FUNCTIONS.values()}
+_DESCRIPTIONS = (("roomIs", ROOM), ("blockIs", BLOCK), ("doorJoins", DOOR))
+_FORMS = "roomIs<Colour>, blockIs<Shape>, doorJoins<Colours>"
+
+
+def _either(classes: Sequence[str]) -> str:
+    return " or ".join(classes)
+
+
+def _resolve(atom: Atom, token: str, classes: Sequence[str], state: OOState) -> ObjectInstance:
+    """The one object of ``classes`` that ``token`` names: its id, or a lifted description it alone fits."""
+    if token in state:
+        obj = state.object(token)
+        if obj.cls not in classes:
+            raise ImpossibleBinding(f"{atom}: {token!r} is a {obj.cls}, expected a {_either(classes)}")
+        return obj
+    cls = next((c for prefix, c in _DESCRIPTIONS if token.startswith(prefix)), None)
+    if cls is None:
+        raise ImpossibleBinding(f"{atom}: {token!r} is not an object of this world and not a lifted description "
+                                f"({_FORMS})")
+    if cls not in classes:
+        raise ImpossibleBinding(f"{atom}: {token!r} describes a {cls}, expected a {_either(classes)}")
+    candidates = state.objects_of_class(cls)
+    matches = [o for o in candidates if describe(state, o.name) == token]
+    if not matches:
+        known = ", ".join(sorted({describe(state, o.name) for o in candidates})) or "none"
+        raise ImpossibleBinding(f"{atom}: no {cls} is {token!r} in this world (there are: {known})")
+    if len(matches) > 1:
+        raise AmbiguousBinding(f"{atom}: {token!r} fits {len(matches)} objects "
+                               f"({', '.join(o.name for o in matches)}); say which one")
+    return matches[0]
+
+
+def _bind_atom(atom: Atom, state: OOState) -> tuple[ObjectInstance, ...]:
+    """The objects an atom's arguments name, the agent supplied when the atom leaves it out."""
+    signature = SIGNATURES.get(atom.function)
+    if signature is None:
+        raise BindingError(f"{atom}: unknown function {atom.function!r} (known: {', '.join(SIGNATURES)})")
+    tokens = atom.args
+    if signature[:1] == ((AGENT,),) and len(tokens) == len(signature) - 1:
+        agents = state.objects_of_class(AGENT)
+        if len(agents) != 1:
+            kind = ImpossibleBinding if not agents else AmbiguousBinding
+            raise kind(f"{atom}: the world has {len(agents)} agents ({', '.join(a.name for a in agents) or 'none'}), "
+                       "expected one: name it")
+        tokens = (agents[0].name, *tokens)
+    if len(tokens) != len(signature):
+        wanted = ", ".join(_either(classes) for classes in signature) or "nothing"
+        raise BindingError(f"{atom}: {atom.function} takes {len(signature)} arguments ({wanted}), "
+                           f"got {len(atom.args)}")
+    return tuple(_resolve(atom, token, classes, state) for token, classes in zip(tokens, signature))
+
+
+def _rf(goal: str | RewardFunction) -> RewardFunction:
+    return parse_reward_function(goal, grounded=False) if isinstance(goal, str) else goal
 
 
 def bind(lifted: str | RewardFunction, state: OOState) -> RewardFunction:
-    """The grounded reward function for ``lifted`` in ``state``.
+    """The grounded reward function for ``lifted`` in ``state``, in the same function names.
 
     Each description must fit exactly one object: none raises
     :class:`ImpossibleBinding`, several :class:`AmbiguousBinding`; both name
-    the description and the candidates. Atoms that speak of the agent
-    (``agent...``) get the one agent of the state prepended.
+    the description and the candidates. Atoms about the agent get the one
+    agent of the state when they do not name it.
     """
-    rf = parse_reward_function(lifted, grounded=False) if isinstance(lifted, str) else lifted
-    agents = state.objects_of_class(AGENT)
-    atoms = []
-    for atom in rf.atoms:
-        args = []
-        if atom.function.startswith("agent"):
-            if len(agents) != 1:
-                kind = ImpossibleBinding if not agents else AmbiguousBinding
-                raise kind(f"{atom}: the world has {len(agents)} agents, expected one")
-            args.append(agents[0].name)
-        for token in atom.args:
-            cls, fits = _matcher(token)
-            matches = [o.name for o in state.objects_of_class(cls) if fits(state, o)]
-            if not matches:
-                known = ", ".join(sorted({describe(state, o.name) for o in state.objects_of_class(cls)})) or "none"
-                raise ImpossibleBinding(f"{atom}: no {cls} is {token!r} in this world (there are: {known})")
-            if len(matches) > 1:
-                raise AmbiguousBinding(f"{atom}: {token!r} fits {len(matches)} objects ({', '.join(matches)}); "
-                                       "say which one")
-            args.append(matches[0])
-        atoms.append(Atom(atom.function, tuple(args)))
-    return RewardFunction(tuple(atoms))
+    rf = _rf(lifted)
+    return RewardFunction(tuple(Atom(a.function, tuple(o.name for o in _bind_atom(a, state))) for a in rf.atoms))
+
+
+def bind_goal(spec: GoalSpec, state: OOState) -> tuple[GroundedProposition, ...]:
+    """The Cleanup domain's propositions (:data:`PROPOSITIONAL_FUNCTIONS`) that ``spec``'s goal names in ``state``.
+
+    ``agentInRegion X`` and ``blockInRegion b X`` (the corpus's L1/L2 form)
+    become ``...InRoom`` or ``...InDoor`` by the class of the object X names.
+    A step goal (``goNorth``, :attr:`GoalSpec.step`) binds to no proposition:
+    ``()``, the planner moves one cell. Errors are :class:`BindingError`
+    subclasses naming the atom, the token, the class and the candidates.
+    """
+    if spec.step is not None:
+        return ()
+    props = []
+    for atom in spec.goal.atoms:
+        if atom.function in STEPS:
+            raise BindingError(f"{spec}: the step {atom.function!r} is a goal of its own, not a conjunct")
+        objects = _bind_atom(atom, state)
+        props.append(_BY_CLASSES[tuple(o.cls for o in objects)](*(o.name for o in objects)))
+    return tuple(props)

@@ -1,12 +1,15 @@
-"""Lifting grounded reward functions to descriptions and binding them back; ambiguity and impossibility reported."""
+"""Lifting grounded reward functions to descriptions and binding them back (``bind`` and the planner's
+``bind_goal``): ids, descriptions, the unnamed agent, L1 doors; ambiguity and impossibility reported."""
 
 from __future__ import annotations
 
 import pytest
 
 from groundplan.grounding.dataset import corpus_world
-from groundplan.grounding.lifting import AmbiguousBinding, ImpossibleBinding, bind, lift
-from groundplan.planning.domains.cleanup import ROOM
+from groundplan.grounding.lifting import GOAL_ARITY, AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
+from groundplan.planning.domains.cleanup import AGENT, PROPOSITIONAL_FUNCTIONS, ROOM
+from groundplan.planning.oomdp import GroundedProposition, ObjectInstance, OOState
+from groundplan.planning.task_spec import Atom, GoalSpec, RewardFunction, parse_reward_function
 
 
 def test_lift_replaces_ids_by_attributes_and_drops_the_agent():
@@ -44,3 +47,66 @@ def test_binding_follows_the_current_world():
                                world.object("room2").with_values(colour="green"))
     assert [o.name for o in recoloured.objects_of_class(ROOM) if o["colour"] == "green"] == ["room2"]
     assert str(bind("agentInRegion roomIsGreen", recoloured)) == "agentInRegion agent0 room2"
+
+
+def _props(goal: str, world=None, level=None) -> list[str]:
+    spec = GoalSpec(parse_reward_function(goal, grounded=False, functions=GOAL_ARITY), level)
+    return [str(p) for p in bind_goal(spec, corpus_world() if world is None else world)]
+
+
+@pytest.mark.parametrize("goal, expected", [
+    ("blockInRoom block0 room2", ["blockInRoom block0 room2"]),  # object ids
+    ("blockInRoom blockIsChair roomIsBlue", ["blockInRoom block0 room2"]),  # lifted
+    ("blockInRoom block0 roomIsBlue & agentInRoom agent0 room0", ["blockInRoom block0 room2", "agentInRoom agent0 room0"]),
+    ("agentInRoom agent0 roomIsGreen", ["agentInRoom agent0 room1"]),  # agent named
+    ("agentInRoom roomIsGreen", ["agentInRoom agent0 room1"]),  # agent left out
+    ("agentInRegion roomIsGreen", ["agentInRoom agent0 room1"]),  # L1/L2 region that is a room
+    ("agentInRegion doorJoinsBlueRed", ["agentInDoor agent0 door0"]),  # L1 region that is a door
+    ("blockInRegion blockIsChair door1 agentInRegion agent0 roomIsRed",
+     ["blockInDoor block0 door1", "agentInRoom agent0 room0"]),
+    ("agentInDoor door0", ["agentInDoor agent0 door0"]),
+])
+def test_bind_goal_accepts_ids_descriptions_and_the_unnamed_agent(goal, expected):
+    props = bind_goal(GoalSpec(parse_reward_function(goal, grounded=False, functions=GOAL_ARITY), 1), corpus_world())
+    assert [str(p) for p in props] == expected
+    assert all(isinstance(p, GroundedProposition) and p.function is PROPOSITIONAL_FUNCTIONS[p.function.name]
+               for p in props)
+
+
+def test_bind_goal_leaves_steps_to_the_planner():
+    assert _props("goNorth", level=0) == []
+    with pytest.raises(BindingError, match="'goWest' is a goal of its own"):
+        _props("agentInRoom roomIsRed goWest")
+
+
+def test_bind_goal_errors_name_token_class_and_candidates():
+    world = corpus_world()
+    two_blue = world.replace(world.object("room1").with_values(colour="blue"))
+    with pytest.raises(AmbiguousBinding, match=r"'roomIsBlue' fits 2 objects \(room1, room2\); say which one"):
+        _props("blockInRoom block0 roomIsBlue", two_blue)
+    with pytest.raises(ImpossibleBinding, match=r"no room is 'roomIsYellow' in this world \(there are: roomIsBlue, "
+                                                r"roomIsGreen, roomIsRed\)"):
+        _props("agentInRegion roomIsYellow")
+    with pytest.raises(ImpossibleBinding, match=r"'doorJoinsBlueRed' describes a door, expected a room"):
+        _props("agentInRoom doorJoinsBlueRed")
+    with pytest.raises(ImpossibleBinding, match=r"'room1' is a room, expected a block"):
+        _props("blockInRoom room1 room2")
+    with pytest.raises(ImpossibleBinding, match=r"'room7' is not an object of this world and not a lifted description"):
+        _props("agentInRoom agent0 room7")
+    with pytest.raises(BindingError, match=r"blockInRoom takes 2 arguments \(block, room\), got 1"):
+        _props("blockInRoom roomIsBlue")
+    with pytest.raises(BindingError, match=r"unknown function 'teleport'"):
+        bind_goal(GoalSpec(RewardFunction((Atom("teleport", ("block0", "room2")),))), world)
+
+
+def test_an_unnamed_agent_needs_exactly_one():
+    world = corpus_world()
+    agent = world.object("agent0")
+    two = OOState([*world.objects(), ObjectInstance("agent1", AGENT, agent.attributes)])
+    with pytest.raises(AmbiguousBinding, match=r"the world has 2 agents \(agent0, agent1\), expected one: name it"):
+        _props("agentInRegion roomIsGreen", two)
+    assert _props("agentInRegion agent1 roomIsGreen", two) == ["agentInRoom agent1 room1"]
+    no_agent = OOState(o for o in world.objects() if o.cls != AGENT)
+    with pytest.raises(ImpossibleBinding, match=r"the world has 0 agents \(none\), expected one"):
+        _props("agentInRegion roomIsGreen", no_agent)
+    assert _props("blockInRoom blockIsChair roomIsBlue", no_agent) == ["blockInRoom block0 room2"]
