@@ -18,8 +18,9 @@ from rich import box
 from rich.markup import escape
 from rich.table import Table
 
-from ..cli import _fail, _fmt_seconds, console
+from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
+from ..provenance import write_json
 from . import Apps
 
 CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
@@ -243,8 +244,7 @@ def eval_grounding(
         if level_table is not None:
             data["train_on_one_level"] = {n: {f"L{i}->L{j}": c.to_dict() for (i, j), c in cells.items()}
                                           for n, cells in level_table.items()}
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(data, indent=1))
+        write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
 
 
@@ -339,6 +339,5 @@ def bench_response(
     picture = plot_ratios(report, out / "response_ratios.png")
     console.print(f"plot: {picture}")
     if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(report.to_dict(), indent=1))
+        write_json(json_path, report.to_dict(), seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")

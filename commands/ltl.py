@@ -9,7 +9,6 @@ and reruns the dissertation's "all but red" observation (5.3.2).
 
 from __future__ import annotations
 
-import json
 import statistics
 import time
 from pathlib import Path
@@ -21,9 +20,9 @@ from rich.progress import Progress
 from rich.table import Table
 from rich.text import Text
 
-from ..cli import console, err_console
+from ..console import console, err_console
+from ..provenance import write_json
 from . import Apps
-
 
 
 def _ms(seconds: float) -> str:
@@ -102,7 +101,7 @@ def bench_ltl(
     <= 1 s) and what each semantics does with red blocks over BLOCKS revealed.
     """
     from ..planning.domains.cleanup_4room import EXAMPLE_FORMULAS
-    from ..planning.domains.pick_place import all_but_red_experiment
+    from ..planning.domains.pick_place_experiment import all_but_red_experiment
     from ..planning.ltl.scenarios import labelled_scenario
 
     if not 0.0 < mu < 1.0:
@@ -162,14 +161,13 @@ def bench_ltl(
     mark = "[green]✓[/green]" if exact.planning_s <= 1.0 else "[yellow]✗[/yellow]"
     console.print(f"  {mark} exact pick-and-place policy: {_ms(exact.planning_s)} (target <= 1 s; GLTL {_ms(gltl.planning_s)})")
     if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps({
+        write_json(json_path, {
             "mu": mu, "repeats": repeats, "gltl_repeats": gltl_repeats, "compile_ms": compile_s * 1e3,
             "cleanup": rows,
             "pick_place": {k: dict(semantics=r.semantics, planning_ms=r.planning_s * 1e3, steps=r.steps,
                                    revealed=r.revealed, binned=r.binned, first_red_binned=r.first_red_binned)
                            for k, r in records.items()},
-        }, indent=2))
+        }, seeds={"pick_place": seed})
         console.print(f"json: {json_path}")
 
 

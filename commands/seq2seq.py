@@ -9,7 +9,6 @@ and test generalisation to formulas never seen in training.
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import List, Optional
@@ -19,7 +18,8 @@ from rich import box
 from rich.markup import escape
 from rich.table import Table
 
-from ..cli import _fail, _fmt_seconds, console
+from ..console import console, fail as _fail, format_seconds as _fmt_seconds
+from ..provenance import write_json
 from . import Apps
 
 ATTENTION_HELP = "Decoder attention: none, bahdanau, or agnostic (the dissertation's encoder-agnostic attention)."
@@ -193,8 +193,7 @@ def eval_seq2seq(
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()}}
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(data, indent=1))
+        write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
 
 
@@ -262,9 +261,9 @@ def eval_seq2seq_unseen(
     console.print(table)
     console.print(f"plot: {plot_unseen(curves, plot)}")
     if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps({"corpus": str(corpus), "trials": trials, "epochs": epochs, "seed": seed,
-                                         "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()}}, indent=1))
+        write_json(json_path, {"corpus": str(corpus), "trials": trials, "epochs": epochs, "seed": seed,
+                               "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()}},
+                   seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
 
 

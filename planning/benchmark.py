@@ -6,57 +6,31 @@ method of a scenario runs ``trials`` seeded episodes at each total backup
 budget, and a trial *completes* when the scenario's goal holds within its
 ``max_steps`` primitive steps. Trial ``i`` uses seed ``seed + i`` for every
 method and budget, so all of them start from the same states and see the
-same noise: like is compared with like.
+same noise: like is compared with like. This module runs the episodes and
+keeps one :class:`Record` per cell; :mod:`.benchmark_summary` reads the
+records (budget to 99 % completion, wall-time ratios) and writes them as JSON.
 
-:func:`summarise` then finds, per domain and method, the smallest budget that
-reaches the target completion rate (99 %) and the median wall time per
-episode there, and the ratio of each flat method's wall time to the AMDP's at
-the same completion level (the ICAPS 2017 claim: flat BRTDP needs at least
-ten times AMDP's wall time to complete as often); a method that never gets
-there is bounded below by its wall time at its largest budget.
-
-A domain is named as ``--domain`` names it: a registered scenario
-(``taxi``, ``cleanup-3rm``, ...), or ``module:function`` / ``path/to/file.py:function``
-for a function that returns a :class:`PlanningScenario`. With ``workers > 1``
+A domain is named as ``--domain`` names it (see
+:func:`groundplan.planning.domains.load_scenario`). With ``workers > 1``
 the episodes run in a spawned process pool; each worker rebuilds the
 scenarios from these names, so nothing unpicklable crosses processes.
 """
 
 from __future__ import annotations
 
-import hashlib
-import importlib
-import importlib.util
-import json
 import math
 import statistics
-import sys
 import time
 from collections import Counter
 from dataclasses import asdict, dataclass, field
-from pathlib import Path
 from typing import Any, Iterable, Sequence
 
+from .domains import load_scenario
 from .scenario import PlanningScenario
 
-#: Completion rate that counts as "solved" in the summary (99 of 100 trials).
-TARGET_COMPLETION = 0.99
-#: The hierarchical method every flat method is compared with.
-BASELINE_METHOD = "amdp"
-#: The ICAPS 2017 claim: a flat planner needs at least this factor of AMDP's wall time.
-CLAIM_FACTOR = 10.0
 #: How many distinct failure reasons a record keeps (the rest are counted as "other").
 MAX_REASONS = 5
 _REASON_CHARS = 160
-
-
-# --------------------------------------------------------------------------- scenarios by name
-
-class UnknownDomain(KeyError):
-    """No scenario has this name (the message lists the known ones)."""
-
-    def __str__(self) -> str:
-        return str(self.args[0])
 
 
 class UnknownMethod(KeyError):
@@ -69,59 +43,6 @@ class UnknownMethod(KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0])
-
-
-def load_scenario(spec: str) -> PlanningScenario:
-    """Build the scenario ``spec`` names.
-
-    ``spec`` is a registered name (see :data:`groundplan.planning.domains.SCENARIOS`),
-    ``package.module:function`` or ``path/to/file.py:function``; the function
-    is called without arguments and must return a :class:`PlanningScenario`.
-    Raises :class:`UnknownDomain` when nothing has that name; a registered
-    scenario whose module fails to import raises that ``ImportError``.
-    """
-    from .domains import SCENARIOS, scenario
-
-    if spec in SCENARIOS:
-        return scenario(spec)
-    if ":" not in spec:
-        raise UnknownDomain(f"unknown domain {spec!r}; choose one of: {', '.join(SCENARIOS)} "
-                            "(or module:function, path/to/file.py:function)")
-    where, _, function = spec.rpartition(":")
-    if where.endswith(".py"):
-        if not Path(where).is_file():
-            raise UnknownDomain(f"unknown domain {spec!r}: no such file {where}")
-        module = _module_from_file(Path(where))
-    else:
-        try:
-            module = importlib.import_module(where)
-        except ModuleNotFoundError as missing:
-            if missing.name is None or not where.startswith(missing.name):
-                raise
-            raise UnknownDomain(f"unknown domain {spec!r}: no module named {missing.name!r}") from None
-    build = getattr(module, function, None)
-    if build is None:
-        raise UnknownDomain(f"unknown domain {spec!r}: {where} defines no function {function!r}")
-    result = build()
-    if not isinstance(result, PlanningScenario):
-        raise TypeError(f"{spec} returned a {type(result).__name__}, not a PlanningScenario")
-    return result
-
-
-def _module_from_file(path: Path):
-    path = path.resolve()
-    name = "_groundplan_scenario_" + hashlib.sha1(str(path).encode()).hexdigest()[:12]
-    if name in sys.modules:
-        return sys.modules[name]
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[name] = module
-    try:
-        spec.loader.exec_module(module)
-    except BaseException:
-        del sys.modules[name]
-        raise
-    return module
 
 
 # --------------------------------------------------------------------------- records
@@ -208,7 +129,8 @@ def _short(reason: str) -> str:
 
 # --------------------------------------------------------------------------- the benchmark
 
-def _budget_key(budget: int | None) -> float:
+def budget_key(budget: int | None) -> float:
+    """Sort key of a budget: ``None`` (unlimited) after every number."""
     return math.inf if budget is None else budget
 
 
@@ -237,7 +159,7 @@ def benchmark_plan(
                     raise ValueError(f"scenario {scen.name!r} lists benchmark method {m!r} but has no such method")
                 continue
             for b in sorted(dict.fromkeys(budgets if budgets is not None else scen.budgets_of(m)),
-                            key=_budget_key):
+                            key=budget_key):
                 cells.append((spec, m, b))
     return cells
 
@@ -292,12 +214,12 @@ def run_planning_benchmark(
 
     def finished(cell: tuple) -> str | None:
         left[cell] -= 1
-        return None if left[cell] else f"{scenarios[cell[0]].name} {cell[1]} @ {_fmt_budget(cell[2])}"
+        return None if left[cell] else f"{scenarios[cell[0]].name} {cell[1]} @ {format_budget(cell[2])}"
 
     with _Progress(progress, len(jobs)) as bar:
         if workers == 1:
             for spec, m, b, s in jobs:
-                bar.describe(f"{scenarios[spec].name} {m} @ {_fmt_budget(b)}")
+                bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
                 results[(spec, m, b)][s - seed] = _run_trial(scenarios[spec], m, b, s)
                 bar.advance(finished((spec, m, b)))
         else:
@@ -307,7 +229,7 @@ def run_planning_benchmark(
                 bar.describe(f"{len(jobs)} episodes on {workers} workers")
                 for (spec, m, b, s), trial in pool.imap_unordered(_pool_trial, jobs):
                     results[(spec, m, b)][s - seed] = trial
-                    bar.describe(f"{scenarios[spec].name} {m} @ {_fmt_budget(b)}")
+                    bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
                     bar.advance(finished((spec, m, b)))
 
     return [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells]
@@ -369,137 +291,6 @@ class _Progress:
             self._bar.__exit__(*exc)
 
 
-def _fmt_budget(budget: int | None) -> str:
+def format_budget(budget: int | None) -> str:
+    """A backup budget as the reports print it: ``1,000``, or ``unlimited`` for ``None``."""
     return "unlimited" if budget is None else f"{budget:,}"
-
-
-# --------------------------------------------------------------------------- summary
-
-@dataclass
-class MethodSummary:
-    """The smallest budget at which ``method`` completes ``target`` of its trials in ``domain``.
-
-    ``budget`` and ``wall_s_median`` are ``None`` when no budget reached
-    the target; ``best_completion`` is the highest rate any budget reached.
-    """
-
-    domain: str
-    method: str
-    target: float
-    budget: int | None
-    wall_s_median: float | None
-    reached: bool
-    best_completion: float
-
-
-@dataclass
-class WallTimeRatio:
-    """Median wall time of ``method`` over ``baseline``'s at the completion rate ``level``.
-
-    ``level`` is the target completion rate, or the baseline's best rate
-    when it falls short of the target (``at_target`` says which). When
-    ``method`` reaches ``level`` too, the ratio compares the two at their
-    smallest budgets reaching it. When it never does, ``lower_bound`` is set
-    and the ratio uses ``method``'s wall time at its largest budget: its
-    time to reach ``level`` is at least that. ``meets_claim`` is whether the
-    ratio is at least the claim factor (10 in ICAPS 2017).
-    """
-
-    domain: str
-    method: str
-    baseline: str
-    level: float
-    at_target: bool
-    budget: int | None
-    baseline_budget: int | None
-    wall_s_median: float
-    baseline_wall_s_median: float
-    ratio: float | None
-    meets_claim: bool
-    lower_bound: bool = False
-    completion: float = 1.0
-
-
-@dataclass
-class Summary:
-    target: float
-    baseline: str
-    claim_factor: float
-    methods: list[MethodSummary]
-    ratios: list[WallTimeRatio]
-
-    def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
-
-
-def _smallest_reaching(records: list[Record], level: float) -> Record | None:
-    for r in sorted(records, key=lambda r: _budget_key(r.budget)):
-        if r.completion >= level - 1e-9:
-            return r
-    return None
-
-
-def summarise(
-    records: Sequence[Record],
-    target: float = TARGET_COMPLETION,
-    baseline: str = BASELINE_METHOD,
-    claim_factor: float = CLAIM_FACTOR,
-) -> Summary:
-    """Budget to ``target`` completion per domain and method, and wall-time ratios to ``baseline``.
-
-    Every method other than ``baseline`` gets a ratio in each domain where
-    both ran and the baseline completed at least one trial: the median
-    per-episode wall time at the smallest budget reaching the level (the
-    target, or the baseline's best rate if lower) over the baseline's at its
-    own smallest such budget; budgets may differ, the comparison is at equal
-    completion, as in ICAPS 2017 figure 3. A method that never reaches the
-    level gets a lower bound (see :class:`WallTimeRatio`).
-    """
-    groups: dict[tuple[str, str], list[Record]] = {}
-    for r in records:
-        groups.setdefault((r.domain, r.method), []).append(r)
-    methods = []
-    for (domain, method), rs in groups.items():
-        hit = _smallest_reaching(rs, target)
-        methods.append(MethodSummary(domain, method, target, hit.budget if hit else None,
-                                     hit.wall_s_median if hit else None, hit is not None,
-                                     max(r.completion for r in rs)))
-    ratios = []
-    for (domain, method), rs in groups.items():
-        base = groups.get((domain, baseline))
-        if method == baseline or base is None:
-            continue
-        level = min(target, max(r.completion for r in base))
-        if level <= 0.0:
-            continue
-        theirs = _smallest_reaching(base, level)
-        mine = _smallest_reaching(rs, level)
-        lower_bound = mine is None
-        if lower_bound:
-            mine = max(rs, key=lambda r: _budget_key(r.budget))
-        ratio = mine.wall_s_median / theirs.wall_s_median if theirs.wall_s_median > 0 else None
-        ratios.append(WallTimeRatio(domain, method, baseline, level, level >= target - 1e-9, mine.budget,
-                                    theirs.budget, mine.wall_s_median, theirs.wall_s_median, ratio,
-                                    ratio is not None and ratio >= claim_factor, lower_bound, mine.completion))
-    return Summary(target, baseline, claim_factor, methods, ratios)
-
-
-# --------------------------------------------------------------------------- JSON
-
-def to_json(records: Sequence[Record], summary: Summary | None = None, **meta: Any) -> dict[str, Any]:
-    """The JSON document: ``records`` (one per domain, method and budget), ``summary``, ``meta``."""
-    summary = summary if summary is not None else summarise(records)
-    return {"records": [r.to_dict() for r in records], "summary": summary.to_dict(), "meta": meta}
-
-
-def write_json(path: str | Path, records: Sequence[Record], summary: Summary | None = None, **meta: Any) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(to_json(records, summary, **meta), indent=2) + "\n")
-    return path
-
-
-def read_json(path: str | Path) -> tuple[list[Record], dict[str, Any]]:
-    """The records of a benchmark JSON file and its summary (as a plain dict)."""
-    data = json.loads(Path(path).read_text())
-    return [Record.from_dict(r) for r in data["records"]], data.get("summary", {})

@@ -12,6 +12,8 @@ Propositions: ``S`` (scanned: no placed block is unseen), ``A`` (every
 revealed block is in the bin), ``N_<colour>`` (every revealed block not of
 that colour is in the bin; none of that colour is), and ``binned_<colour>``
 (a block of that colour was just put in the bin).
+
+The "all but red" experiment run on this domain is :mod:`.pick_place_experiment`.
 """
 
 from __future__ import annotations
@@ -90,6 +92,7 @@ def revealed_block(before: PickPlaceState, after: PickPlaceState) -> str | None:
 
 
 def propositions() -> dict[str, Callable[[PickPlaceState], bool]]:
+    """The propositions of the module docstring, by name, as tests of a state."""
     tests: dict[str, Callable[[PickPlaceState], bool]] = {
         "S": lambda s: not s.pending,
         "A": lambda s: s.workspace is None and not s.aside,
@@ -101,6 +104,7 @@ def propositions() -> dict[str, Callable[[PickPlaceState], bool]]:
 
 
 def describe(state: PickPlaceState) -> str:
+    """One line for a state: the unseen block, the workspace, the side table, the last binned colour."""
     parts = ["a placed block unseen" if state.pending else "no unseen block",
              f"workspace: {state.workspace or 'empty'}",
              f"side table: {', '.join(sorted(state.aside)) or 'empty'}"]
@@ -110,61 +114,10 @@ def describe(state: PickPlaceState) -> str:
 
 
 def labelled_scenario(place_probability: float = 0.3, aside_success: float = 0.3) -> LabelledScenario:
+    """The ``pick-place`` scenario temporal formulas are planned in (``plan --domain pick-place --ltl ...``)."""
     return LabelledScenario(
         name=NAME, description="Baxter pick-and-place: blocks appear at random; scan, bin or set aside "
                                "(dissertation 5.3.2).",
         domain=PickPlaceDomain(place_probability, aside_success), initial_state=PickPlaceState(),
         propositions=propositions(), describe_state=describe, idle_action=WAIT, max_steps=100,
         examples=EXAMPLE_FORMULAS)
-
-
-@dataclass
-class BinningRecord:
-    """What a standing pick-and-place instruction did: blocks revealed and binned, by colour."""
-
-    semantics: str
-    revealed: dict[str, int]
-    binned: dict[str, int]
-    first_red_binned: int | None  # how many blocks had been revealed when the first red one was binned
-    steps: int
-    planning_s: float
-
-    @property
-    def non_red_binned_all(self) -> bool:
-        return all(self.binned[c] == self.revealed[c] for c in COLOURS if c != "red")
-
-
-def all_but_red_experiment(semantics: str, blocks: int = 100, seed: int = 0, mu: float = 0.99,
-                           gamma: float = 0.99, max_steps: int = 20_000) -> BinningRecord:
-    """Run "scan for blocks and bin every one but the red ones" until ``blocks`` blocks are revealed.
-
-    Under GLTL the never-red operator expires with probability ``1 - mu``
-    per step, after which binning a red block is the quicker way to clear
-    the workspace; the exact LTLf policy never does (dissertation 5.3.2).
-    """
-    import numpy as np
-
-    from ..ltl.standing import run_standing, solve_standing
-
-    scenario = labelled_scenario()
-    standing = solve_standing(scenario, ALL_BUT_RED, semantics, mu=mu, gamma=gamma)
-    revealed = dict.fromkeys(COLOURS, 0)
-    binned = dict.fromkeys(COLOURS, 0)
-    first_red: list[int] = []
-    last_revealed: list[str] = []
-
-    def on_step(before: PickPlaceState, action: str, after: PickPlaceState) -> bool:
-        colour = revealed_block(before, after)
-        if colour is not None:
-            revealed[colour] += 1
-            last_revealed.append(colour)
-        if after.just_binned is not None:
-            binned[after.just_binned] += 1
-            if after.just_binned == "red" and not first_red:
-                first_red.append(sum(revealed.values()))
-        done = sum(revealed.values()) >= blocks
-        return done and after.workspace is None or (done and action == WAIT)
-
-    steps = run_standing(standing, np.random.default_rng(seed), max_steps, on_step)
-    label = semantics if semantics == "exact" else f"gltl(mu={mu:g})"
-    return BinningRecord(label, revealed, binned, first_red[0] if first_red else None, steps, standing.planning_s)

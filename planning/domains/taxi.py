@@ -30,20 +30,19 @@ and learners hash and compare them by identity, and the transition lists are
 computed once per state and action.
 
 Everything named in this domain (classes, attributes, actions,
-propositional functions) is defined here once.
+propositional functions) is defined here once. Its AMDP hierarchy is in
+:mod:`.taxi_amdp`, its MAXQ graph in :mod:`.taxi_maxq`, its picture in
+:mod:`.taxi_drawing`, and :mod:`.taxi_scenario` wires them into ``--domain taxi``.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable, Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
 from ..mdp import Domain, steps_heuristic
 from ..oomdp import ObjectInstance, OOState, PropositionalFunction
-
-if TYPE_CHECKING:
-    from ..scenario import PlanningScenario
 
 # Object classes and attributes.
 TAXI, PASSENGER, LOCATION = "taxi", "passenger", "location"
@@ -76,12 +75,11 @@ WIDTH = HEIGHT = 5
 LOCATIONS = (("R", "red", 0, 4), ("G", "green", 4, 4), ("Y", "yellow", 0, 0), ("B", "blue", 3, 0))
 LOCATION_NAMES = tuple(name for name, _, _, _ in LOCATIONS)
 LOCATION_CELLS = tuple((x, y) for _, _, x, y in LOCATIONS)
-#: An episode completes when the passenger is delivered within this many primitive steps (ICAPS 2017).
-MAX_STEPS = 100
-_IN_TAXI = len(LOCATIONS)  # passenger index meaning "in the taxi"
+#: The passenger index of :meth:`TaxiDomain.key` meaning "in the taxi" (the others index :data:`LOCATIONS`).
+RIDING = len(LOCATIONS)
 
 
-def _open_east(x: int, y: int) -> bool:
+def open_east(x: int, y: int) -> bool:
     """Whether the taxi may move east from cell (x, y) (Gymnasium's ``desc[1+row, 2*col+2] == ':'``)."""
     return x + 1 < WIDTH and MAP[1 + (HEIGHT - 1 - y)][2 * x + 2] == ":"
 
@@ -93,8 +91,8 @@ def move(x: int, y: int, direction: str) -> tuple[int, int]:
     if direction == SOUTH:
         return (x, y - 1) if y > 0 else (x, y)
     if direction == EAST:
-        return (x + 1, y) if _open_east(x, y) else (x, y)
-    return (x - 1, y) if x > 0 and _open_east(x - 1, y) else (x, y)
+        return (x + 1, y) if open_east(x, y) else (x, y)
+    return (x - 1, y) if x > 0 and open_east(x - 1, y) else (x, y)
 
 
 def manhattan(a: tuple[int, int], b: tuple[int, int]) -> int:
@@ -145,11 +143,11 @@ class TaxiDomain(Domain):
         key = (x, y, passenger, destination, bool(just_picked_up))
         s = self._states.get(key)
         if s is None:
-            if not (0 <= x < WIDTH and 0 <= y < HEIGHT and 0 <= passenger <= _IN_TAXI and 0 <= destination < _IN_TAXI):
+            if not (0 <= x < WIDTH and 0 <= y < HEIGHT and 0 <= passenger <= RIDING and 0 <= destination < RIDING):
                 raise ValueError(f"no Taxi state has key {key!r}")
-            if just_picked_up and passenger != _IN_TAXI:
+            if just_picked_up and passenger != RIDING:
                 raise ValueError("only a passenger in the taxi can have just been picked up")
-            where = IN_TAXI if passenger == _IN_TAXI else LOCATION_NAMES[passenger]
+            where = IN_TAXI if passenger == RIDING else LOCATION_NAMES[passenger]
             s = OOState((
                 ObjectInstance(TAXI_NAME, TAXI, {X: x, Y: y}),
                 ObjectInstance(PASSENGER_NAME, PASSENGER, {AT: where, DESTINATION: LOCATION_NAMES[destination],
@@ -162,7 +160,7 @@ class TaxiDomain(Domain):
 
     def make_state(self, taxi: tuple[int, int], passenger: str, destination: str, just_picked_up: bool = False) -> OOState:
         """A state by names: ``passenger`` is a location name or :data:`IN_TAXI`."""
-        p = _IN_TAXI if passenger == IN_TAXI else LOCATION_NAMES.index(passenger)
+        p = RIDING if passenger == IN_TAXI else LOCATION_NAMES.index(passenger)
         return self.state(taxi[0], taxi[1], p, LOCATION_NAMES.index(destination), just_picked_up)
 
     def key(self, state: OOState) -> Key:
@@ -171,7 +169,7 @@ class TaxiDomain(Domain):
         if key is None:
             taxi, passenger = state.object(TAXI_NAME), state.object(PASSENGER_NAME)
             where = passenger[AT]
-            p = _IN_TAXI if where == IN_TAXI else LOCATION_NAMES.index(where)
+            p = RIDING if where == IN_TAXI else LOCATION_NAMES.index(where)
             key = (taxi[X], taxi[Y], p, LOCATION_NAMES.index(passenger[DESTINATION]), bool(passenger.get(JUST_PICKED_UP, False)))
             self._keys[self.state(*key)] = key
         return key
@@ -212,12 +210,12 @@ class TaxiDomain(Domain):
     def _key_outcomes(self, key: Key, action: str) -> list[tuple[float, Key]]:
         x, y, p, d, flag = key
         if action == PICKUP:
-            if p < _IN_TAXI and LOCATION_CELLS[p] == (x, y):
-                return [(1.0, (x, y, _IN_TAXI, d, self.fickle > 0.0))]
+            if p < RIDING and LOCATION_CELLS[p] == (x, y):
+                return [(1.0, (x, y, RIDING, d, self.fickle > 0.0))]
             return [(1.0, key)]
         if action == PUTDOWN:
             here = self._location_index.get((x, y))
-            if p == _IN_TAXI and here is not None and (here == d or self.putdown_anywhere):
+            if p == RIDING and here is not None and (here == d or self.putdown_anywhere):
                 return [(1.0, (x, y, here, d, False))]
             return [(1.0, key)]
         if action not in OFFSETS:
@@ -229,7 +227,7 @@ class TaxiDomain(Domain):
                 continue
             nx, ny = move(x, y, direction)
             if flag and (nx, ny) != (x, y):
-                others = [i for i in range(_IN_TAXI) if i != d]
+                others = [i for i in range(RIDING) if i != d]
                 outcomes = [(prob * (1.0 - self.fickle), (nx, ny, p, d, False))]
                 outcomes += [(prob * self.fickle / len(others), (nx, ny, p, i, False)) for i in others]
             else:
@@ -257,7 +255,7 @@ class TaxiDomain(Domain):
         x, y, p, d, flag = self.key(state)
         if p == d:
             return 0
-        if p == _IN_TAXI:
+        if p == RIDING:
             return self._ride_bound((x, y), d, flag) + 1
         source = LOCATION_CELLS[p]
         return manhattan((x, y), source) + 1 + self._ride_bound(source, d, self.fickle > 0.0) + 1
@@ -273,10 +271,10 @@ class TaxiDomain(Domain):
         states = []
         for x in range(WIDTH):
             for y in range(HEIGHT):
-                for d in range(_IN_TAXI):
-                    for p in range(_IN_TAXI + 1):
+                for d in range(RIDING):
+                    for p in range(RIDING + 1):
                         states.append(self.state(x, y, p, d))
-                        if p == _IN_TAXI and self.fickle > 0.0:
+                        if p == RIDING and self.fickle > 0.0:
                             states.append(self.state(x, y, p, d, True))
         return states
 
@@ -331,128 +329,7 @@ def random_start(domain: TaxiDomain, rng: np.random.Generator) -> OOState:
 
 
 def describe(domain: TaxiDomain, state: OOState) -> str:
+    """One line for a state: the taxi's cell, where the passenger is, and their destination."""
     x, y, p, d, flag = domain.key(state)
-    where = "in the taxi" + (" (just picked up)" if flag else "") if p == _IN_TAXI else f"at {LOCATION_NAMES[p]}"
+    where = "in the taxi" + (" (just picked up)" if flag else "") if p == RIDING else f"at {LOCATION_NAMES[p]}"
     return f"taxi at ({x}, {y}), passenger {where}, destination {LOCATION_NAMES[d]}"
-
-
-def draw(domain: TaxiDomain, trajectory: Sequence[OOState], path: str) -> None:
-    """Save a PNG of the map (walls, coloured locations) and the taxi's path over ``trajectory``.
-
-    The path is drawn dashed while the passenger waits and solid while they
-    ride; the destination of the last state is ringed.
-    """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Rectangle
-
-    fig, ax = plt.subplots(figsize=(4.2, 4.2))
-    colours = {"red": "#d62728", "green": "#2ca02c", "yellow": "#e5c300", "blue": "#1f77b4"}
-    for name, colour, x, y in LOCATIONS:
-        ax.add_patch(Rectangle((x, y), 1, 1, color=colours[colour], alpha=0.35, lw=0))
-        ax.text(x + 0.12, y + 0.8, name, fontsize=11, weight="bold", color=colours[colour])
-    for i in range(WIDTH + 1):
-        ax.plot([i, i], [0, HEIGHT], color="#cccccc", lw=0.6, zorder=1)
-        ax.plot([0, WIDTH], [i, i], color="#cccccc", lw=0.6, zorder=1)
-    for x in range(WIDTH - 1):
-        for y in range(HEIGHT):
-            if not _open_east(x, y):
-                ax.plot([x + 1, x + 1], [y, y + 1], color="black", lw=4, zorder=3)
-    ax.add_patch(Rectangle((0, 0), WIDTH, HEIGHT, fill=False, lw=4, zorder=3))
-    keys = [domain.key(s) for s in trajectory]
-    if keys:
-        jitter = np.linspace(-0.12, 0.12, max(len(keys), 2))
-        pts = np.array([(k[0] + 0.5 + j, k[1] + 0.5 + j) for k, j in zip(keys, jitter)])
-        riding = np.array([k[2] == _IN_TAXI for k in keys])
-        for i in range(len(keys) - 1):
-            ax.plot(pts[i:i + 2, 0], pts[i:i + 2, 1], color="black", lw=2 if riding[i + 1] else 1.2,
-                    ls="-" if riding[i + 1] else "--", zorder=4)
-        ax.plot(*pts[0], marker="o", ms=9, color="white", mec="black", zorder=5)
-        ax.plot(*pts[-1], marker="s", ms=9, color="black", zorder=5)
-        dx, dy = LOCATION_CELLS[keys[-1][3]]
-        ax.add_patch(Rectangle((dx + 0.05, dy + 0.05), 0.9, 0.9, fill=False, lw=2.5, ls=":", ec="black", zorder=4))
-        start, first, last = keys[0], LOCATION_NAMES[keys[0][3]], LOCATION_NAMES[keys[-1][3]]
-        where = LOCATION_NAMES[start[2]] if start[2] < _IN_TAXI else "the taxi"
-        title = f"{len(keys) - 1} steps; passenger at {where} for {first}"
-        if last != first:
-            title += f", changed to {last}"
-        ax.set_title(title, fontsize=10)
-    ax.set_xlim(-0.05, WIDTH + 0.05)
-    ax.set_ylim(-0.05, HEIGHT + 0.05)
-    ax.set_aspect("equal")
-    ax.set_xticks([i + 0.5 for i in range(WIDTH)], [str(i) for i in range(WIDTH)])
-    ax.set_yticks([i + 0.5 for i in range(HEIGHT)], [str(i) for i in range(HEIGHT)])
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-
-
-def taxi_scenario(
-    noise: float = 0.2,
-    fickle: float = 0.3,
-    putdown_anywhere: bool = False,
-    gamma: float = 0.99,
-    nav_planner: str = "brtdp",
-    brtdp_epsilon: float = 0.5,
-) -> "PlanningScenario":
-    """Fickle Taxi from Gymnasium's random starts, and the methods of the ICAPS 2017 comparison.
-
-    Methods (each a factory ``(budget, seed) -> actor``): ``amdp``, the
-    online AMDP solver of :mod:`.taxi_amdp` sharing the budget across its
-    planners; ``maxq``, the MAXQ-Q learner of :mod:`.taxi_maxq`, learning
-    within the budget on its own simulator and then acting greedily;
-    ``brtdp`` and ``vi``, flat BRTDP and value iteration on the ground MDP.
-    An episode completes when the passenger is delivered within 100 steps.
-    """
-    from ..amdp import OnlineAMDPSolver
-    from ..execution import PolicyActor
-    from ..maxq import MAXQQ
-    from ..mdp import Problem
-    from ..planners import BRTDP, ValueIteration
-    from ..scenario import PlanningScenario
-    from .taxi_amdp import GridDomain, taxi_hierarchy
-    from .taxi_maxq import taxi_maxq_hierarchy
-
-    domain = TaxiDomain(noise, fickle, putdown_anywhere)
-    task = TaxiTask(domain)
-    grid = GridDomain(noise)
-    maxq_hierarchy = taxi_maxq_hierarchy(domain)
-    flat = Problem(domain, task, domain.state(0, 0, 0, 1), gamma, heuristic=task.heuristic(gamma))
-
-    def start(rng: np.random.Generator) -> OOState:
-        return random_start(domain, rng)
-
-    def amdp(budget, seed):
-        hierarchy = taxi_hierarchy(domain, nav_planner=nav_planner, gamma=gamma, brtdp_epsilon=brtdp_epsilon,
-                                   seed=seed, grid=grid)
-        return OnlineAMDPSolver(hierarchy, budget)
-
-    def maxq(budget, seed):
-        # the learner's generator differs from the episode's, so it does not rehearse the test start
-        return MAXQQ(maxq_hierarchy, domain, task, start, budget, seed=(seed, 1))
-
-    def brtdp(budget, seed):
-        planner = BRTDP(budget, seed=seed, max_depth=MAX_STEPS, refine_trials=None)
-        return PolicyActor(planner, Problem(domain, task, flat.initial_state, gamma, heuristic=flat.heuristic,
-                                            _cache=flat._cache))
-
-    def vi(budget, seed):
-        return PolicyActor(ValueIteration(budget), Problem(domain, task, flat.initial_state, gamma, _cache=flat._cache))
-
-    rules = ("noisy" if noise else "deterministic") + (", fickle" if fickle else "")
-    return PlanningScenario(
-        name="taxi",
-        description=f"Dietterich's Taxi ({rules}; noise {noise}, fickleness {fickle}), random starts",
-        domain=domain,
-        goal=task,
-        start=start,
-        methods={"amdp": amdp, "maxq": maxq, "brtdp": brtdp, "vi": vi},
-        max_steps=MAX_STEPS,
-        state_count=domain.state_count,
-        draw=lambda trajectory, path: draw(domain, trajectory, path),
-        describe_state=lambda s: describe(domain, s),
-        default_budgets=(1000, 2000, 4000, 8000, 16000, 32000, 64000),
-        benchmark_methods=("amdp", "maxq"),
-    )

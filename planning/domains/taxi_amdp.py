@@ -34,12 +34,11 @@ from ..oomdp import ObjectInstance, OOState
 from ..planners import AStar, BRTDP, ValueIteration
 from ..planners.base import BackupBudget
 from .taxi import (AT, DESTINATION, IN_TAXI, LOCATION_CELLS, LOCATION_NAMES, MOVES, PASSENGER,
-                   PASSENGER_NAME, PERPENDICULAR, PICKUP, PUTDOWN, TAXI, TAXI_NAME, X, Y, TaxiDomain,
+                   PASSENGER_NAME, PERPENDICULAR, PICKUP, PUTDOWN, RIDING, TAXI, TAXI_NAME, X, Y, TaxiDomain,
                    manhattan, move)
 
 ROOT, GET, PUT, NAV = "root", "get", "put", "nav"
 NOWHERE = "none"  # the L1 taxi's ``at`` between coloured locations
-_IN_TAXI = len(LOCATION_NAMES)
 _NOWHERE = len(LOCATION_NAMES)
 
 
@@ -60,7 +59,7 @@ class _Interner:
 
 
 def _passenger(p: int, d: int) -> ObjectInstance:
-    return ObjectInstance(PASSENGER_NAME, PASSENGER, {AT: IN_TAXI if p == _IN_TAXI else LOCATION_NAMES[p],
+    return ObjectInstance(PASSENGER_NAME, PASSENGER, {AT: IN_TAXI if p == RIDING else LOCATION_NAMES[p],
                                                        DESTINATION: LOCATION_NAMES[d]})
 
 
@@ -73,13 +72,13 @@ class RootDomain(Domain):
 
     def actions(self, state: OOState) -> Sequence[Invocation]:
         p, d = self.state.key[state]
-        if p == _IN_TAXI:
+        if p == RIDING:
             return (self.put,)
         return () if p == d else (self.get,)
 
     def transitions(self, state: OOState, action: Invocation):
         p, d = self.state.key[state]
-        return [(1.0, self.state(_IN_TAXI if action == self.get else d, d))]
+        return [(1.0, self.state(RIDING if action == self.get else d, d))]
 
 
 class LocationsDomain(Domain):
@@ -103,9 +102,9 @@ class LocationsDomain(Domain):
         if acts is None:
             t, p, d = key
             acts = [nav for i, nav in enumerate(self.navs) if i != t]
-            if p < _IN_TAXI and p != d and t == p:
+            if p < RIDING and p != d and t == p:
                 acts.append(PICKUP)
-            if p == _IN_TAXI and t != _NOWHERE and (t == d or self.putdown_anywhere):
+            if p == RIDING and t != _NOWHERE and (t == d or self.putdown_anywhere):
                 acts.append(PUTDOWN)
             acts = self._actions[key] = tuple(acts)
         return acts
@@ -113,7 +112,7 @@ class LocationsDomain(Domain):
     def transitions(self, state: OOState, action: Hashable):
         t, p, d = self.state.key[state]
         if action == PICKUP:
-            return [(1.0, self.state(t, _IN_TAXI, d))]
+            return [(1.0, self.state(t, RIDING, d))]
         if action == PUTDOWN:
             return [(1.0, self.state(t, t, d))]
         return [(1.0, self.state(LOCATION_NAMES.index(action.args[0]), p, d))]
@@ -233,7 +232,7 @@ def taxi_hierarchy(
     )
 
     def get_task(args, s):
-        return PredicateTask(goal=lambda t: l1_key(t)[1] == _IN_TAXI, description="passenger in the taxi")
+        return PredicateTask(goal=lambda t: l1_key(t)[1] == RIDING, description="passenger in the taxi")
 
     def put_task(args, s):
         def done(t):
@@ -242,7 +241,7 @@ def taxi_hierarchy(
 
         def dropped_elsewhere(t):
             _, p, d = l1_key(t)
-            return p != _IN_TAXI and p != d
+            return p != RIDING and p != d
 
         return PredicateTask(goal=done, failure=dropped_elsewhere, description="passenger delivered")
 

@@ -29,10 +29,9 @@ from __future__ import annotations
 
 from ..amdp import Invocation
 from ..maxq import MAXQHierarchy, MaxNode
-from .taxi import LOCATION_CELLS, LOCATION_NAMES, MOVES, PICKUP, PUTDOWN, TaxiDomain
+from .taxi import LOCATION_CELLS, LOCATION_NAMES, MOVES, PICKUP, PUTDOWN, RIDING, TaxiDomain
 
 ROOT, GET, PUT, NAVIGATE = "root", "get", "put", "navigate"
-_IN_TAXI = len(LOCATION_NAMES)
 _CELL = {name: cell for name, cell in zip(LOCATION_NAMES, LOCATION_CELLS)}
 
 
@@ -63,8 +62,8 @@ def taxi_maxq_hierarchy(domain: TaxiDomain) -> MAXQHierarchy:
 
     nodes[GET] = MaxNode(
         GET, 2,
-        terminal=lambda args, o: o[2] == _IN_TAXI or o[2] == o[3],
-        children=lambda args, o: (pickup, navigate[LOCATION_NAMES[o[2]]]) if o[2] < _IN_TAXI else (pickup,),
+        terminal=lambda args, o: o[2] == RIDING or o[2] == o[3],
+        children=lambda args, o: (pickup, navigate[LOCATION_NAMES[o[2]]]) if o[2] < RIDING else (pickup,),
         abstraction=get_completion,
         exploration_decay=0.9939,
     )
@@ -74,7 +73,7 @@ def taxi_maxq_hierarchy(domain: TaxiDomain) -> MAXQHierarchy:
 
     nodes[PUT] = MaxNode(
         PUT, 2,
-        terminal=lambda args, o: o[2] != _IN_TAXI,
+        terminal=lambda args, o: o[2] != RIDING,
         children=lambda args, o: (putdown, navigate[LOCATION_NAMES[o[3]]]),
         abstraction=put_completion,
         exploration_decay=0.9996,

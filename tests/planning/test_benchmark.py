@@ -16,8 +16,9 @@ from pathlib import Path
 import pytest
 
 from groundplan.planning.amdp import AMDPHierarchy, AMDPNode, Invocation, OnlineAMDPSolver
-from groundplan.planning.benchmark import (Record, UnknownDomain, UnknownMethod, load_scenario, read_json,
-                                           run_planning_benchmark, summarise, write_json)
+from groundplan.planning.benchmark import Record, UnknownMethod, run_planning_benchmark
+from groundplan.planning.benchmark_summary import read_json, summarise, write_json
+from groundplan.planning.domains import UnknownDomain, load_scenario
 from groundplan.planning.execution import PolicyActor
 from groundplan.planning.mdp import Domain, PredicateTask, Problem
 from groundplan.planning.planners import BRTDP, ValueIteration

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from groundplan.planning.amdp import Invocation
-from groundplan.planning.domains.taxi import TaxiDomain, TaxiTask, random_start, taxi_scenario
+from groundplan.planning.domains.taxi import TaxiDomain, TaxiTask, random_start
 from groundplan.planning.domains.taxi_maxq import taxi_maxq_hierarchy
+from groundplan.planning.domains.taxi_scenario import taxi_scenario
 from groundplan.planning.execution import run_episode
 from groundplan.planning.maxq import MAXQHierarchy, MAXQQ, MaxNode
 from groundplan.planning.mdp import Domain, PredicateTask

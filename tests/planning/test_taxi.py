@@ -8,8 +8,9 @@ import pytest
 from groundplan.planning.amdp import OnlineAMDPSolver
 from groundplan.planning.domains.taxi import (EAST, IN_TAXI, LOCATION_NAMES, NORTH, PICKUP, PUTDOWN, SOUTH, WEST,
                                               PASSENGER_DELIVERED, PASSENGER_IN_TAXI, TAXI_AT, TaxiDomain, TaxiTask,
-                                              random_start, taxi_scenario)
+                                              random_start)
 from groundplan.planning.domains.taxi_amdp import GridDomain, taxi_hierarchy
+from groundplan.planning.domains.taxi_scenario import taxi_scenario
 from groundplan.planning.execution import run_episode
 from groundplan.planning.mdp import Problem
 from groundplan.planning.planners import ValueIteration

@@ -6,7 +6,7 @@ from typer.testing import CliRunner
 
 from groundplan.cli import app
 from groundplan.planning.domains.cleanup_4room import EXAMPLE_FORMULAS
-from groundplan.planning.domains.pick_place import all_but_red_experiment
+from groundplan.planning.domains.pick_place_experiment import all_but_red_experiment
 from groundplan.planning.ltl import FormulaError, plan_ltl
 from groundplan.planning.ltl.scenarios import labelled_scenario
 
