@@ -4,7 +4,8 @@ Pure numpy/scipy plus OMPL and ruckig; nothing here imports ``pydrake.systems``.
 """
 
 from .occupancy import Footprint, OccupancyMap, Rectangle
-from .paths import Path, PathPlanningFailure, plan_path, wrap_angle
+from .paths import Path, PathPlanningFailure, plan_path
+from .se2 import wrap_angle
 from .timing import Reference, TimedPath, time_path
 from .tracking import Command, StraightLineController, TurnController, UnicycleTracker
 

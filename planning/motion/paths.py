@@ -27,11 +27,11 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from .occupancy import Footprint, OccupancyMap
+from .se2 import turn_drive_turn, turn_drive_turn_samples, wrap_angle
 
 SPACES = ("reeds_shepp", "dubins", "se2")
 EDGE_RANGE = 0.5
 """Longest tree edge (m of path length): short edges are cheap to check and explore clutter well."""
-TURN_IN_PLACE = 0
 
 
 class PathPlanningFailure(RuntimeError):
@@ -44,7 +44,8 @@ class Path:
 
     ``poses`` is (N, 3): x, y, theta.  ``directions[i]`` is the travel
     direction on the segment from pose i to pose i + 1: +1 forward, -1
-    reverse, 0 turning in place; the last entry repeats the final segment's.
+    reverse, 0 turning in place (:data:`.se2.TURN_IN_PLACE`); the last entry
+    repeats the final segment's.
     ``goal_index`` names which candidate goal the path reaches.
     """
 
@@ -99,11 +100,6 @@ class Path:
             directions.append(np.full(steps, self.directions[i]))
         directions.append(self.directions[-1:])
         return Path(np.concatenate(poses), np.concatenate(directions), self.goal_index)
-
-
-def wrap_angle(angle):
-    """Angle(s) wrapped to [-pi, pi)."""
-    return (np.asarray(angle) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def plan_path(
@@ -274,7 +270,7 @@ class _EdgeChecker:
         """A function of fractions in [0, 1] giving poses on edge a->b, and the
         edge's length in units of maximal footprint displacement."""
         if self.space == "se2":
-            return _turn_drive_turn(a, b, self.reach)
+            return turn_drive_turn(a, b, self.reach)
         sa, sb, scratch = self._a, self._b, self._scratch
         for state, pose in ((sa, a), (sb, b)):
             state.setX(float(pose[0]))
@@ -352,7 +348,7 @@ class _EdgeChecker:
         """Poses every ``spacing`` metres along edge a->b plus its exact cusps,
         and the direction of each segment."""
         if self.space == "se2":
-            return _turn_drive_turn_samples(a, b, spacing)
+            return turn_drive_turn_samples(a, b, spacing)
         poses_at, extent = self.edge_sampler(a, b)
         length = extent / self.lipschitz
         fractions = np.linspace(0.0, 1.0, max(2, math.ceil(length / spacing) + 1))
@@ -384,74 +380,3 @@ def _bisect_sign_change(poses_at, lo, hi, sign_lo, iterations=40):
         else:
             hi = mid
     return 0.5 * (lo + hi)
-
-
-def _turn_drive_turn(a: np.ndarray, b: np.ndarray, reach: float):
-    """The se2 edge primitive: turn in place, drive straight, turn in place.
-
-    Returns ``poses_at(fractions)`` and the extent in footprint displacement
-    (rotation weighted by ``reach``).
-    """
-    turn_1, distance, direction, turn_2 = _primitive(a, b)
-    rotation_weight = max(reach, 1e-9)
-    pieces = np.array([abs(turn_1) * rotation_weight, distance, abs(turn_2) * rotation_weight])
-    extent = float(pieces.sum())
-    knots = np.concatenate([[0.0], np.cumsum(pieces)]) / max(extent, 1e-12)
-    drive_heading = a[2] + turn_1
-    unit = np.array([math.cos(drive_heading), math.sin(drive_heading)]) * direction
-
-    def poses_at(fractions: np.ndarray) -> np.ndarray:
-        f = np.asarray(fractions, dtype=float)
-        u1 = np.clip(f / max(knots[1], 1e-12), 0.0, 1.0) if knots[1] > 0 else (f >= 0).astype(float)
-        u2 = np.clip((f - knots[1]) / max(knots[2] - knots[1], 1e-12), 0.0, 1.0)
-        u3 = np.clip((f - knots[2]) / max(knots[3] - knots[2], 1e-12), 0.0, 1.0)
-        xy = a[:2] + (u2 * distance)[:, None] * unit
-        theta = wrap_angle(a[2] + u1 * turn_1 + u3 * turn_2)
-        return np.column_stack([xy, theta])
-
-    return poses_at, extent
-
-
-def _primitive(a: np.ndarray, b: np.ndarray) -> tuple[float, float, int, float]:
-    """Turn, distance, direction (+1/-1) and final turn joining poses a and b."""
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    distance = math.hypot(dx, dy)
-    if distance < 1e-9:
-        return float(wrap_angle(b[2] - a[2])), 0.0, 1, 0.0
-    bearing = math.atan2(dy, dx)
-    best = None
-    for direction, heading in ((1, bearing), (-1, bearing + math.pi)):
-        turn_1 = float(wrap_angle(heading - a[2]))
-        turn_2 = float(wrap_angle(b[2] - heading))
-        cost = abs(turn_1) + abs(turn_2)
-        if best is None or cost < best[0] - 1e-9:
-            best = (cost, turn_1, direction, turn_2)
-    _, turn_1, direction, turn_2 = best
-    return turn_1, distance, direction, turn_2
-
-
-def _turn_drive_turn_samples(a, b, spacing, angle_spacing=0.05):
-    """Sampled se2 edge: poses and per-segment directions (0 for turns)."""
-    turn_1, distance, direction, turn_2 = _primitive(a, b)
-    poses, directions = [a[None, :]], []
-    heading = a[2]
-    if abs(turn_1) > 1e-9:
-        n = max(1, math.ceil(abs(turn_1) / angle_spacing))
-        angles = heading + turn_1 * np.arange(1, n + 1) / n
-        poses.append(np.column_stack([np.full((n, 2), a[:2]), wrap_angle(angles)]))
-        directions.append(np.full(n, TURN_IN_PLACE))
-        heading = heading + turn_1
-    if distance > 1e-9:
-        n = max(1, math.ceil(distance / spacing))
-        s = distance * np.arange(1, n + 1) / n * direction
-        xy = a[:2] + s[:, None] * np.array([math.cos(heading), math.sin(heading)])
-        poses.append(np.column_stack([xy, np.full(n, wrap_angle(heading))]))
-        directions.append(np.full(n, direction))
-    if abs(turn_2) > 1e-9:
-        n = max(1, math.ceil(abs(turn_2) / angle_spacing))
-        angles = heading + turn_2 * np.arange(1, n + 1) / n
-        poses.append(np.column_stack([np.full((n, 2), b[:2]), wrap_angle(angles)]))
-        directions.append(np.full(n, TURN_IN_PLACE))
-    if not directions:
-        return np.vstack([a, a]), np.array([1])
-    return np.concatenate(poses), np.concatenate(directions)

@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Trajectory
 
-from .paths import TURN_IN_PLACE, Path, wrap_angle
+from .paths import Path
+from .se2 import TURN_IN_PLACE, wrap_angle
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .paths import wrap_angle
+from .se2 import wrap_angle
 from .timing import Reference
 
 
