@@ -1,1 +1,25 @@
-"""Robots (Turtlebot, Baxter, Movo): models built into a MultibodyPlant, their drivers and skills."""
+"""Robots (one module each): models built into a MultibodyPlant, their drivers, sensors and skills."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Callable
+
+if TYPE_CHECKING:
+    from .base import RobotModule
+
+
+def _turtlebot() -> "RobotModule":
+    from .turtlebot_module import TurtlebotModule
+
+    return TurtlebotModule()
+
+
+ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot}
+
+
+def robot_module(name: str) -> "RobotModule":
+    """The robot module called ``name``; an unknown name raises KeyError listing the known ones."""
+    try:
+        return ROBOTS[name]()
+    except KeyError:
+        raise KeyError(f"no robot {name!r} (known: {', '.join(ROBOTS)})") from None

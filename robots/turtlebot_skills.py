@@ -11,16 +11,14 @@
   it) the skill plans again from where things are.
 
 Each skill is stepped at the control rate with an :class:`Observation` and
-returns a (v, omega) command and its status; it never blocks for long
-except while OMPL plans.
+returns a (v, omega) command and its status; it holds still
+only while it waits for a plan (which runs off the control tick).
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from enum import Enum
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -29,22 +27,9 @@ from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle
 from ..planning.motion.paths import Path, PathPlanningFailure, plan_path, wrap_angle
 from ..planning.motion.timing import TimedPath, time_path
 from ..planning.motion.tracking import StraightLineController, TurnController, UnicycleTracker
+from ..planning.deferred import deferred_call
+from .skills import Observation, Skill, SkillStatus
 from .turtlebot import TURTLEBOT_FOOTPRINT, held_block_x, pushing_footprint
-
-
-class SkillStatus(Enum):
-    RUNNING = "running"
-    DONE = "done"
-    FAILED = "failed"
-
-
-@dataclass(frozen=True)
-class Observation:
-    """What a skill sees each tick: sim time, the robot's and blocks' planar poses in W."""
-
-    time: float
-    robot: np.ndarray
-    blocks: Mapping[str, np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -88,10 +73,8 @@ class _Follow:
         return self.tracker.command(obs.robot, ref), SkillStatus.RUNNING
 
 
-class Skill(ABC):
-    """A leaf subtask being executed; ``path`` is the current planned path (for display)."""
-
-    name = "skill"
+class MotionSkill(Skill):
+    """A Turtlebot skill that plans paths (through :func:`deferred_call`, off the control tick) and tracks them."""
 
     def __init__(self, world: OccupancyMap, config: SkillConfig, seed: int):
         self.world, self.config, self.seed = world, config, seed
@@ -103,23 +86,20 @@ class Skill(ABC):
     def _plan(self, footprint: Footprint, world: OccupancyMap, start, goals, space: str, radius: float,
               margin: float | None = None) -> Path:
         self.plans += 1
-        return plan_path(world, footprint, tuple(start), goals, space=space, turning_radius=radius,
-                         margin=self.config.margin if margin is None else margin, time_limit=self.config.plan_time_s,
-                         max_edge_checks=self.config.plan_edge_checks, seed=self.seed + self.plans)
+        return deferred_call(plan_path, world, footprint, tuple(float(v) for v in start), list(goals), space=space,
+                             turning_radius=radius, margin=self.config.margin if margin is None else margin,
+                             time_limit=self.config.plan_time_s, max_edge_checks=self.config.plan_edge_checks,
+                             seed=self.seed + self.plans)
 
     def _timed(self, path: Path, v_max: float) -> TimedPath:
         return time_path(path, v_max=v_max, a_max=self.config.a_max, j_max=self.config.j_max, omega_max=self.config.omega_max)
-
-    @abstractmethod
-    def step(self, obs: Observation) -> tuple[tuple[float, float], SkillStatus]:
-        """The (v, omega) command for this tick and whether the skill is running, done or failed."""
 
 
 def block_obstacles(blocks: Mapping[str, np.ndarray], size: float, exclude: Sequence[str] = ()) -> list[Rectangle]:
     return [Rectangle(p[0], p[1], p[2], size / 2, size / 2) for name, p in blocks.items() if name not in exclude]
 
 
-class Navigate(Skill):
+class Navigate(MotionSkill):
     """Drive to the first reachable of ``goals`` (poses in W) along a Reeds-Shepp path."""
 
     name = "navigate"
@@ -135,7 +115,7 @@ class Navigate(Skill):
             if self._attempts >= 3:
                 return (0.0, 0.0), SkillStatus.FAILED
             self._attempts += 1
-            world = self.world.with_obstacles(block_obstacles(obs.blocks, self.block_size))
+            world = self.world.with_obstacles(block_obstacles(obs.objects, self.block_size))
             try:
                 self.path = self._plan(TURTLEBOT_FOOTPRINT, world, obs.robot, self.goals, "reeds_shepp",
                                        self.config.turning_radius)
@@ -158,7 +138,7 @@ def _straight(start: np.ndarray, distance: float, speed: float) -> StraightLineC
 HEADING_YAW = {"east": 0.0, "north": math.pi / 2, "west": math.pi, "south": -math.pi / 2}
 
 
-class GridStep(Skill):
+class GridStep(MotionSkill):
     """A level-0 grid action: quarter turn(s) to face ``direction``, then a closed-loop one-cell move.
 
     Refuses (fails) when the turn or the move would sweep the footprint into a
@@ -166,6 +146,7 @@ class GridStep(Skill):
     """
 
     name = "grid step"
+    completes_after_goal = True
 
     def __init__(self, world, config, seed, direction: str, cell_size: float):
         super().__init__(world, config, seed)
@@ -196,7 +177,7 @@ class GridStep(Skill):
         return ((step.v, step.omega), SkillStatus.DONE if step.done else SkillStatus.RUNNING)
 
 
-class BackAway(Skill):
+class BackAway(MotionSkill):
     """Recovery after repeated failures: reverse a short way, closed loop, to free the footprint."""
 
     name = "back away"
@@ -216,7 +197,7 @@ class BackAway(Skill):
         return (step.v, step.omega), SkillStatus.RUNNING
 
 
-class PushBlock(Skill):
+class PushBlock(MotionSkill):
     """Take ``block`` so that its centre reaches one of ``targets`` ((x, y, final yaw of the push) in W)."""
 
     name = "push"
@@ -239,7 +220,7 @@ class PushBlock(Skill):
 
     def holds_block(self, obs: Observation) -> bool:
         """Is the block between the prongs, against (or near) the bumper?"""
-        p = obs.blocks[self.block]
+        p = obs.objects[self.block]
         c, s = math.cos(obs.robot[2]), math.sin(obs.robot[2])
         dx, dy = p[0] - obs.robot[0], p[1] - obs.robot[1]
         x_B, y_B = c * dx + s * dy, -s * dx + c * dy
@@ -262,7 +243,7 @@ class PushBlock(Skill):
 
     def _engaged_candidates(self, obs: Observation) -> list[np.ndarray]:
         """Poses with the block against the bumper, best aligned with the way to the target first."""
-        p = obs.blocks[self.block]
+        p = obs.objects[self.block]
         tx, ty, _ = self.targets[0]
         toward = math.atan2(ty - p[1], tx - p[0])
         headings = sorted((toward + k * math.pi / 8 for k in range(16)), key=lambda a: abs(wrap_angle(a - toward)))
@@ -288,7 +269,7 @@ class PushBlock(Skill):
         approach navigates to the back-off pose of any candidate; the one it
         reaches decides the push. False if no candidate has a push path.
         """
-        others = block_obstacles(obs.blocks, self.block_size, exclude=(self.block,))
+        others = block_obstacles(obs.objects, self.block_size, exclude=(self.block,))
         pushing_world = self.world.with_obstacles(others)
         footprint = pushing_footprint(self.block_size)
         if self.holds_block(obs):
@@ -299,7 +280,7 @@ class PushBlock(Skill):
                 self.path = self._push_path
                 self._start_push(obs)
             return True
-        with_block = self.world.with_obstacles(block_obstacles(obs.blocks, self.block_size))
+        with_block = self.world.with_obstacles(block_obstacles(obs.objects, self.block_size))
         self._candidates = []
         for clearance in (self.config.approach_clearance, self.config.margin):
             for engaged in self._engaged_candidates(obs):

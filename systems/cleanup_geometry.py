@@ -12,14 +12,12 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Iterator
+from typing import Iterator
 
 import numpy as np
 
 from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle
 
-if TYPE_CHECKING:
-    from .turtlebot_scenario import TurtlebotScenario
 
 
 @dataclass(frozen=True)
@@ -61,11 +59,11 @@ def _cut(intervals: list[tuple[float, float]], gap: tuple[float, float]) -> list
     return out
 
 
-def wall_segments(scenario: "TurtlebotScenario") -> list[WallSegment]:
+def wall_segments(world: "World") -> list[WallSegment]:
     """Every wall of the layout once, doorway gaps removed."""
-    c = scenario.cell_size
+    c = world.cell_size
     lines: dict[tuple[bool, float], list[tuple[float, float]]] = defaultdict(list)
-    for r in scenario.rooms:
+    for r in world.rooms:
         lines[(True, r.bottom * c)].append((r.left * c, r.right * c))
         lines[(True, r.top * c)].append((r.left * c, r.right * c))
         lines[(False, r.left * c)].append((r.bottom * c, r.top * c))
@@ -73,23 +71,23 @@ def wall_segments(scenario: "TurtlebotScenario") -> list[WallSegment]:
     segments = []
     for (horizontal, line), intervals in sorted(lines.items()):
         spans = _merge(intervals)
-        for door in scenario.doors:
+        for door in world.doors:
             along, across = (door.x * c, door.y * c) if horizontal else (door.y * c, door.x * c)
             if math.isclose(across, line):
-                spans = _cut(spans, (along - scenario.door_width / 2, along + scenario.door_width / 2))
+                spans = _cut(spans, (along - world.door_width / 2, along + world.door_width / 2))
         segments.extend(WallSegment(horizontal, line, a, b) for a, b in spans if b - a > 1e-6)
     return segments
 
 
-def wall_rectangles(scenario: "TurtlebotScenario") -> list[Rectangle]:
-    return [s.rectangle(scenario.wall_thickness) for s in wall_segments(scenario)]
+def wall_rectangles(world: "World") -> list[Rectangle]:
+    return [s.rectangle(world.wall_thickness) for s in wall_segments(world)]
 
 
-def room_wall_visuals(scenario: "TurtlebotScenario") -> Iterator[tuple[str, str, Rectangle]]:
+def room_wall_visuals(world: "World") -> Iterator[tuple[str, str, Rectangle]]:
     """(room, colour, rectangle) facings: each room's walls painted its colour on the inside."""
-    t, c = scenario.wall_thickness, scenario.cell_size
-    segments = wall_segments(scenario)
-    for r in scenario.rooms:
+    t, c = world.wall_thickness, world.cell_size
+    segments = wall_segments(world)
+    for r in world.rooms:
         x0, y0, x1, y1 = r.left * c, r.bottom * c, r.right * c, r.top * c
         for seg in segments:
             if seg.horizontal and seg.line in (y0, y1):
@@ -104,74 +102,77 @@ def room_wall_visuals(scenario: "TurtlebotScenario") -> Iterator[tuple[str, str,
                     yield r.name, r.colour, Rectangle(seg.line + inward, (a + b) / 2, 0.0, t / 4 + 0.002, (b - a) / 2)
 
 
-def occupancy_map(scenario: "TurtlebotScenario", resolution: float = 0.01) -> OccupancyMap:
+def occupancy_map(world: "World", resolution: float = 0.01) -> OccupancyMap:
     """The walls as an occupancy map with a distance field, for motion planning."""
-    return OccupancyMap.from_rectangles(scenario.bounds, wall_rectangles(scenario), resolution=resolution)
+    return OccupancyMap.from_rectangles(world.bounds, wall_rectangles(world), resolution=resolution)
 
 
-def region_of_point(scenario: "TurtlebotScenario", x: float, y: float) -> str | None:
+def region_of_point(world: "World", x: float, y: float) -> str | None:
     """The doorway or room containing (x, y) in W, or None (inside a wall or outside the map)."""
-    c, h = scenario.cell_size, scenario.wall_thickness / 2
-    for d in scenario.doors:
-        horizontal_wall = (d.x - 1, d.y) not in scenario.layout.region_at or (d.x + 1, d.y) not in scenario.layout.region_at
+    c, h = world.cell_size, world.wall_thickness / 2
+    for d in world.doors:
+        horizontal_wall = (d.x - 1, d.y) not in world.layout.region_at or (d.x + 1, d.y) not in world.layout.region_at
         along, across = (x - d.x * c, y - d.y * c) if horizontal_wall else (y - d.y * c, x - d.x * c)
-        if abs(along) < scenario.door_width / 2 and abs(across) < c / 2:
+        if abs(along) < world.door_width / 2 and abs(across) < c / 2:
             return d.name
-    for r in scenario.rooms:
+    for r in world.rooms:
         if r.left * c + h < x < r.right * c - h and r.bottom * c + h < y < r.top * c - h:
             return r.name
     return None
 
 
-def cell_of_point(scenario: "TurtlebotScenario", x: float, y: float) -> tuple[int, int] | None:
+def cell_of_point(world: "World", x: float, y: float) -> tuple[int, int] | None:
     """The grid cell of (x, y): the door cell in a doorway, else the nearest interior cell of its room."""
-    region = region_of_point(scenario, x, y)
+    region = region_of_point(world, x, y)
     if region is None:
         return None
-    if region in scenario.layout.door_at.values():
-        return scenario.layout.region_cells[region][0]
-    r = scenario.layout.rooms[region]
-    c = scenario.cell_size
+    if region in world.layout.door_at.values():
+        return world.layout.region_cells[region][0]
+    r = world.layout.rooms[region]
+    c = world.cell_size
     return (int(np.clip(round(x / c), r.left + 1, r.right - 1)), int(np.clip(round(y / c), r.bottom + 1, r.top - 1)))
 
 
-def region_centre(scenario: "TurtlebotScenario", region: str) -> tuple[float, float]:
-    c = scenario.cell_size
-    if region in scenario.layout.rooms:
-        r = scenario.layout.rooms[region]
+def region_centre(world: "World", region: str) -> tuple[float, float]:
+    c = world.cell_size
+    if region in world.layout.rooms:
+        r = world.layout.rooms[region]
         return ((r.left + r.right) / 2 * c, (r.bottom + r.top) / 2 * c)
-    (x, y), = scenario.layout.region_cells[region]
+    (x, y), = world.layout.region_cells[region]
     return (x * c, y * c)
 
 
-def door_crossing(scenario: "TurtlebotScenario", door: str, room: str) -> tuple[float, float, float]:
+def door_crossing(world: "World", door: str, room: str) -> tuple[float, float, float]:
     """A point ``room``-side of ``door``, one cell in from its wall, and the yaw pointing into the room."""
-    c = scenario.cell_size
-    (dx, dy), = scenario.layout.region_cells[door]
+    c = world.cell_size
+    (dx, dy), = world.layout.region_cells[door]
     for ox, oy in ((0, 1), (0, -1), (1, 0), (-1, 0)):
-        if scenario.layout.region_at.get((dx + ox, dy + oy)) == room:
+        if world.layout.region_at.get((dx + ox, dy + oy)) == room:
             return ((dx + ox) * c, (dy + oy) * c, math.atan2(oy, ox))
     raise ValueError(f"door {door!r} does not open into {room!r}")
 
 
-def check_placement(scenario: "TurtlebotScenario") -> None:
-    """Refuse a block inside a wall or outside every room, and a robot outside the map or in a wall."""
-    from ..robots.turtlebot import TURTLEBOT_FOOTPRINT
-    from .turtlebot_scenario import ScenarioError
+def check_block_placement(world: "World", block: "Block") -> str | None:
+    """Why ``block`` cannot stand where it is (inside a wall, outside every room), or None."""
+    walls = occupancy_map(world, resolution=0.01)
+    shape = Footprint(rectangles=(Rectangle(0.0, 0.0, 0.0, block.size / 2, block.size / 2),), circles=())
+    if region_of_point(world, block.x, block.y) is None or not walls.is_free(shape, (block.x, block.y, block.yaw), 0.0):
+        return f"block {block.name!r} at ({block.x}, {block.y}) is inside a wall or outside every room"
+    return None
 
-    xmin, ymin, xmax, ymax = scenario.bounds
-    robot, block = scenario.robot, scenario.block
-    if not (xmin < robot.x < xmax and ymin < robot.y < ymax):
-        raise ScenarioError(f"robot at ({robot.x}, {robot.y}) is outside the map "
-                            f"x {xmin:.2f}..{xmax:.2f}, y {ymin:.2f}..{ymax:.2f}")
-    walls = occupancy_map(scenario, resolution=0.01)
-    block_shape = Footprint(rectangles=(Rectangle(0.0, 0.0, 0.0, block.size / 2, block.size / 2),), circles=())
-    if region_of_point(scenario, block.x, block.y) is None or not walls.is_free(block_shape, (block.x, block.y, block.yaw), 0.0):
-        raise ScenarioError(f"block {block.name!r} at ({block.x}, {block.y}) is inside a wall or outside every room")
-    if not walls.is_free(TURTLEBOT_FOOTPRINT, (robot.x, robot.y, robot.yaw), 0.0):
-        raise ScenarioError(f"robot at ({robot.x}, {robot.y}, yaw {robot.yaw:.2f}) overlaps a wall")
-    if region_of_point(scenario, robot.x, robot.y) is None:
-        raise ScenarioError(f"robot at ({robot.x}, {robot.y}) is outside every room")
-    gap = math.hypot(robot.x - block.x, robot.y - block.y)
-    if gap < 0.11 + block.size * 0.71:
-        raise ScenarioError(f"robot at ({robot.x}, {robot.y}) overlaps block {block.name!r}")
+
+def check_base_start(world: "World", footprint: Footprint, x: float, y: float, yaw: float, radius: float,
+                     margin: float = 0.0) -> str | None:
+    """Why a mobile base with ``footprint`` (bounding radius ``radius``) cannot start at (x, y, yaw) with
+    ``margin`` m to spare from the walls, or None."""
+    xmin, ymin, xmax, ymax = world.bounds
+    if not (xmin < x < xmax and ymin < y < ymax):
+        return f"robot at ({x}, {y}) is outside the map x {xmin:.2f}..{xmax:.2f}, y {ymin:.2f}..{ymax:.2f}"
+    if not occupancy_map(world, resolution=0.01).is_free(footprint, (x, y, yaw), margin):
+        return f"robot at ({x}, {y}, yaw {yaw:.2f}) overlaps a wall"
+    if region_of_point(world, x, y) is None:
+        return f"robot at ({x}, {y}) is outside every room"
+    for block in world.blocks:
+        if math.hypot(x - block.x, y - block.y) < radius + block.size * 0.71:
+            return f"robot at ({x}, {y}) overlaps block {block.name!r}"
+    return None

@@ -1,7 +1,7 @@
-"""The static world of a continuous Cleanup scenario as an SDF model.
+"""The static world of a continuous Cleanup World as an SDF model.
 
 Walls (collision and grey visuals), each room's wall facings in its colour
-(blue walls mark the blue room) and the floor, generated from the scenario
+(blue walls mark the blue room) and the floor, generated from the world
 data so that the same code builds any room layout.
 """
 
@@ -16,7 +16,7 @@ from ..planning.motion.occupancy import Rectangle
 from .cleanup_geometry import room_wall_visuals, wall_rectangles
 
 if TYPE_CHECKING:
-    from .turtlebot_scenario import TurtlebotScenario
+    from .scenario import World
 
 RGBA = {
     "red": "0.85 0.2 0.2 1", "green": "0.2 0.7 0.3 1", "blue": "0.2 0.35 0.9 1", "yellow": "0.95 0.85 0.2 1",
@@ -33,18 +33,18 @@ def _box(kind: str, name: str, rect: Rectangle, z: float, height: float, rgba: s
             f"{material}{extra}</{kind}>")
 
 
-def world_sdf(scenario: "TurtlebotScenario") -> str:
-    """The scenario's static world (walls, facings, floor) as SDF text."""
-    h = scenario.wall_height
+def world_sdf(world: "World") -> str:
+    """The static world (walls, facings, floor) as SDF text."""
+    h = world.wall_height
     friction = ("<drake:proximity_properties><drake:mu_dynamic>0.3</drake:mu_dynamic>"
                 "<drake:mu_static>0.3</drake:mu_static></drake:proximity_properties>")
     parts = []
-    for i, rect in enumerate(wall_rectangles(scenario)):
+    for i, rect in enumerate(wall_rectangles(world)):
         parts.append(_box("collision", f"wall{i}", rect, h / 2, h, extra=friction))
         parts.append(_box("visual", f"wall{i}", rect, h / 2, h, WALL_RGBA))
-    for i, (room, colour, rect) in enumerate(room_wall_visuals(scenario)):
+    for i, (room, colour, rect) in enumerate(room_wall_visuals(world)):
         parts.append(_box("visual", f"{room}_facing{i}", rect, h / 2 + 0.001, h + 0.002, RGBA.get(colour, WALL_RGBA)))
-    xmin, ymin, xmax, ymax = scenario.bounds
+    xmin, ymin, xmax, ymax = world.bounds
     floor = Rectangle((xmin + xmax) / 2, (ymin + ymax) / 2, 0.0, (xmax - xmin) / 2 + 0.1, (ymax - ymin) / 2 + 0.1)
     parts.append(_box("visual", "floor", floor, -0.005, 0.01, FLOOR_RGBA))
     body = "\n      ".join(parts)
@@ -60,7 +60,7 @@ def world_sdf(scenario: "TurtlebotScenario") -> str:
 """
 
 
-def add_world(plant: MultibodyPlant, scenario: "TurtlebotScenario"):
-    """Add the scenario's static world to ``plant``; returns its model instance."""
-    instance, = Parser(plant).AddModelsFromString(world_sdf(scenario), "sdf")
+def add_world(plant: MultibodyPlant, world: "World"):
+    """Add the world's static world to ``plant``; returns its model instance."""
+    instance, = Parser(plant).AddModelsFromString(world_sdf(world), "sdf")
     return instance

@@ -1,190 +1,179 @@
-"""The skill executor LeafSystem: leaf subtasks in, velocity commands out at the control rate.
+"""The skill executor LeafSystem: leaf subtasks in, robot commands out at the control rate.
 
-Input ``leaf_subtask`` (an :class:`Invocation` from the planner) and
-``state`` (the projected poses). A new leaf starts its skill; a skill that
-finishes while the planner still asks for the same leaf (the abstract state
-has not changed yet) starts again from where things are; a grid step
-finishes its one-cell move even after its goal cell is reached. A running
-skill is committed to (Algorithm 1 executes a subtask until it terminates):
-a new leaf replaces it only once it ends or when an object other than the
-robot has changed region since it started (the world changed under it). The
-robot's own region changing on the way, say while it backs out of a doorway
-to get behind the block, does not make it abandon its skill. A skill that fails
-is retried after ``retry_delay_s`` of standing still, and after every third
-failure in a row the robot first backs away (a recovery move) so that the
-next attempt starts from a freer pose. Output
-``command``: (v, omega), held in discrete state and updated every control
-period, as a real base receives it (20 Hz for the Turtlebot).
+Inputs ``leaf_subtask`` (an :class:`Invocation` from the planner) and
+``state`` (the projected poses). Skills come from the robot's skill table
+(:mod:`groundplan.robots.skills`), looked up by the leaf's node name. A new
+leaf starts its skill; a skill that finishes while the planner still asks
+for the same leaf (the abstract state has not changed yet) starts again from
+where things are; a one-cell grid step finishes its move even after its
+goal cell is reached (``Skill.completes_after_goal``). A running skill is committed to (Algorithm 1 executes a
+subtask until it terminates): a new leaf replaces it only once it ends or
+when an object other than the robot has changed region since it started (the
+world changed under it). A skill that fails is retried after
+``retry_delay_s`` of standing still, and after every third failure in a row
+the robot first runs the robot's recovery skill (backing away) so that the
+next attempt starts from a freer pose.
+
+Each tick is a transaction (:mod:`groundplan.planning.deferred`): when a
+skill asks for a motion plan that is not due yet, everything the tick changed
+is discarded, the robot is held still and the tick is replayed with the same
+leaf and observation until the plan is due, so no control tick ever waits
+for OMPL. Output ``command``: the robot's command vector, held in discrete
+state and updated every control period, as a real base receives it.
 """
 
 from __future__ import annotations
 
-import math
+import copy
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import Callable, Mapping
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..planning.amdp import Invocation
-from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION
-from ..robots.turtlebot_skills import HEADING_YAW, BackAway, GridStep, Navigate, Observation, PushBlock, Skill, SkillConfig, SkillStatus
-from .cleanup_geometry import door_crossing, occupancy_map, region_centre, region_of_point
-from .handed_on import HandedOn
+from ..planning.deferred import PendingPlan, PlanPending, Transaction, run_transaction
+from ..robots.skills import Observation, Skill, SkillStatus, SkillTable
+from .log import Log
 from .state_projection import ProjectedState
-
-if TYPE_CHECKING:
-    from .turtlebot_scenario import TurtlebotScenario
 
 
 @dataclass
-class ExecutorMemory(HandedOn):
-    """The executor's mutable state in the Context (handed on between updates, like the planner's)."""
+class ExecutorMemory:
+    """The executor's state in the Context; ``pending`` and ``frozen`` belong to a tick being replayed."""
 
     leaf: Invocation | None = None
     skill: Skill | None = None
+    recovering: bool = False
     starts: int = 0
     consecutive_failures: int = 0
     retry_at: float = 0.0
     block_regions: dict = field(default_factory=dict)
-    failures: list[str] = field(default_factory=list)
-    log: list[tuple[float, str, str]] = field(default_factory=list)
-
-
-
-def _yaw_candidates(yaw: float, spread: int = 2) -> list[float]:
-    return [yaw + k * math.pi / 8 * sign for k in range(spread + 1) for sign in ((1,) if k == 0 else (1, -1))]
-
-
-class SkillTargets:
-    """Where each leaf subtask should bring the robot or the block, in W."""
-
-    def __init__(self, scenario: "TurtlebotScenario"):
-        self.scenario = scenario
-
-    def _doors_of(self, room: str) -> list[str]:
-        return [d for d in self.scenario.layout.adjacent.get(room, ()) if d in self.scenario.layout.door_at.values()]
-
-    def region_poses(self, region: str, coming_from: str | None) -> list[tuple[float, float, float]]:
-        """Poses inside ``region``: through a doorway, or into a room from the doorway one stands in."""
-        s = self.scenario
-        if region in s.layout.door_at.values():
-            x, y = region_centre(s, region)
-            rooms = [r for r in s.layout.adjacent[region] if r != coming_from] or list(s.layout.adjacent[region])
-            poses = []
-            for room in rooms:
-                _, _, yaw = door_crossing(s, region, room)
-                poses += [(x, y, a) for a in _yaw_candidates(yaw, 1)]
-            return poses
-        if coming_from in s.layout.door_at.values():
-            x, y, yaw = door_crossing(s, coming_from, region)
-            step = 0.6 * s.cell_size
-            x, y = x + step * math.cos(yaw), y + step * math.sin(yaw)
-            return [(x, y, a) for a in _yaw_candidates(yaw, 2)]
-        x, y = region_centre(s, region)
-        return [(x, y, k * math.pi / 4) for k in range(8)]
-
-    def block_targets(self, block_region: str | None, region: str) -> list[tuple[float, float, float]]:
-        """(x, y, push heading) for the block's centre in ``region``."""
-        s = self.scenario
-        if region in s.layout.door_at.values():
-            x, y = region_centre(s, region)
-            rooms = [r for r in s.layout.adjacent[region] if r != block_region]
-            return [(x, y, door_crossing(s, region, room)[2]) for room in rooms]
-        if block_region in s.layout.door_at.values():
-            x, y, yaw = door_crossing(s, block_region, region)
-            step = 0.8 * s.cell_size
-            return [(x + step * math.cos(yaw), y + step * math.sin(yaw), a) for a in _yaw_candidates(yaw, 1)]
-        x, y = region_centre(s, region)
-        return [(x, y, 0.0)]
+    pending: list[PendingPlan] = field(default_factory=list)
+    frozen: tuple | None = None
+    failures: Log = field(default_factory=Log)
+    log: Log = field(default_factory=Log)
+    plan_waits: int = 0
 
 
 class SkillExecutor(LeafSystem):
-    """Runs the skill of the current leaf subtask; ``command`` (v, omega) out at ``rate_hz``."""
+    """Runs the skill of the current leaf subtask; ``command`` out at ``rate_hz``.
 
-    def __init__(self, scenario: "TurtlebotScenario", rate_hz: float, config: SkillConfig = SkillConfig(), seed: int = 0,
-                 retry_delay_s: float = 1.0):
+    ``region_of(x, y)`` names the region of a point (to notice the world
+    changing under a running skill); ``recovery(seed)`` builds the skill run
+    after repeated failures; ``robot`` is the agent's entity name in the
+    projected state. Numeric parameter ``blocking`` as in the planner system.
+    """
+
+    def __init__(self, skills: SkillTable, robot: str, command_size: int, rate_hz: float,
+                 region_of: Callable[[float, float], str | None], recovery: Callable[[int], Skill] | None = None,
+                 latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0):
         super().__init__()
-        self._retry_delay = retry_delay_s
-        self._scenario, self._config, self._seed = scenario, config, seed
-        self._world = occupancy_map(scenario)
-        self._targets = SkillTargets(scenario)
+        self._skills: Mapping = dict(skills)
+        self._robot, self._region_of, self._recovery = robot, region_of, recovery
+        self._latency, self._seed, self._retry_delay = latency_s, seed, retry_delay_s
+        self._hold = np.zeros(command_size)
         self.leaf_port = self.DeclareAbstractInputPort("leaf_subtask", AbstractValue.Make(None))
         self.state_port = self.DeclareAbstractInputPort("state", AbstractValue.Make(ProjectedState({}, {}, None)))
-        self._command = self.DeclareDiscreteState(2)
+        self._blocking = self.DeclareNumericParameter(BasicVector([1.0]))
+        self._command = self.DeclareDiscreteState(command_size)
         self._memory = self.DeclareAbstractState(AbstractValue.Make(ExecutorMemory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, 0.0, self._tick)
         self.DeclareStateOutputPort("command", self._command)
         self.DeclareAbstractOutputPort("planned_path", lambda: AbstractValue.Make(None), self._calc_path,
                                        prerequisites_of_calc={self.abstract_state_ticket(self._memory)})
 
+    @property
+    def nodes(self) -> tuple[str, ...]:
+        """The leaf node names this executor has skills for."""
+        return tuple(self._skills)
+
     def memory(self, root_context) -> ExecutorMemory:
         return self.GetMyContextFromRoot(root_context).get_abstract_state(self._memory).get_value()
+
+    def set_blocking(self, root_context, blocking: bool) -> None:
+        self.GetMyMutableContextFromRoot(root_context).get_mutable_numeric_parameter(self._blocking).SetAtIndex(
+            0, 1.0 if blocking else 0.0)
 
     def _calc_path(self, context, output) -> None:
         """The (N, 3) poses of the path the current skill follows, or None."""
         skill = context.get_abstract_state(self._memory).get_value().skill
-        output.set_value(None if skill is None or skill.path is None else skill.path.poses)
+        path = getattr(skill, "path", None)
+        output.set_value(None if path is None else path.poses)
 
-    def _new_skill(self, leaf: Invocation | str, obs: Observation, memory: ExecutorMemory) -> Skill | None:
-        s = self._scenario
+    def _new_skill(self, leaf: Invocation, obs: Observation, memory: ExecutorMemory) -> Skill | None:
         seed = self._seed + 7919 * memory.starts
         memory.starts += 1
-        if leaf in HEADING_YAW:
-            return GridStep(self._world, self._config, seed, leaf, s.cell_size)
-        robot_region = region_of_point(s, obs.robot[0], obs.robot[1])
-        if leaf.node == AGENT_TO_REGION:
-            return Navigate(self._world, self._config, seed, self._targets.region_poses(leaf.args[0], robot_region),
-                            s.block.size)
-        if leaf.node == BLOCK_TO_REGION:
-            block, target = leaf.args
-            p = obs.blocks[block]
-            into_door = target in s.layout.door_at.values()
-            return PushBlock(self._world, self._config, seed, block, s.block.size,
-                             self._targets.block_targets(region_of_point(s, p[0], p[1]), target),
-                             lead_in=self._config.door_lead_in if into_door else 0.0)
-        memory.failures.append(f"{leaf}: no skill executes this subtask")
-        return None
+        factory = self._skills.get(leaf.node)
+        if factory is None:
+            memory.failures = memory.failures.append(
+                f"{leaf}: no skill executes {leaf.node!r} (this robot has {', '.join(self._skills)})")
+            return None
+        return factory(leaf, obs, seed)
 
-    def _tick(self, context, state) -> None:
-        memory: ExecutorMemory = context.get_abstract_state(self._memory).get_value()
-        memory.claim()
-        leaf = self.leaf_port.Eval(context)
-        projected: ProjectedState = self.state_port.Eval(context)
-        robot = projected.poses.get(self._scenario.layout.config.agent.name)
-        command = (0.0, 0.0)
-        if leaf is not None and robot is not None:
-            blocks = {n: p for n, p in projected.poses.items() if n != self._scenario.layout.config.agent.name}
-            now = context.get_time()
-            obs = Observation(now, robot, blocks)
-            regions = {n: region_of_point(self._scenario, p[0], p[1]) for n, p in blocks.items()}
+    def _step(self, memory: ExecutorMemory, leaf: Invocation | None, obs: Observation | None, now: float) -> np.ndarray:
+        """One tick's decisions on ``memory``; may raise :class:`PlanPending`."""
+        command = self._hold
+        if leaf is not None and obs is not None:
+            regions = {n: self._region_of(p[0], p[1]) for n, p in obs.objects.items()}
             if leaf != memory.leaf and not (memory.skill is not None and regions == memory.block_regions):
-                memory.leaf, memory.skill, memory.consecutive_failures, memory.retry_at = leaf, None, 0, 0.0
+                memory.leaf, memory.skill, memory.recovering = leaf, None, False
+                memory.consecutive_failures, memory.retry_at = 0, 0.0
             if memory.skill is None and now >= memory.retry_at:
-                recover = memory.consecutive_failures > 0 and memory.consecutive_failures % 3 == 0
-                memory.skill = (BackAway(self._world, self._config, self._seed) if recover
-                                else self._new_skill(leaf, obs, memory))
+                recover = (self._recovery is not None and memory.consecutive_failures > 0
+                           and memory.consecutive_failures % 3 == 0)
+                memory.skill = self._recovery(self._seed) if recover else self._new_skill(leaf, obs, memory)
+                memory.recovering = recover
                 memory.block_regions = regions
-                memory.log.append((now, str(leaf), "recover" if recover else "start"))
+                memory.log = memory.log.append((now, str(leaf), "recover" if recover else "start"))
                 if recover:
                     memory.consecutive_failures += 1
             if memory.skill is not None:
                 command, status = memory.skill.step(obs)
                 if status is not SkillStatus.RUNNING:
-                    memory.log.append((now, str(memory.leaf), status.value))
+                    memory.log = memory.log.append((now, str(memory.leaf), status.value))
                     if status is SkillStatus.FAILED:
-                        memory.failures.append(f"{memory.leaf}: {memory.skill.failure}")
+                        memory.failures = memory.failures.append(f"{memory.leaf}: {memory.skill.failure}")
                         memory.consecutive_failures += 1
                         memory.retry_at = now + self._retry_delay
-                    elif not isinstance(memory.skill, BackAway):
+                    elif not memory.recovering:
                         memory.consecutive_failures = 0
-                    memory.skill = None
-        elif leaf is None and isinstance(memory.skill, GridStep) and robot is not None:
-            command, status = memory.skill.step(Observation(context.get_time(), robot, {}))
+                    memory.skill, memory.recovering = None, False
+        elif leaf is None and memory.skill is not None and memory.skill.completes_after_goal and obs is not None:
+            command, status = memory.skill.step(obs)
             if status is not SkillStatus.RUNNING:
                 memory.leaf, memory.skill = None, None
         elif leaf is None:
             memory.leaf, memory.skill = None, None
-        state.get_mutable_discrete_state(self._command).set_value(np.asarray(command, dtype=float))
-        state.get_mutable_abstract_state(self._memory).set_value(memory)
+        return np.asarray(command, dtype=float)
+
+    def _tick(self, context, state) -> None:
+        before: ExecutorMemory = context.get_abstract_state(self._memory).get_value()
+        now = context.get_time()
+        if before.frozen is not None:
+            leaf, obs = before.frozen
+            obs = None if obs is None else Observation(now, obs.robot, obs.objects, obs.joints)
+        else:
+            leaf = self.leaf_port.Eval(context)
+            obs = self._observe(self.state_port.Eval(context), now)
+        blocking = context.get_numeric_parameter(self._blocking).GetAtIndex(0) > 0.5
+        memory: ExecutorMemory = state.get_mutable_abstract_state(self._memory).get_value()
+        transaction = Transaction(now, self._latency, blocking, pending=list(before.pending))
+        try:
+            command = run_transaction(transaction, lambda: self._step(memory, leaf, obs, now))
+        except PlanPending:
+            held = copy.deepcopy(before)
+            held.pending, held.frozen, held.plan_waits = transaction.pending, (leaf, obs), before.plan_waits + 1
+            state.get_mutable_abstract_state(self._memory).set_value(held)
+            state.get_mutable_discrete_state(self._command).set_value(self._hold)
+            return
+        memory.pending, memory.frozen = [], None
+        state.get_mutable_discrete_state(self._command).set_value(command)
+
+    def _observe(self, projected: ProjectedState, now: float) -> Observation | None:
+        robot = projected.poses.get(self._robot)
+        if robot is None:
+            return None
+        objects = {n: p for n, p in projected.poses.items() if n != self._robot}
+        return Observation(now, robot, objects)

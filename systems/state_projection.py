@@ -1,7 +1,7 @@
 """From fiducial detections to the OO-MDP state of the Cleanup domain (dissertation 3.3.3).
 
 :class:`StateProjection` turns the latest tag detections into planar poses of
-the robot and the blocks (each tag's body pose is ``X_WB = X_WT X_BT^-1``;
+the robot and every block (each tag's body pose is ``X_WB = X_WT X_BT^-1``;
 an entity keeps its last seen pose while its tag is out of view), and those
 into the grid state the AMDP plans over: each position to its cell of the
 level-1 grid (the doorway cell in a doorway, else the nearest interior cell
@@ -19,12 +19,12 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
-from ..planning.domains.cleanup import AGENT, BLOCK, COLOUR, DIRECTION, EAST, NORTH, SHAPE, SOUTH, WEST, X, Y
-from ..planning.oomdp import ObjectInstance, OOState
+from ..planning.domains.cleanup import AGENT, BLOCK, DIRECTION, EAST, NORTH, SOUTH, WEST, X, Y
+from ..planning.oomdp import OOState
 from .cleanup_geometry import cell_of_point
 
 if TYPE_CHECKING:
-    from .turtlebot_scenario import TurtlebotScenario
+    from .world import World
 
 BEARINGS = (EAST, NORTH, WEST, SOUTH)
 
@@ -51,39 +51,37 @@ class ProjectedState:
     state: OOState | None
 
 
-def cleanup_ground_state(scenario: "TurtlebotScenario", poses: Mapping[str, np.ndarray],
+def cleanup_ground_state(world: "World", agent: str, poses: Mapping[str, np.ndarray],
                          template: OOState) -> OOState | None:
-    """The Cleanup grid state for continuous poses; None if some entity is inside a wall."""
-    agent_name = scenario.layout.config.agent.name
-    robot = poses.get(agent_name)
-    block = poses.get(scenario.block.name)
-    if robot is None or block is None:
-        return None
-    robot_cell, block_cell = cell_of_point(scenario, robot[0], robot[1]), cell_of_point(scenario, block[0], block[1])
-    if robot_cell is None or block_cell is None:
-        return None
-    b = scenario.block
-    return template.replace(
-        ObjectInstance(agent_name, AGENT, {X: robot_cell[0], Y: robot_cell[1], DIRECTION: bearing_of(robot[2])}),
-        ObjectInstance(b.name, BLOCK, {X: block_cell[0], Y: block_cell[1], SHAPE: b.shape, COLOUR: b.colour}),
-    )
+    """The Cleanup grid state for continuous poses; None until every entity is seen, or if one is inside a wall."""
+    objects = []
+    for obj in template.objects_of_class(AGENT) + template.objects_of_class(BLOCK):
+        pose = poses.get(obj.name)
+        if pose is None:
+            return None
+        cell = cell_of_point(world, pose[0], pose[1])
+        if cell is None:
+            return None
+        changes = {X: cell[0], Y: cell[1]}
+        if obj.cls == AGENT:
+            changes[DIRECTION] = bearing_of(pose[2])
+        objects.append(obj.with_values(**changes))
+    return template.replace(*objects)
 
 
-def state_template(scenario: "TurtlebotScenario") -> OOState:
-    """Rooms, doors, the agent and the block of the scenario (positions to be replaced)."""
-    from ..planning.domains.cleanup import CleanupConfig, CleanupLayout, ObjectSpec
+def state_template(world: "World", agent: str = "agent0") -> OOState:
+    """Rooms, doors, the agent and every block of ``world`` (positions to be replaced by the projection)."""
+    from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ObjectSpec
 
-    from ..planning.domains.cleanup import AgentSpec
-
-    b, r = scenario.block, scenario.robot
-    cell, robot_cell = cell_of_point(scenario, b.x, b.y), cell_of_point(scenario, r.x, r.y)
-    config = scenario.layout.config
-    if robot_cell == cell:
-        robot_cell = next(c for c in scenario.layout.region_at if c != cell)
-    placed = CleanupConfig(rooms=config.rooms, doors=config.doors,
-                           objects=(ObjectSpec(b.name, cell[0], cell[1], b.shape, b.colour),),
-                           agent=AgentSpec(robot_cell[0], robot_cell[1], bearing_of(r.yaw), config.agent.name),
-                           move_noise=0.0)
+    cells = [c for c in world.layout.region_at if world.layout.region_at[c] in world.layout.rooms]
+    objects = []
+    for block in world.blocks:
+        cell = cell_of_point(world, block.x, block.y) or cells[0]
+        objects.append(ObjectSpec(block.name, cell[0], cell[1], block.shape, block.colour))
+    taken = {(o.x, o.y) for o in objects}
+    agent_cell = next(c for c in cells if c not in taken)
+    placed = CleanupConfig(rooms=world.room_specs(), doors=world.door_specs(), objects=tuple(objects),
+                           agent=AgentSpec(agent_cell[0], agent_cell[1], EAST, agent), move_noise=0.0)
     return CleanupLayout(placed).initial_state()
 
 
@@ -91,14 +89,15 @@ class StateProjection(LeafSystem):
     """Detections in, ``projected`` (a :class:`ProjectedState`) out, updated at ``rate_hz``.
 
     Input ``detections``: a tuple of detections with ``tag_id`` and ``X_WT``.
-    Output ``projected``: poses, when each was last seen, and the grid state.
+    Output ``projected``: poses, when each was last seen, and the grid state
+    (the agent and every block of the world; None until each has been seen).
     """
 
-    def __init__(self, scenario: "TurtlebotScenario", tags: Mapping[int, TrackedTag], rate_hz: float):
+    def __init__(self, world: "World", agent: str, tags: Mapping[int, TrackedTag], rate_hz: float):
         super().__init__()
-        self._scenario = scenario
+        self._world, self._agent = world, agent
         self._tags = dict(tags)
-        self._template = state_template(scenario)
+        self._template = state_template(world, agent)
         self.detections_port = self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
         self._index = self.DeclareAbstractState(AbstractValue.Make(ProjectedState({}, {}, None)))
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, 0.0, self._update)
@@ -115,6 +114,6 @@ class StateProjection(LeafSystem):
             R = X_WB.rotation().matrix()
             poses[tag.entity] = np.array([X_WB.translation()[0], X_WB.translation()[1], math.atan2(R[1, 0], R[0, 0])])
             seen[tag.entity] = context.get_time()
-        grid = cleanup_ground_state(self._scenario, poses, self._template)
+        grid = cleanup_ground_state(self._world, self._agent, poses, self._template)
         state.get_mutable_abstract_state(self._index).set_value(
             ProjectedState(poses, seen, grid if grid is not None else previous.state))

@@ -171,6 +171,10 @@ class OccupancyMap:
         self._origin = np.array(self.bounds[:2]) - resolution
         self.extra_obstacles = extra_obstacles
 
+    def __deepcopy__(self, memo) -> "OccupancyMap":
+        """A map is never changed after construction (``with_obstacles`` makes a new one): share it."""
+        return self
+
     @classmethod
     def from_rectangles(
         cls,

@@ -69,6 +69,10 @@ class TimedPath:
         self._starts = np.array([s.start_time for s in segments])
         self.duration = float(segments[-1].start_time + segments[-1].duration) if segments else 0.0
 
+    def __deepcopy__(self, memo) -> "TimedPath":
+        """A timed path is never changed after construction (and ruckig's trajectories cannot be copied): share it."""
+        return self
+
     @property
     def segment_start_times(self) -> np.ndarray:
         return self._starts.copy()

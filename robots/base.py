@@ -1,0 +1,100 @@
+"""The robot module protocol: what a robot brings to the one station builder (design card, Station).
+
+A robot module adds its model to the plant, connects its drivers (the
+system behind its command port), adds its sensors with their mounts and
+rates, and supplies its skill table and control rate; it says whether it
+fits a world and where it may start. :func:`groundplan.systems.station.build_station`
+builds any robot's diagram from these; Turtlebot, Baxter and Movo are three
+modules, not three stations.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable, Mapping
+
+from pydrake.math import RigidTransform
+
+from .skills import Skill, SkillTable
+
+if TYPE_CHECKING:
+    from pydrake.multibody.plant import MultibodyPlant
+    from pydrake.systems.framework import DiagramBuilder, InputPort, OutputPort
+
+    from ..systems.scenario import Scenario, Start, World
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """What a robot put into the plant: its model instance, the body its tag and base pose refer to, its joints."""
+
+    instance: Any
+    base_body: str
+    joints: Mapping[str, Any]
+
+
+@dataclass(frozen=True)
+class TagMount:
+    """The fiducial tag on the robot, seen by the overhead camera: id, edge (m) and pose X_BT on the base body."""
+
+    tag_id: int
+    size: float
+    X_BT: RigidTransform
+
+
+@dataclass(frozen=True)
+class LidarMount:
+    """A planar LIDAR on body ``body`` at ``height`` m above its frame, configured by the scenario's ``lidar``
+    section (rays, field of view, range, noise, rate); the station builds it."""
+
+    body: str
+    height: float
+
+
+class RobotModule(ABC):
+    """One robot. Subclasses set ``name``, ``control_rate_hz``, ``command_size`` (a zero command holds the
+    robot still) and ``tag``."""
+
+    name: str
+    control_rate_hz: float
+    command_size: int
+    tag: TagMount
+
+    @abstractmethod
+    def fits(self, world: "World") -> str | None:
+        """Why this robot cannot work in ``world``, or None."""
+
+    @abstractmethod
+    def check_start(self, world: "World", start: "Start", margin: float = 0.0) -> str | None:
+        """Why the robot cannot start at ``start`` in ``world`` (``margin`` m clear of walls), or None."""
+
+    @abstractmethod
+    def add_model(self, plant: "MultibodyPlant", scenario: "Scenario") -> RobotModel:
+        """Add the robot to ``plant`` (before Finalize), at the scenario's start by default."""
+
+    @abstractmethod
+    def set_start(self, plant: "MultibodyPlant", model: RobotModel, plant_context, x: float, y: float,
+                  yaw: float) -> None:
+        """Put the robot's base at (x, y, yaw) in W, at rest, in ``plant_context``."""
+
+    @abstractmethod
+    def add_drivers(self, builder: "DiagramBuilder", plant: "MultibodyPlant", model: RobotModel) -> "InputPort":
+        """Add the driver systems after Finalize; returns the command input port (``command_size`` wide)."""
+
+    def lidar_mounts(self, scenario: "Scenario") -> Mapping[str, LidarMount]:
+        """The robot's planar LIDARs by the name the diagram exports their ranges under."""
+        return {}
+
+    def add_sensors(self, builder: "DiagramBuilder", plant: "MultibodyPlant", scene_graph, model: RobotModel,
+                    scenario: "Scenario", seed: int) -> Mapping[str, "OutputPort"]:
+        """Add any other sensors of the robot (cameras); returns their outputs by exported name."""
+        return {}
+
+    @abstractmethod
+    def skill_table(self, scenario: "Scenario") -> SkillTable:
+        """Leaf node name -> skill factory for this robot in this scenario."""
+
+    def recovery_skill(self, scenario: "Scenario") -> Callable[[int], Skill] | None:
+        """The skill (from a seed) the executor runs after repeated failures, to free the robot; None: none."""
+        return None

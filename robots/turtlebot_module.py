@@ -1,0 +1,148 @@
+"""The Turtlebot as a robot module: planar base with prongs, differential drive at 20 Hz, a 270-degree LIDAR.
+
+Its skill table maps the Cleanup AMDP's leaf subtasks to the skills of
+:mod:`.turtlebot_skills`: ``agentToRegion`` to :class:`Navigate`,
+``blockToRegion`` to :class:`PushBlock` and the level-0 ``gridStep`` to
+:class:`GridStep`; where each should end is computed from the world's
+metric geometry (:class:`SkillTargets`). It fits any Cleanup World whose
+doorways are wide enough for its body.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from pydrake.math import RigidTransform
+
+from ..planning.amdp import Invocation
+from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION
+from ..systems.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
+                                        region_of_point)
+from .base import LidarMount, RobotModel, RobotModule, TagMount
+from .skills import Observation, SkillTable
+from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
+                        add_turtlebot, set_planar_pose)
+from .turtlebot_skills import BackAway, GridStep, Navigate, PushBlock, SkillConfig
+
+if TYPE_CHECKING:
+    from ..systems.scenario import Scenario
+
+GRID_STEP = "gridStep"
+"""The leaf of a level-0 step goal (``goNorth``): one grid action, a quarter turn and a one-cell move."""
+ROBOT_TAG = TagMount(tag_id=0, size=0.06, X_BT=RigidTransform([-0.058, 0.0, TAG_HEIGHT]))
+"""The robot's tag: on the deck behind the LIDAR puck, 0.06 m square (clear of the puck seen from above)."""
+
+
+def _yaw_candidates(yaw: float, spread: int = 2) -> list[float]:
+    return [yaw + k * math.pi / 8 * sign for k in range(spread + 1) for sign in ((1,) if k == 0 else (1, -1))]
+
+
+class SkillTargets:
+    """Where each leaf subtask should bring the robot or the block, in W."""
+
+    def __init__(self, world):
+        self.world = world
+
+    def region_poses(self, region: str, coming_from: str | None) -> list[tuple[float, float, float]]:
+        """Poses inside ``region``: through a doorway, or into a room from the doorway one stands in."""
+        w, doors = self.world, self.world.layout.door_at.values()
+        if region in doors:
+            x, y = region_centre(w, region)
+            rooms = [r for r in w.layout.adjacent[region] if r != coming_from] or list(w.layout.adjacent[region])
+            poses = []
+            for room in rooms:
+                _, _, yaw = door_crossing(w, region, room)
+                poses += [(x, y, a) for a in _yaw_candidates(yaw, 1)]
+            return poses
+        if coming_from in doors:
+            x, y, yaw = door_crossing(w, coming_from, region)
+            step = 0.6 * w.cell_size
+            x, y = x + step * math.cos(yaw), y + step * math.sin(yaw)
+            return [(x, y, a) for a in _yaw_candidates(yaw, 2)]
+        x, y = region_centre(w, region)
+        return [(x, y, k * math.pi / 4) for k in range(8)]
+
+    def block_targets(self, block_region: str | None, region: str) -> list[tuple[float, float, float]]:
+        """(x, y, push heading) for the block's centre in ``region``."""
+        w, doors = self.world, self.world.layout.door_at.values()
+        if region in doors:
+            x, y = region_centre(w, region)
+            rooms = [r for r in w.layout.adjacent[region] if r != block_region]
+            return [(x, y, door_crossing(w, region, room)[2]) for room in rooms]
+        if block_region in doors:
+            x, y, yaw = door_crossing(w, block_region, region)
+            step = 0.8 * w.cell_size
+            return [(x + step * math.cos(yaw), y + step * math.sin(yaw), a) for a in _yaw_candidates(yaw, 1)]
+        x, y = region_centre(w, region)
+        return [(x, y, 0.0)]
+
+
+def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTable:
+    """Leaf node name -> skill factory for the Turtlebot in ``world``."""
+    walls = occupancy_map(world)
+    targets = SkillTargets(world)
+    block_size = {b.name: b.size for b in world.blocks}
+    default_size = max(block_size.values(), default=0.11)
+
+    def navigate(leaf: Invocation, obs: Observation, seed: int):
+        here = region_of_point(world, obs.robot[0], obs.robot[1])
+        return Navigate(walls, config, seed, targets.region_poses(leaf.args[0], here), default_size)
+
+    def push(leaf: Invocation, obs: Observation, seed: int):
+        block, target = leaf.args
+        p = obs.objects[block]
+        lead_in = config.door_lead_in if target in world.layout.door_at.values() else 0.0
+        return PushBlock(walls, config, seed, block, block_size.get(block, default_size),
+                         targets.block_targets(region_of_point(world, p[0], p[1]), target), lead_in=lead_in)
+
+    def grid_step(leaf: Invocation, obs: Observation, seed: int):
+        return GridStep(walls, config, seed, leaf.args[0], world.cell_size)
+
+    return {AGENT_TO_REGION: navigate, BLOCK_TO_REGION: push, GRID_STEP: grid_step}
+
+
+class TurtlebotModule(RobotModule):
+    """The Turtlebot-like base of the Cleanup experiments (dissertation 3.3.3)."""
+
+    name = "turtlebot"
+    control_rate_hz = 20.0
+    command_size = 2
+    tag = ROBOT_TAG
+    lidar = LidarMount(body="base", height=LIDAR_HEIGHT)
+
+    def fits(self, world) -> str | None:
+        if not getattr(world, "rooms", None):
+            return "it drives between rooms, and the world has none"
+        if world.door_width < 2 * BODY_RADIUS + 0.05:
+            return f"its {2 * BODY_RADIUS:.2f} m body does not pass {world.door_width:.2f} m doorways"
+        return None
+
+    def check_start(self, world, start, margin: float = 0.0) -> str | None:
+        return check_base_start(world, TURTLEBOT_FOOTPRINT, start.x, start.y, start.yaw, BODY_RADIUS, margin)
+
+    def add_model(self, plant, scenario: "Scenario") -> RobotModel:
+        instance, joint = add_turtlebot(plant)
+        start = scenario.start
+        joint.set_default_translation([start.x, start.y])
+        joint.set_default_rotation(start.yaw)
+        return RobotModel(instance, "base", {"planar": joint})
+
+    def set_start(self, plant, model: RobotModel, plant_context, x: float, y: float, yaw: float) -> None:
+        set_planar_pose(model.joints["planar"], plant_context, x, y, yaw)
+
+    def add_drivers(self, builder, plant, model: RobotModel):
+        servo = builder.AddNamedSystem("servo", DifferentialDriveServo(plant, model.joints["planar"]))
+        builder.Connect(plant.get_state_output_port(), servo.GetInputPort("plant_state"))
+        builder.Connect(servo.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
+        return servo.GetInputPort("command")
+
+    def lidar_mounts(self, scenario: "Scenario") -> dict[str, LidarMount]:
+        return {"ranges": self.lidar} if scenario.lidar.enabled else {}
+
+    def skill_table(self, scenario: "Scenario") -> SkillTable:
+        return turtlebot_skill_table(scenario.world_data)
+
+    def recovery_skill(self, scenario: "Scenario"):
+        walls = occupancy_map(scenario.world_data)
+        return lambda seed: BackAway(walls, SkillConfig(), seed)

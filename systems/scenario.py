@@ -1,0 +1,173 @@
+"""Scenarios as data: a world, a robot, its start and its task (the MIT manipulation course's ``Scenario``).
+
+A scenario names a world (:mod:`.world`, robot-independent) and a robot
+(:mod:`groundplan.robots`), the robot's start pose, the task (a goal or an
+LTL formula, parsed at this edge into the typed task spec), the plant
+(Drake's ``MultibodyPlantConfig``), the planner's rate and modelled latency,
+the robot's LIDAR and the Figure 3.6 perturbation. Scenario files are YAML
+read by Drake's ``yaml_load_typed`` (unknown keys and wrong types refused),
+with our checks on top: the robot exists and fits the world, and its start
+is free. ``robot=`` swaps the robot; embedded scenarios live in
+``models/scenarios/`` and are addressed by name.
+"""
+
+# No `from __future__ import annotations`: Drake's yaml_load_typed needs real type objects.
+import dataclasses
+import math
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydrake.multibody.plant import MultibodyPlantConfig
+
+from ..planning.task_spec import TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
+from .world import MODELS, ScenarioError, World, immutable, load_world, positive, read_yaml, resolve_embedded
+
+SCENARIOS = MODELS / "scenarios"
+DEFAULT_SCENARIO = "cleanup-3room"
+
+
+@immutable
+@dataclass
+class Start:
+    """The robot's start pose in W."""
+
+    x: float = 0.0
+    y: float = 0.0
+    yaw_deg: float = 0.0
+
+    @property
+    def yaw(self) -> float:
+        return math.radians(self.yaw_deg)
+
+
+@immutable
+@dataclass
+class Task:
+    """Exactly one of ``goal`` (a reward function, lifted or grounded) or ``ltl`` (prefix or infix)."""
+
+    goal: str = ""
+    ltl: str = ""
+    gltl_mu: typing.Optional[float] = None
+
+
+@immutable
+@dataclass
+class Lidar:
+    enabled: bool = True
+    rays: int = 270
+    fov_deg: float = 270.0
+    range_max: float = 5.6
+    noise_std: float = 0.01
+    rate_hz: float = 30.0
+
+
+@immutable
+@dataclass
+class Perturbation:
+    """Figure 3.6: after ``after_push_s`` of pushing, a person lifts the block and puts it elsewhere
+    (at (x, y) when both are given, else at the free spot of its room farthest from the robot)."""
+
+    after_push_s: float = 3.0
+    x: typing.Optional[float] = None
+    y: typing.Optional[float] = None
+
+
+@immutable
+@dataclass
+class Scenario:
+    """Everything a station is built from. ``world`` names an embedded world or a world file."""
+
+    name: str = ""
+    world: str = ""
+    robot: str = "turtlebot"
+    start: Start = field(default_factory=Start)
+    task: Task = field(default_factory=Task)
+    plant: MultibodyPlantConfig = field(default_factory=lambda: MultibodyPlantConfig(time_step=0.004))
+    planner_rate_hz: float = 10.0
+    planning_latency_s: float = 0.1
+    max_sim_s: float = 300.0
+    lidar: Lidar = field(default_factory=Lidar)
+    perturbation: typing.Optional[Perturbation] = None
+
+    def __post_init__(self) -> None:
+        self.world_data: World | None = None
+        self.source = ""
+
+    # -- convenience views -------------------------------------------------------------------------
+    @property
+    def cleanup(self) -> World:
+        """The loaded world (set by :func:`load_scenario`)."""
+        return self.world_data
+
+    def task_spec(self) -> TaskSpec:
+        """The scenario's task as a typed spec (parsed here, at the edge)."""
+        return task_spec_of(self.task, self.world_data, f"{self.source}: task")
+
+    def replace(self, **changes) -> "Scenario":
+        """A copy with some fields changed (``start=Start(...)``, ``world_data=...``), validated again."""
+        world = changes.pop("world_data", self.world_data)
+        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        values.update(changes)
+        copy = Scenario(**values)
+        copy.source = self.source
+        copy.world_data = world
+        validate(copy)
+        return copy
+
+
+def task_spec_of(task: Task, world: World, where: str) -> TaskSpec:
+    if bool(task.goal) == bool(task.ltl):
+        raise ScenarioError(f"{where}: give exactly one of goal or ltl")
+    try:
+        if task.goal:
+            return parse_goal(task.goal)
+        semantics = "gltl" if task.gltl_mu is not None else "exact"
+        return parse_formula_spec(task.ltl, tuple(world.labels) or None, semantics,
+                                  task.gltl_mu if task.gltl_mu is not None else 0.99)
+    except (TaskSpecError, ValueError) as err:
+        raise ScenarioError(f"{where}: {err}") from None
+
+
+def embedded_scenarios() -> list[str]:
+    return sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
+
+
+def load_scenario(name_or_path: str | Path | None = None, robot: str | None = None) -> Scenario:
+    """An embedded scenario by name or a scenario YAML file; ``robot`` swaps its robot."""
+    path = resolve_embedded(name_or_path or DEFAULT_SCENARIO, SCENARIOS, "scenario")
+    scenario = read_yaml(path, Scenario, "scenario")
+    scenario.source = str(path)
+    if not scenario.world:
+        raise ScenarioError(f"{path}: missing key 'world' (an embedded world's name or a world file)")
+    world_ref = scenario.world
+    if not Path(world_ref).is_absolute() and (path.parent / world_ref).exists():
+        world_ref = str(path.parent / world_ref)
+    scenario.world_data = load_world(world_ref)
+    if robot is not None:
+        scenario.robot = robot
+    validate(scenario)
+    return scenario
+
+
+def validate(scenario: Scenario) -> None:
+    """The scenario's own values, its robot (known, fits the world) and where the robot starts."""
+    where = scenario.source or scenario.name
+    positive(where, planner_rate_hz=scenario.planner_rate_hz, max_sim_s=scenario.max_sim_s,
+              **{"plant.time_step": scenario.plant.time_step})
+    if scenario.planning_latency_s < 0:
+        raise ScenarioError(f"{where}: planning_latency_s must not be negative")
+    from ..robots import robot_module
+
+    try:
+        module = robot_module(scenario.robot)
+    except KeyError as err:
+        raise ScenarioError(f"{where}: robot: {err.args[0]}") from None
+    problem = module.fits(scenario.world_data)
+    if problem:
+        raise ScenarioError(f"{where}: robot {scenario.robot!r} does not fit world "
+                            f"{scenario.world_data.name!r}: {problem}")
+    problem = module.check_start(scenario.world_data, scenario.start)
+    if problem:
+        raise ScenarioError(f"{where}: start: {problem}")
+    task_spec_of(scenario.task, scenario.world_data, f"{where}: task")

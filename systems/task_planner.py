@@ -1,0 +1,181 @@
+"""The planner LeafSystem: a typed task spec and the projected state in, the current leaf subtask out.
+
+It holds one :class:`SpecPlanner` per kind of task spec (design card,
+Planner LeafSystem): goals go to the AMDP (:mod:`.goal_planning`: the
+Cleanup hierarchy built from the world's layout, solved online top-down,
+Algorithm 1 of ICAPS 2017), formulas to the LTL product planner, whose
+automaton state advances on every projected state change. A spec of a kind
+the station has no planner for is reported, not guessed at.
+
+Every planning step runs off the control tick (:mod:`groundplan.planning.deferred`):
+when the projected grid state or the spec changes, the planner submits "advance
+the active task to this state" to the plan worker on a copy of the task, keeps
+outputting its current leaf meanwhile, and installs the advanced task and its
+new leaf when the result is due. A new spec on the ``task`` port preempts the
+old one at once (the leaf becomes None: the executor stops). All mutable state
+is in the Context: a cloned Context plans on its own copy.
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Mapping, Protocol
+
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from ..planning.amdp import Invocation, SolverStatus
+from ..planning.deferred import PendingPlan, plan_worker
+from ..planning.oomdp import OOState
+from ..planning.task_spec import TaskSpec
+from .log import Log
+from .state_projection import ProjectedState
+
+
+class ActiveTask(Protocol):
+    """A task being solved: ``act`` gives the leaf for a state (None once ended), ``status`` how it ended."""
+
+    status: SolverStatus
+    task_stack: list[str]
+
+    def act(self, state: OOState) -> Invocation | None: ...
+
+
+class SpecPlanner(ABC):
+    """Starts an :class:`ActiveTask` for a task spec of its ``kind`` in the current state."""
+
+    kind: str
+
+    @abstractmethod
+    def start(self, spec: TaskSpec, state: OOState) -> ActiveTask:
+        """The task solving ``spec`` from ``state``; raises ``ValueError`` naming what cannot be planned."""
+
+    def copy_task(self, task: ActiveTask) -> ActiveTask:
+        """An independent copy of a running task (override to share what never changes)."""
+        return copy.deepcopy(task)
+
+
+def _advance(planner: SpecPlanner, spec: TaskSpec, task: ActiveTask | None, state: OOState):
+    """The plan worker's job: start the task if needed and advance it to ``state``."""
+    if task is None:
+        task = planner.start(spec, state)
+    return task, task.act(state)
+
+
+@dataclass
+class PlannerMemory:
+    """The planner's state in the Context: the spec, its active task, the leaf, the request in flight."""
+
+    spec: TaskSpec | None = None
+    task: ActiveTask | None = None
+    leaf: Invocation | None = None
+    error: str | None = None
+    state_planned: OOState | None = None
+    pending: PendingPlan | None = None
+    started_at: float | None = None
+    history: Log = field(default_factory=Log)
+    tick_wall_s: Log = field(default_factory=Log)
+
+    @property
+    def task_stack(self) -> tuple[str, ...]:
+        stack = tuple(self.task.task_stack) if self.task is not None else ()
+        return stack + ((f"leaf {self.leaf}",) if self.leaf is not None else ())
+
+    @property
+    def done(self) -> bool:
+        return self.task is not None and self.task.status.done
+
+    @property
+    def success(self) -> bool:
+        return self.done and self.task.status.success
+
+
+class TaskPlannerSystem(LeafSystem):
+    """Ports: ``state`` (ProjectedState), ``task`` (TaskSpec or None) in; ``leaf_subtask`` out.
+
+    Updated every ``1 / rate_hz`` s; ``latency_s`` is the modelled planning
+    time (sim s) before a submitted step's result is used. Numeric parameter
+    ``blocking`` (1 by default): wait for a due result (deterministic runs)
+    or, when 0, pick it up once finished (paced runs).
+    """
+
+    def __init__(self, planners: Mapping[str, SpecPlanner], rate_hz: float, latency_s: float):
+        super().__init__()
+        self._planners = dict(planners)
+        self._latency = latency_s
+        self.state_port = self.DeclareAbstractInputPort("state", AbstractValue.Make(ProjectedState({}, {}, None)))
+        self.task_port = self.DeclareAbstractInputPort("task", AbstractValue.Make(None))
+        self._blocking = self.DeclareNumericParameter(BasicVector([1.0]))
+        self._index = self.DeclareAbstractState(AbstractValue.Make(_Held(PlannerMemory(), self)))
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, 0.0, self._tick)
+        self.DeclareAbstractOutputPort("leaf_subtask", lambda: AbstractValue.Make(None), self._calc_leaf,
+                                       prerequisites_of_calc={self.abstract_state_ticket(self._index)})
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        return tuple(self._planners)
+
+    def memory(self, root_context) -> PlannerMemory:
+        """The planner's state in the diagram's ``root_context``."""
+        return self.GetMyContextFromRoot(root_context).get_abstract_state(self._index).get_value().memory
+
+    def set_blocking(self, root_context, blocking: bool) -> None:
+        self.GetMyMutableContextFromRoot(root_context).get_mutable_numeric_parameter(self._blocking).SetAtIndex(
+            0, 1.0 if blocking else 0.0)
+
+    def _calc_leaf(self, context, output) -> None:
+        output.set_value(context.get_abstract_state(self._index).get_value().memory.leaf)
+
+    def copy_memory(self, memory: PlannerMemory) -> PlannerMemory:
+        """An independent copy: the task through its planner's ``copy_task``, the rest deep-copied."""
+        task = memory.task
+        planner = self._planners.get(getattr(memory.spec, "kind", None))
+        shared = {id(task): planner.copy_task(task)} if task is not None and planner is not None else {}
+        return copy.deepcopy(memory, shared)
+
+    def _tick(self, context, state) -> None:
+        t0 = time.perf_counter()
+        memory: PlannerMemory = state.get_mutable_abstract_state(self._index).get_value().memory
+        projected: ProjectedState = self.state_port.Eval(context)
+        spec: TaskSpec | None = self.task_port.Eval(context)
+        now = context.get_time()
+        if spec != memory.spec:
+            memory.spec, memory.task, memory.leaf, memory.error = spec, None, None, None
+            memory.pending, memory.state_planned, memory.started_at = None, None, now
+            if spec is not None and spec.kind not in self._planners:
+                memory.error = (f"this station plans {', '.join(self._planners) or 'no'} task specs, "
+                                f"not a {spec.kind} ({spec})")
+        if spec is None or memory.error or projected.state is None or memory.done:
+            memory.tick_wall_s = memory.tick_wall_s.append(time.perf_counter() - t0)
+            return
+        if memory.pending is not None:
+            blocking = context.get_numeric_parameter(self._blocking).GetAtIndex(0) > 0.5
+            if memory.pending.ready(now, blocking):
+                try:
+                    memory.task, memory.leaf = memory.pending.future.result()
+                except ValueError as err:
+                    memory.task, memory.leaf, memory.error = None, None, str(err)
+                memory.pending = None
+                stack = memory.task_stack
+                if memory.error is None and (not memory.history or memory.history.last()[1] != stack):
+                    memory.history = memory.history.append((now, stack))
+        elif memory.task is None or projected.state != memory.state_planned:
+            planner = self._planners[spec.kind]
+            snapshot = planner.copy_task(memory.task) if memory.task is not None else None
+            future = plan_worker().submit(_advance, planner, spec, snapshot, projected.state)
+            memory.pending, memory.state_planned = PendingPlan(future, now, now + self._latency), projected.state
+        memory.tick_wall_s = memory.tick_wall_s.append(time.perf_counter() - t0)
+
+
+class _Held:
+    """The abstract-state box: Drake deep-copies it on every update and on Context clones; the copy
+    goes through the system's :meth:`TaskPlannerSystem.copy_memory`, which shares what never changes."""
+
+    def __init__(self, memory: PlannerMemory, system: TaskPlannerSystem):
+        self.memory, self.system = memory, system
+
+    def __deepcopy__(self, memo) -> "_Held":
+        return _Held(self.system.copy_memory(self.memory), self.system)
