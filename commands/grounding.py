@@ -1,9 +1,16 @@
-"""``groundplan train grounding``, ``ground``, ``eval grounding`` and ``bench response`` (dissertation ch. 4).
+"""``groundplan train grounding``, ``train default-models``, ``ground``, ``eval grounding`` and ``bench response``.
 
 Commands at three levels of abstraction are grounded to AMDP goals
-(Arumugam et al., RSS 2017): train a classifier on the crowd-sourced
-Cleanup corpus, ground a command with it (and plan for it), reproduce the
-cross-validated tables, and time command-to-policy for three planners.
+(Arumugam et al., RSS 2017; dissertation ch. 4): train a classifier on the
+crowd-sourced Cleanup corpus shipped in ``groundplan.datasets``, ground a
+command with it or with an LTL translator (ch. 5) and plan for it, reproduce
+the cross-validated tables, and time command-to-policy for three planners.
+
+:func:`cli_grounder` with :data:`GROUNDER_OPTION` and :data:`MODEL_FILE_OPTION`
+is the one ``--grounder KIND`` / ``--model FILE`` vocabulary for every verb
+that grounds a command: a file's kind is read from the file; without one, the
+kind's default model is trained once and cached
+(:mod:`groundplan.grounding.default_models`).
 """
 
 from __future__ import annotations
@@ -27,7 +34,25 @@ CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
 # The RSS 2017 corpus shipped in the package (datasets/README.md), unless the env var says otherwise.
 DEFAULT_CORPUS = Path(os.environ.get(CORPUS_ENV, RSS2017_CORPUS))
 DEFAULT_MODEL = Path("out/grounding/model.pt")
-CORPUS_HELP = f"Corpus directory (L0.en/L0.ml, ...). Default: {DEFAULT_CORPUS} (or ${CORPUS_ENV})."
+CORPUS_HELP = f"Corpus directory (L0.en/L0.ml, ...). Default: the shipped cleanup-rss2017 (or ${CORPUS_ENV})."
+GROUNDER_OPTION = typer.Option(None, "--grounder", "-g", metavar="KIND",
+                               help="classifier or seq2seq (parser and symbols are not built yet); without --model, "
+                                    "its default model, trained on first use and cached. Default: classifier.")
+MODEL_FILE_OPTION = typer.Option(None, "--model", metavar="FILE",
+                                 help="A trained model file (`train grounding`, `train seq2seq`); its kind is read "
+                                      "from the file.")
+
+
+def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 0.5,
+                 expected_labels=None):
+    """The grounder ``--grounder`` / ``--model`` name, or a one-line error with exit code 2."""
+    from ..grounding.default_models import GrounderError, grounder_for
+    from ..grounding.model_file import ModelFileError
+
+    try:
+        return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels)
+    except (GrounderError, ModelFileError) as err:
+        _fail(str(err), code=2)
 
 
 def _corpus(corpus: Optional[Path]):
@@ -60,10 +85,15 @@ def register(apps: Apps) -> None:
         "  [cyan]groundplan train grounding --out out/grounding/single-rnn.pt[/cyan]\n\n"
         "  [cyan]groundplan train grounding --model single-rnn+minilm --epochs 20 --out out/grounding/minilm.pt[/cyan]"))(
         train_grounding)
+    apps.train.command("default-models", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan train default-models[/cyan]\n\n"
+        "  [cyan]groundplan train default-models --grounder seq2seq --retrain[/cyan]"))(train_default_models)
     apps.root.command("ground", epilog=(
         "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan ground --model out/grounding/single-rnn.pt \"take the chair to the blue room\"[/cyan]\n\n"
-        "  [cyan]groundplan ground -m out/grounding/single-rnn.pt --plan \"go to the green room\"[/cyan]"))(ground)
+        "  [cyan]groundplan ground \"take the chair to the blue room\"[/cyan]\n\n"
+        "  [cyan]groundplan ground --grounder seq2seq --plan \"go to the blue room but avoid the red room\"[/cyan]\n\n"
+        "  [cyan]groundplan ground --model out/grounding/single-rnn.pt --plan \"go to the green room\"[/cyan]"))(ground)
     apps.evaluate.command("grounding", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan eval grounding --folds 10 --runs 3 --json out/grounding/eval.json[/cyan]\n\n"
@@ -123,47 +153,59 @@ def train_grounding(
     console.print(f"model: {out}")
 
 
+def train_default_models(
+    grounder: Optional[List[str]] = typer.Option(None, "--grounder", "-g", metavar="KIND",
+                                                 help="Build only this kind's default (repeat for several). "
+                                                      "Default: classifier and seq2seq."),
+    retrain: bool = typer.Option(False, "--retrain", help="Train again even when the cache holds the model."),
+) -> None:
+    """Train the default grounders into the cache ($GROUNDPLAN_CACHE or ~/.cache/groundplan/models), so that
+    `ground`, `demo` and CI never train on first use."""
+    import time
+
+    from ..grounding.default_models import DEFAULT_RECIPES, GrounderError, default_model_path, ensure_default_model
+
+    kinds = list(grounder) if grounder else list(DEFAULT_RECIPES)
+    for kind in kinds:
+        if kind not in DEFAULT_RECIPES:
+            raise typer.BadParameter(f"{kind!r} has no default model; choose from {', '.join(DEFAULT_RECIPES)}",
+                                     param_hint="'--grounder'")
+    for kind in kinds:
+        cached = default_model_path(kind).is_file() and not retrain
+        start = time.perf_counter()
+        try:
+            path = ensure_default_model(kind, progress=True, retrain=retrain)
+        except GrounderError as err:
+            _fail(str(err))
+        took = "already cached" if cached else f"trained in {_fmt_seconds(time.perf_counter() - start)}"
+        console.print(f"{kind}: {escape(str(path))} ({took})", soft_wrap=True)
+
+
 def ground(
     text: str = typer.Argument(..., metavar="TEXT", help="The command, in quotes."),
-    model: Path = typer.Option(DEFAULT_MODEL, "--model", "-m", metavar="FILE",
-                               help="A model file from `groundplan train grounding`."),
-    plan: bool = typer.Option(False, "--plan", metavar="", help="Also plan for the goal with the AMDP in the corpus's Cleanup layout."),
+    grounder: Optional[str] = GROUNDER_OPTION,
+    model: Optional[Path] = MODEL_FILE_OPTION,
+    plan: bool = typer.Option(False, "--plan", metavar="", help="Also plan for the task: a goal with the AMDP in the "
+                                                                 "corpus's Cleanup layout, a formula in its LTL scenario."),
     threshold: float = typer.Option(0.5, "--threshold", min=0.0, max=1.0, metavar="P",
                                     help="Below this probability the grounding is flagged unsure."),
     corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR",
-                                          help="Check the model was trained for this corpus's labels."),
+                                          help="Check a classifier file was trained for this corpus's labels."),
 ) -> None:
-    """Ground a command: level, lifted goal, grounded goal and probability (and with --plan, the plan)."""
-    from ..grounding.grounder import ground_command
-    from ..grounding.model_file import ModelFileError, load_classifier, read_model_file
+    """Ground a command to a task spec: level, lifted and grounded goal (classifier) or formula (seq2seq), and its
+    probability; with --plan, the plan."""
+    from ..grounding.grounders import SEQ2SEQ
 
-    if not model.is_file():
-        _fail(f"model file {model} does not exist: train one with `groundplan train grounding --out {model}`")
-    try:
-        kind = read_model_file(model)["kind"]
-        if kind == "seq2seq-ltl":
-            from .seq2seq import ground_ltl
-
-            return ground_ltl(model, text, plan)
-        if kind != "classifier":
-            _fail(f"{model} holds a {kind!r} model: `groundplan ground` reads reward-function classifiers")
-        expected = _corpus(corpus)[2].labels if corpus is not None else None
-        classifier = load_classifier(model, expected_labels=expected)
-    except ModelFileError as err:
-        _fail(str(err))
+    expected = _corpus(corpus)[2].labels if corpus is not None else None
+    chosen = cli_grounder(grounder, model, threshold, expected)
     _threads(1)
-    result = ground_command(classifier, text, threshold=threshold)
-    table = Table(box=box.SIMPLE_HEAD, show_header=False)
-    table.add_column(style="bold")
-    table.add_column()
-    table.add_row("command", escape(repr(text)))
-    table.add_row("level", f"L{result.level} (p = {result.level_probability:.2f})")
-    table.add_row("lifted goal", escape(result.lifted))
-    table.add_row("grounded goal", escape(result.grounded) if result.grounded else f"[red]{escape(result.binding_error)}[/red]")
-    unsure = f"  [yellow]unsure[/yellow] (below {threshold:g}" + (", no known word)" if result.known_words == 0 else ")")
-    table.add_row("probability", f"{result.probability:.3f}" + (unsure if result.unsure else ""))
-    console.print(table)
-    if plan:
+    result = chosen.ground(text)
+    print_grounding(result)
+    if plan and chosen.kind == SEQ2SEQ:
+        from .seq2seq import print_ltl_plan
+
+        print_ltl_plan(result)
+    elif plan:
         if result.grounded is None:
             _fail("nothing to plan: the goal could not be bound to this world")
         from ..grounding.goal_planning import plan_episode
@@ -175,6 +217,20 @@ def ground(
             console.print(escape(line))
         verdict = "[green]goal reached[/green]" if episode.success else f"[red]failed[/red]: {escape(episode.reason)}"
         console.print(f"{verdict} in {episode.steps} steps")
+
+
+def print_grounding(grounding) -> None:
+    """A grounding's rows (:meth:`groundplan.grounding.result.Grounding.rows`), the unsure verdict on the last."""
+    table = Table(box=box.SIMPLE_HEAD, show_header=False)
+    table.add_column(style="bold")
+    table.add_column()
+    rows = grounding.rows()
+    for label, value in rows[:-1]:
+        table.add_row(label, escape(value))
+    label, value = rows[-1]
+    reason = grounding.unsure_reason
+    table.add_row(label, escape(value) + (f"  [yellow]unsure[/yellow] ({escape(reason)})" if reason else ""))
+    console.print(table)
 
 
 def eval_grounding(

@@ -4,7 +4,7 @@ Commands are translated into prefix LTL formulas by a GRU encoder-decoder
 (Gopalan et al., RSS 2018): generate a synthetic corpus (or bring a parallel
 one), train on it, cross-validate exact-match accuracy with an error report,
 and test generalisation to formulas never seen in training.
-``groundplan ground --model F`` reads the model files written here.
+``groundplan ground --model F`` (or ``--grounder seq2seq``, the default model) grounds with them.
 """
 
 from __future__ import annotations
@@ -313,34 +313,22 @@ def ltl_corpus(
     console.print(f"{len(pairs)} commands, {len(set(f for _, f in pairs))} distinct formulas: {text_path}, {label_path}")
 
 
-def ground_ltl(model: Path, text: str, plan: bool) -> None:
-    """``groundplan ground`` for a seq2seq-ltl model file: the formula and, with ``plan``, the LTL plan."""
-    from ..grounding.model_file import ModelFileError
-    from ..grounding.seq2seq.end_to_end import NoScenarioForFormula, ground_command
-    from ..grounding.seq2seq.translator import load_translator
+def print_ltl_plan(grounding) -> None:
+    """``groundplan ground --plan`` for a formula grounding: plan it in its LTL scenario and show the trace."""
+    from ..grounding.seq2seq.end_to_end import NoScenarioForFormula, plan_formula
 
     try:
-        translator = load_translator(model)
-    except ModelFileError as err:
-        _fail(str(err))
-    _threads(1)
-    try:
-        result = ground_command(translator, text, plan=plan)
+        scenario, outcome = plan_formula(grounding.spec)
     except NoScenarioForFormula as err:
         _fail(str(err))
-    console.print(f"command  {escape(repr(text))}")
-    console.print(f"formula  {escape(result.formula)}   ({escape(result.infix)})")
-    if result.plan is None:
-        return
-    outcome = result.plan
-    console.print(f"scenario {result.scenario}: {escape(outcome.message)}")
+    console.print(f"scenario {scenario.name}: {escape(outcome.message)}")
     for i in range(0, len(outcome.actions), 10):
         console.print(f"  {i:>4}  " + " ".join(map(str, outcome.actions[i:i + 10])))
     for first, last, letter in _runs(outcome.letters):
         when = f"t={first}" if first == last else f"t={first}-{last}"
         console.print(f"  {when:>9}  {{{', '.join(sorted(letter))}}}")
     verdict = "[green]satisfies[/green]" if outcome.satisfied else "[red]does not satisfy[/red]"
-    console.print(f"the trace {verdict} {escape(result.formula)}")
+    console.print(f"the trace {verdict} {escape(str(grounding.spec))}")
 
 
 def _runs(letters: list) -> list[tuple[int, int, frozenset]]:

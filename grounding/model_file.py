@@ -1,8 +1,9 @@
 """Grounding model files: weights with everything needed to use them, read without unpickling code.
 
 A file is a ``torch.save`` of plain data: ``format``, ``format_version``,
-``kind`` (what reads it: ``classifier`` here; other grounding models add
-their own kinds and dispatch on it), ``architecture``, the vocabulary, the
+``kind`` (what reads it: ``classifier`` here, ``seq2seq-ltl`` in
+:mod:`.seq2seq.translator`; :func:`.grounders.load_grounder` dispatches on
+it), ``architecture``, the vocabulary, the
 label space and its fingerprint, the hyperparameters, the corpus it was
 trained on, and the weights as tensors. It is read with
 ``torch.load(weights_only=True)``, so an untrusted file cannot run code.
@@ -96,11 +97,18 @@ def classifier_from_payload(payload: dict, path: str | Path = "<model>") -> Clas
         raise ModelFileError(f"{path}: inconsistent model file ({type(err).__name__}: {err})") from None
 
 
+def check_labels(model: Classifier, expected_labels: Sequence[tuple[int, str]], payload: dict,
+                 path: str | Path = "<model>") -> None:
+    """Refuse a classifier whose label space is not ``expected_labels`` (a corpus's), naming the difference."""
+    if set(model.labels.labels) != set(expected_labels):
+        raise ModelFileError(f"{path} was trained on corpus {payload.get('corpus', '?')!r} whose labels differ from "
+                             f"this corpus's: {model.labels.describe_difference(list(expected_labels))}")
+
+
 def load_classifier(path: str | Path, expected_labels: Sequence[tuple[int, str]] | None = None) -> Classifier:
     """A classifier from its file; with ``expected_labels`` (a corpus's label space), refuse one trained for another."""
     payload = read_model_file(path)
     model = classifier_from_payload(payload, path)
-    if expected_labels is not None and set(model.labels.labels) != set(expected_labels):
-        raise ModelFileError(f"{path} was trained on corpus {payload.get('corpus', '?')!r} whose labels differ from "
-                             f"this corpus's: {model.labels.describe_difference(list(expected_labels))}")
+    if expected_labels is not None:
+        check_labels(model, expected_labels, payload, path)
     return model

@@ -1,7 +1,10 @@
 """A sentence in, a formula and a satisfying plan out (dissertation ch. 5, end to end).
 
 The translator turns the command into a prefix formula (grammar-constrained,
-so it always parses); the formula's propositions pick the labelled scenario
+so it always parses): :func:`ground_formula` gives it as a
+:class:`FormulaGrounding` (a :class:`FormulaSpec` over the translator's
+propositions, the decoder's probability, and ``unsure`` for a command with no
+known word or below the threshold); the formula's propositions pick the labelled scenario
 of :mod:`groundplan.planning.ltl.scenarios` that defines them all, and
 :func:`groundplan.planning.ltl.planner.plan_ltl` plans it and checks the
 executed trace against the formula.
@@ -9,13 +12,14 @@ executed trace against the formula.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Optional
 
-from ...planning.ltl.formula import atoms, parse_prefix, to_infix
+from ...planning.ltl.formula import Formula, atoms, parse_prefix, to_infix, to_prefix
 from ...planning.ltl.planner import LTLPlanResult, plan_ltl
 from ...planning.ltl.scenarios import LABELLED_SCENARIOS, labelled_scenario
 from ...planning.ltl.labelled import LabelledScenario
+from ...planning.task_spec import FormulaSpec
+from ..result import DEFAULT_THRESHOLD, FormulaGrounding
 from .translator import LtlTranslator
 
 
@@ -23,33 +27,29 @@ class NoScenarioForFormula(ValueError):
     """No labelled scenario defines every proposition of a formula; the message names them."""
 
 
-@dataclass(frozen=True)
-class GroundedCommand:
-    command: str
-    formula: str
-    infix: str
-    scenario: Optional[str] = None
-    plan: Optional[LTLPlanResult] = None
-
-
-def scenario_for(formula: str, name: Optional[str] = None) -> LabelledScenario:
-    """The named scenario, or the first whose propositions include all of the formula's."""
-    needed = atoms(parse_prefix(formula))
+def scenario_for(formula: Formula | str, name: Optional[str] = None) -> LabelledScenario:
+    """The named scenario, or the first whose propositions include all of the formula's (prefix text or parsed)."""
+    needed = atoms(parse_prefix(formula) if isinstance(formula, str) else formula)
     names = [name] if name is not None else list(LABELLED_SCENARIOS)
     for candidate in names:
         scenario = labelled_scenario(candidate)
         if needed <= set(scenario.propositions):
             return scenario
     where = f"scenario {name!r}" if name is not None else f"any scenario ({', '.join(LABELLED_SCENARIOS)})"
-    raise NoScenarioForFormula(f"formula {formula!r} uses {', '.join(sorted(needed))}: not all defined in {where}")
+    text = formula if isinstance(formula, str) else to_prefix(formula)
+    raise NoScenarioForFormula(f"formula {text!r} uses {', '.join(sorted(needed))}: not all defined in {where}")
 
 
-def ground_command(translator: LtlTranslator, command: str, plan: bool = False, scenario: Optional[str] = None,
-                   seed: int = 0) -> GroundedCommand:
-    """Translate ``command``; with ``plan``, also plan the formula in its scenario and run it once."""
-    (formula,) = translator.translate([command], constrained=True)
-    infix = to_infix(parse_prefix(formula))
-    if not plan:
-        return GroundedCommand(command, formula, infix)
-    labelled = scenario_for(formula, scenario)
-    return GroundedCommand(command, formula, infix, labelled.name, plan_ltl(labelled, formula, seed=seed))
+def ground_formula(translator: LtlTranslator, command: str, threshold: float = DEFAULT_THRESHOLD) -> FormulaGrounding:
+    """The formula ``command`` names (constrained decoding) as a :class:`FormulaSpec`, with its probability."""
+    ((formula, probability),) = translator.translate_scored([command], constrained=True)
+    parsed = parse_prefix(formula, translator.propositions)
+    return FormulaGrounding(command, FormulaSpec(parsed), probability, translator.known_fraction(command), threshold,
+                            to_infix(parsed))
+
+
+def plan_formula(spec: FormulaSpec, scenario: Optional[str] = None,
+                 seed: int = 0) -> tuple[LabelledScenario, LTLPlanResult]:
+    """Plan ``spec`` in the named labelled scenario (or the first that defines its propositions) and run it once."""
+    labelled = scenario_for(spec.formula, scenario)
+    return labelled, plan_ltl(labelled, spec.formula, spec.semantics, spec.mu, seed=seed)

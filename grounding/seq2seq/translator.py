@@ -9,6 +9,7 @@ model file of kind ``seq2seq-ltl``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable, Mapping, Optional, Sequence
@@ -18,7 +19,7 @@ import torch
 from ...planning.ltl.formula import FormulaError, parse_prefix
 from ..model_file import FORMAT, FORMAT_VERSION, ModelFileError, read_model_file
 from .batching import source_batch
-from .decoding import decode
+from .decoding import decode_scored
 from .grammar import PrefixGrammar
 from .model import ModelConfig, Seq2Seq
 from .training import EpochReport, TrainingConfig, train_model
@@ -91,14 +92,24 @@ class LtlTranslator:
 
     def translate(self, commands: Sequence[str], constrained: bool = True, batch_size: int = 256) -> list[str]:
         """The formula for each command; ``constrained`` guarantees well-formed output."""
+        return [formula for formula, _ in self.translate_scored(commands, constrained, batch_size)]
+
+    def translate_scored(self, commands: Sequence[str], constrained: bool = True,
+                         batch_size: int = 256) -> list[tuple[str, float]]:
+        """The formula for each command and the decoder's probability of it (:func:`.decoding.decode_scored`)."""
         grammar = self.grammar if constrained else None
-        formulas = []
+        out = []
         for begin in range(0, len(commands), batch_size):
             ids = [self.source_vocabulary.encode(tokenize_command(c)) for c in commands[begin:begin + batch_size]]
             source, lengths = source_batch(ids, self.model.config.max_source_length)
-            for row in decode(self.model, source, lengths, self.max_target_length, grammar):
-                formulas.append(" ".join(self.target_vocabulary.decode(row)))
-        return formulas
+            for row, log_probability in decode_scored(self.model, source, lengths, self.max_target_length, grammar):
+                out.append((" ".join(self.target_vocabulary.decode(row)), math.exp(log_probability)))
+        return out
+
+    def known_fraction(self, command: str) -> float:
+        """The share of ``command``'s words the source vocabulary has (0 for a command with no word)."""
+        words = tokenize_command(command)
+        return sum(w in self.source_vocabulary for w in words) / len(words) if words else 0.0
 
     def to_payload(self, corpus: str = "") -> dict:
         """The grounding model-file layout (:mod:`groundplan.grounding.model_file`), kind ``seq2seq-ltl``:

@@ -58,7 +58,7 @@ def test_clear_errors(tmp_path, tiny_cleanup_corpus):
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "gpt")
     assert result.exit_code == 2 and "unknown model 'gpt'" in result.output
     result = invoke("ground", "--model", str(tmp_path / "missing.pt"), "hello")
-    assert result.exit_code == 1 and "does not exist" in result.output
+    assert result.exit_code == 2 and "does not exist" in result.output
     (tmp_path / "bad.txt").write_text("chair 1 2\nroom 1\n")
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--glove", str(tmp_path / "bad.txt"))
     assert result.exit_code == 1 and "bad.txt:2: word 'room' has 1 components" in result.output

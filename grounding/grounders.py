@@ -1,0 +1,97 @@
+"""One protocol for every grounder, and a model file to a grounder by the kind the file records.
+
+A :class:`Grounder` has a ``kind`` (the CLI's ``--grounder`` vocabulary:
+``classifier``, ``seq2seq``; ``parser`` and ``symbols`` join later) and
+``ground(text, world=None) -> Grounding``, whose ``spec`` is the task spec
+the planner consumes (design card, Key interfaces):
+
+- :class:`ClassifierGrounder`: a multi-level reward-function classifier
+  (Arumugam et al., RSS 2017; dissertation 4.3, 4.4) gives a lifted
+  :class:`GoalSpec` at its predicted AMDP level; ``world`` is where its goal
+  is bound for display (the corpus's world by default).
+- :class:`Seq2SeqGrounder`: the GRU encoder-decoder (Gopalan et al., RSS
+  2018; dissertation ch. 5) gives a :class:`FormulaSpec`; its propositions
+  name regions of the scenario, so ``world`` is not used.
+
+:func:`load_grounder` reads any grounding model file
+(:mod:`.model_file`, checked and loaded with ``torch.load(weights_only=True)``)
+and dispatches on its ``kind`` field.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol, Sequence
+
+from ..planning.oomdp import OOState
+from . import model_file
+from .grounder import ground_command
+from .model_file import Classifier, ModelFileError, check_labels, classifier_from_payload, read_model_file
+from .result import DEFAULT_THRESHOLD, FormulaGrounding, GoalGrounding, Grounding
+from .seq2seq import translator as seq2seq_translator
+from .seq2seq.end_to_end import ground_formula
+from .seq2seq.translator import LtlTranslator
+
+CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", "parser", "symbols"
+GROUNDER_KINDS = (CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS)
+"""Every ``--grounder`` kind of the CLI; the semantic parser and learned symbols are not built yet."""
+FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ}
+"""A model file's ``kind`` field -> the grounder kind that reads it."""
+
+
+class Grounder(Protocol):
+    """Anything that grounds a command to a task spec."""
+
+    kind: str
+
+    def ground(self, text: str, world: OOState | None = None) -> Grounding:
+        """The task spec ``text`` names (in ``world``, where the kind uses one), with its probability."""
+
+
+@dataclass
+class ClassifierGrounder:
+    """A trained reward-function classifier (:mod:`.classifiers`, :mod:`.ibm2`) as a grounder."""
+
+    model: Classifier
+    threshold: float = DEFAULT_THRESHOLD
+    kind = CLASSIFIER
+
+    def ground(self, text: str, world: OOState | None = None) -> GoalGrounding:
+        return ground_command(self.model, text, world, self.threshold)
+
+
+@dataclass
+class Seq2SeqGrounder:
+    """A trained command-to-LTL translator (:mod:`.seq2seq.translator`) as a grounder."""
+
+    translator: LtlTranslator
+    threshold: float = DEFAULT_THRESHOLD
+    kind = SEQ2SEQ
+
+    def ground(self, text: str, world: OOState | None = None) -> FormulaGrounding:
+        return ground_formula(self.translator, text, self.threshold)
+
+
+def grounder_from_payload(payload: dict, path: str | Path = "<model>",
+                          threshold: float = DEFAULT_THRESHOLD) -> ClassifierGrounder | Seq2SeqGrounder:
+    """The grounder for a checked model-file payload (:func:`.model_file.read_model_file`)."""
+    kind = FILE_KINDS.get(payload["kind"])
+    if kind == CLASSIFIER:
+        return ClassifierGrounder(classifier_from_payload(payload, path), threshold)
+    if kind == SEQ2SEQ:
+        return Seq2SeqGrounder(LtlTranslator.from_payload(payload, path), threshold)
+    raise ModelFileError(f"{path} holds a {payload['kind']!r} model; groundplan grounds with model files of kind "
+                         f"{', '.join(map(repr, FILE_KINDS))}")
+
+
+def load_grounder(path: str | Path, threshold: float = DEFAULT_THRESHOLD,
+                  expected_labels: Sequence[tuple[int, str]] | None = None) -> ClassifierGrounder | Seq2SeqGrounder:
+    """The grounder a model file holds, of the kind the file records; a missing, foreign, unreadable or
+    inconsistent file raises :class:`ModelFileError` naming it. ``expected_labels`` (a corpus's label
+    space) refuses a classifier trained for other labels, as :func:`.model_file.load_classifier` does."""
+    payload = read_model_file(path)
+    grounder = grounder_from_payload(payload, path, threshold)
+    if expected_labels is not None and isinstance(grounder, ClassifierGrounder):
+        check_labels(grounder.model, expected_labels, payload, path)
+    return grounder
