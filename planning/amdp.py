@@ -75,11 +75,12 @@ class AMDPHierarchy:
 
 @dataclass
 class Frame:
-    """A subtask on the stack: what was invoked, its task and policy, where it was chosen."""
+    """A subtask on the stack: what was invoked, its task, the planner and policy solving it, where it was chosen."""
 
     invocation: Invocation
     node: AMDPNode
     task: Task
+    planner: Planner
     policy: Policy
     parent_state: State | None
     action: Any = None
@@ -116,7 +117,8 @@ class OnlineAMDPSolver:
 
     ``task_stack`` is the current chain of subtasks from the root down,
     inspectable at every step; ``stats`` sums the planners' backups and wall
-    time; ``status`` says whether the root task ended and how. When a child's
+    time (and reports ``budget_exhausted`` once the shared budget ran out for
+    any of them); ``status`` says whether the root task ended and how. When a child's
     planner proves its subtask infeasible, the parent rules that action out in
     its current abstract state and plans again (the failure climbs the stack
     until some level has an alternative, or reaches the root). Ruled-out
@@ -156,6 +158,8 @@ class OnlineAMDPSolver:
         finally:
             self.stats.wall_s += time.perf_counter() - t0
             self.stats.backups = self.budget.spent - self._spent_before
+            self.stats.budget_exhausted = (self.stats.budget_exhausted or self.budget.exhausted
+                                           or any(f.planner.stats.budget_exhausted for f in self.stack))
 
     @property
     def backups(self) -> int:
@@ -226,17 +230,21 @@ class OnlineAMDPSolver:
         self._ruled_out.setdefault(frame.invocation, {}).setdefault(abstract, set()).add(invocation)
         current = frame.node.project(frame.invocation.args, ground_state)
         try:
-            frame.policy = self._plan(frame.node, frame.invocation, frame.task, current)
+            frame.planner, frame.policy = self._plan(frame.node, frame.invocation, frame.task, current)
         except PlanningFailure as failure:
             self._abandon(index, ground_state, f"{reason}; then {failure}")
 
-    def _plan(self, node: AMDPNode, invocation: Invocation, task: Task, start: State) -> Policy:
+    def _plan(self, node: AMDPNode, invocation: Invocation, task: Task, start: State) -> tuple[Planner, Policy]:
         heuristic = node.heuristic(invocation.args, task) if node.heuristic else None
         excluded = self._ruled_out.get(invocation)
         domain = WithoutActions(node.domain, excluded) if excluded else node.domain
         planner = node.planner(self.budget)
         self.stats.plans += 1
-        return planner.plan(Problem(domain, task, start, node.gamma, heuristic=heuristic))
+        try:
+            policy = planner.plan(Problem(domain, task, start, node.gamma, heuristic=heuristic))
+        finally:
+            self.stats.budget_exhausted = self.stats.budget_exhausted or planner.stats.budget_exhausted
+        return planner, policy
 
     def _frame(self, invocation: Invocation, ground_state: State, parent_state: State | None) -> Frame | None:
         node = self.hierarchy.nodes[invocation.node]
@@ -249,7 +257,7 @@ class OnlineAMDPSolver:
                 return None
             raise PlanningFailure(f"subtask {invocation} ended as soon as it began: "
                                   "the parent's abstract model disagrees with its termination set")
-        frame = Frame(invocation, node, task, self._plan(node, invocation, task, start), parent_state)
+        frame = Frame(invocation, node, task, *self._plan(node, invocation, task, start), parent_state)
         self.stack.append(frame)
         if self.on_push is not None:
             self.on_push(self.stack)

@@ -205,7 +205,11 @@ class MAXQQ:
     # --- learning -------------------------------------------------------------------------------------------------
 
     def learn(self) -> None:
-        """Run learning episodes from ``start(rng)`` until the budget (or the episode count) is spent."""
+        """Run learning episodes from ``start(rng)`` until the budget (or the episode count) is spent.
+
+        ``stats.budget_exhausted`` then says whether the budget, not the
+        episode count, ended the learning.
+        """
         self.learned = True
         episodes = 0
         while not self.budget.exhausted and (self.episodes is None or episodes < self.episodes):
@@ -222,6 +226,7 @@ class MAXQQ:
                 self.learning_steps += self._steps
         self.stats.trials += episodes
         self.stats.plans += 1
+        self.stats.budget_exhausted = self.stats.budget_exhausted or self.budget.exhausted
 
     def _maxq_q(self, inv: Invocation, state: State, ancestors: list[Invocation]) -> tuple[list, State]:
         """Table 4 of Dietterich (2000): run ``inv`` from ``state``; return the observations it visited

@@ -52,6 +52,7 @@ class AStar(Planner):
                 if problem.is_terminal(s):
                     continue
                 if self.budget.exhausted:
+                    self.stats.budget_exhausted = True
                     return None
                 self._spend(1)
                 for a, outs in problem.outcomes(s):

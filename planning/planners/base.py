@@ -25,18 +25,25 @@ class PlanningFailure(RuntimeError):
 
 @dataclass
 class PlannerStats:
-    """What a planner spent: backups, wall time, trials (for trial-based planners)."""
+    """What a planner spent: backups, wall time, trials (for trial-based planners).
+
+    ``budget_exhausted`` reports that the backup budget ran out while the
+    planner planned, so it may have stopped short of its own convergence
+    test and answers with the best policy it had (anytime).
+    """
 
     backups: int = 0
     wall_s: float = 0.0
     trials: int = 0
     plans: int = 0
+    budget_exhausted: bool = False
 
     def add(self, other: "PlannerStats") -> None:
         self.backups += other.backups
         self.wall_s += other.wall_s
         self.trials += other.trials
         self.plans += other.plans
+        self.budget_exhausted = self.budget_exhausted or other.budget_exhausted
 
 
 class BackupBudget:
@@ -84,6 +91,8 @@ class Planner(ABC):
     def _spend(self, n: int = 1) -> None:
         self.budget.spend(n)
         self.stats.backups += n
+        if self.budget.exhausted:
+            self.stats.budget_exhausted = True
 
 
 class Timer:

@@ -96,6 +96,7 @@ class ValueIteration(Planner):
         updated = owner[starts]
         for _ in range(self.max_sweeps):
             if self.budget.remaining < len(updated):
+                self.stats.budget_exhausted = True  # a sweep backs up every state or none
                 break
             q = rewards + problem.gamma * (transition @ values)
             new = np.maximum.reduceat(q, starts)
