@@ -1,7 +1,5 @@
 """Fickle Taxi: the model, its rewards, the AMDP hierarchy and the scenario."""
 
-import os
-
 import numpy as np
 import pytest
 
