@@ -5,7 +5,8 @@ one of its output ports; the logger publishes at the command period (the
 Turtlebot's 50 ms) and records, for every publication, the sim time, the
 wall time and the value. :func:`run_paced` runs it at a target real-time
 rate and returns a :class:`RateReport`: the sim-time periods (exactly the
-configured one, by construction of Drake's periodic events), the wall-clock
+configured one by construction of Drake's periodic events, so not reported
+as a finding), the wall-clock
 jitter of the publications against their schedule, and the deadline misses
 (a publication later than one period behind its wall-clock schedule).
 """
@@ -14,12 +15,15 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder, EventStatus, LeafSystem
 
-from .handed_on import HandedOn
+from ..planning.deferred import FineSwitchInterval
+from .log import Log
 
 
 class CommandLogger(LeafSystem):
@@ -33,31 +37,17 @@ class CommandLogger(LeafSystem):
         super().__init__()
         self.period = period
         self.DeclareVectorInputPort("command", size)
-        self._log = self.DeclareAbstractState(_log_value())
+        self._log = self.DeclareAbstractState(AbstractValue.Make(Log()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(period, 0.0, self._record)
 
     def _record(self, context, state) -> EventStatus:
-        log: _Log = context.get_abstract_state(self._log).get_value()
-        log.claim()
-        log.rows.append((context.get_time(), time.perf_counter(), *self.get_input_port().Eval(context)))
-        state.get_mutable_abstract_state(self._log).set_value(log)
+        log: Log = context.get_abstract_state(self._log).get_value()
+        row = (context.get_time(), time.perf_counter(), *self.get_input_port().Eval(context))
+        state.get_mutable_abstract_state(self._log).set_value(log.append(row))
         return EventStatus.Succeeded()
 
     def rows(self, root_context) -> np.ndarray:
-        return np.asarray(self.GetMyContextFromRoot(root_context).get_abstract_state(self._log).get_value().rows)
-
-
-class _Log(HandedOn):
-    """An append-only record handed on from state to state (:mod:`.handed_on`)."""
-
-    def __init__(self) -> None:
-        self.rows: list[tuple[float, ...]] = []
-
-
-def _log_value():
-    from pydrake.common.value import AbstractValue
-
-    return AbstractValue.Make(_Log())
+        return np.asarray(list(self.GetMyContextFromRoot(root_context).get_abstract_state(self._log).get_value()))
 
 
 def with_command_logger(diagram: Diagram, port: str, period: float) -> tuple[Diagram, CommandLogger]:
@@ -82,10 +72,6 @@ class RateReport:
     measured_realtime_factor: float
 
     @property
-    def sim_period_exact(self) -> bool:
-        return bool(np.allclose(self.sim_periods, self.period, rtol=0, atol=1e-9))
-
-    @property
     def deadline_misses(self) -> int:
         return int(np.sum(self.lateness_s > self.period))
 
@@ -98,14 +84,24 @@ class RateReport:
 
 
 def run_paced(diagram: Diagram, logger: CommandLogger, duration: float, context=None,
-              realtime_rate: float = 1.0) -> RateReport:
-    """Run ``duration`` s of sim time paced at ``realtime_rate`` and report on every logged publication."""
+              realtime_rate: float = 1.0, on_period: Callable | None = None) -> RateReport:
+    """Run ``duration`` s of sim time paced at ``realtime_rate`` and report on every logged publication.
+
+    ``on_period(context)``, when given, runs after every logger period (a
+    scripted person moving a block, say); its own time counts against the pace.
+    """
     simulator = Simulator(diagram, context) if context is not None else Simulator(diagram)
     simulator.set_target_realtime_rate(realtime_rate)
     simulator.Initialize()
     start_sim = simulator.get_context().get_time()
     wall0 = time.perf_counter()
-    simulator.AdvanceTo(start_sim + duration)
+    with FineSwitchInterval():
+        if on_period is None:
+            simulator.AdvanceTo(start_sim + duration)
+        else:
+            while simulator.get_context().get_time() < start_sim + duration - 1e-9:
+                simulator.AdvanceTo(min(start_sim + duration, simulator.get_context().get_time() + logger.period))
+                on_period(simulator.get_context())
     wall = time.perf_counter() - wall0
     rows = logger.rows(simulator.get_context())
     sim_t, wall_t = rows[:, 0], rows[:, 1]

@@ -11,7 +11,7 @@ from pydrake.systems.framework import DiagramBuilder
 from groundplan.models import PACKAGE_XML
 from groundplan.robots.turtlebot import groundplan_parser
 from groundplan.systems.cleanup_world import world_sdf
-from groundplan.systems.turtlebot_scenario import load_scenario
+from groundplan.systems.scenario import load_scenario
 
 MODELS = PACKAGE_XML.parent
 MODEL_FILES = sorted(p for p in MODELS.rglob("*") if p.suffix in (".sdf", ".urdf"))
@@ -45,4 +45,4 @@ def test_model_file_parses_by_package_url_and_simulates(path: Path):
 
 def test_generated_world_parses_and_simulates():
     scenario = load_scenario()
-    _simulate(lambda plant: groundplan_parser(plant).AddModelsFromString(world_sdf(scenario), "sdf"))
+    _simulate(lambda plant: groundplan_parser(plant).AddModelsFromString(world_sdf(scenario.world_data), "sdf"))

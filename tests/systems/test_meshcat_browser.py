@@ -36,16 +36,16 @@ COLOURS = {"blue": BLUE, "red": RED, "green": GREEN, "yellow": YELLOW}
 
 @pytest.fixture(scope="module")
 def station_meshcat():
-    from pydrake.geometry import Meshcat
+    from pydrake.geometry import Meshcat, MeshcatParams
 
-    from groundplan.systems.turtlebot_scenario import load_scenario
-    from groundplan.systems.turtlebot_station import build_station
+    from groundplan.systems.scenario import load_scenario
+    from groundplan.systems.station import build_station
 
-    meshcat = Meshcat()
+    meshcat = Meshcat(MeshcatParams(host="127.0.0.1"))
     scenario = load_scenario()
     station = build_station(scenario, meshcat=meshcat)
     context = station.create_context()
-    xmin, ymin, xmax, ymax = scenario.bounds
+    xmin, ymin, xmax, ymax = scenario.world_data.bounds
     cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
     # Straight down from 0.8 x the map's width (Meshcat's 75-degree camera then frames the map);
     # the 1 cm offset in y fixes the view's "up" to +y.

@@ -1,0 +1,175 @@
+"""``groundplan demo``: a robot in a Drake world, given a goal, a formula or typed commands, live in Meshcat."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, List, Optional
+
+import numpy as np
+import typer
+
+from ..console import console, fail
+from . import Apps
+
+if TYPE_CHECKING:
+    from ..planning.task_spec import TaskSpec
+    from ..systems.scenario import Scenario
+
+SCENARIO_HELP = "An embedded scenario by name (cleanup-3room, cleanup-4room) or a scenario YAML file."
+ROBOT_HELP = "Swap the scenario's robot (turtlebot); a robot that does not fit the world is refused."
+
+
+def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
+    """The named or given scenario; a bad one exits 2 with the file and key named."""
+    from ..systems.scenario import load_scenario
+    from ..systems.world import ScenarioError
+
+    try:
+        return load_scenario(name, robot=robot)
+    except ScenarioError as err:
+        fail(str(err), 2)
+
+
+def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Optional[str],
+                    model: Optional[Path]) -> list["TaskSpec"]:
+    """Each command's task spec from the chosen grounder, printed; unsure or unbindable: exit 1."""
+    from ..grounding.default_models import GrounderError, grounder_for
+    from ..grounding.lifting import BindingError, bind_goal
+    from ..grounding.model_file import ModelFileError
+    from ..planning.task_spec import GoalSpec
+    from ..systems.state_projection import state_template
+
+    try:
+        grounder = grounder_for(grounder_kind, model)
+    except (GrounderError, ModelFileError) as err:
+        fail(str(err), 2)
+    world_state = state_template(scenario.world_data)
+    specs = []
+    for text in commands:
+        grounding = grounder.ground(text, world_state)
+        for label, value in grounding.rows():
+            console.print(f"  {label:>13}: {value}")
+        if grounding.unsure:
+            fail(f"the {grounder.kind} grounder is unsure of {text!r} ({grounding.unsure_reason}); "
+                 "the robot does not move. Say it another way.", 1)
+        if isinstance(grounding.spec, GoalSpec) and grounding.spec.step is None:
+            try:
+                bind_goal(grounding.spec, world_state)
+            except BindingError as err:
+                fail(f"{text!r}: {err}; the robot does not move", 1)
+        specs.append(grounding.spec)
+    return specs
+
+
+def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gltl: Optional[float],
+               commands: List[str], grounder: Optional[str], model: Optional[Path]) -> list["TaskSpec"]:
+    """The specs the demo runs, from exactly one of --goal, --ltl, --command (default: the scenario's task)."""
+    from ..planning.task_spec import TaskSpecError, parse_formula_spec, parse_goal
+
+    given = [name for name, value in (("--goal", goal), ("--ltl", ltl), ("--command", commands)) if value]
+    if len(given) > 1:
+        fail(f"give one of --goal, --ltl, --command, not {' and '.join(given)}", 2)
+    try:
+        if goal:
+            return [parse_goal(goal)]
+        if ltl:
+            labels = tuple(scenario.world_data.labels) or None
+            return [parse_formula_spec(ltl, labels, "gltl" if gltl else "exact", gltl or 0.99)]
+    except (TaskSpecError, ValueError) as err:
+        fail(f"{'--goal' if goal else '--ltl'}: {err}", 2)
+    if commands:
+        return ground_commands(scenario, commands, grounder, model)
+    return [scenario.task_spec()]
+
+
+def demo(
+    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    robot: Optional[str] = typer.Option(None, "--robot", metavar="NAME", help=ROBOT_HELP),
+    command: List[str] = typer.Option([], "--command", "-c", metavar="TEXT",
+                                      help="A command in English, grounded by --grounder/--model; repeat to run several in turn."),
+    grounder: Optional[str] = typer.Option(None, "--grounder", metavar="KIND",
+                                           help="classifier (default) or seq2seq; the default model trains once and is cached."),
+    model: Optional[Path] = typer.Option(None, "--model", metavar="FILE", help="A trained grounding model file (its kind is read from it)."),
+    goal: Optional[str] = typer.Option(None, "--goal", "-g", metavar="GOAL",
+                                       help="A goal, lifted or grounded (blockInRoom block0 roomIsBlue), or goNorth/..."),
+    ltl: Optional[str] = typer.Option(None, "--ltl", metavar="FORMULA", help="An LTL formula over the world's room letters (& F B G ! R)."),
+    gltl: Optional[float] = typer.Option(None, "--gltl", metavar="MU", help="Plan --ltl as GLTL with this mu."),
+    seed: Optional[int] = typer.Option(None, "--seed", "-s", metavar="SEED", min=0,
+                                       help="Random robot start (and block placement) instead of the scenario's."),
+    perturb: bool = typer.Option(False, "--perturb", help="Mid-push, lift the block out of the prongs and put it elsewhere."),
+    headless: bool = typer.Option(False, "--headless", help="No Meshcat; just simulate and report."),
+    realtime: Optional[bool] = typer.Option(None, "--realtime/--fast",
+                                            help="Pace the simulation to wall clock (default: on with Meshcat, off headless)."),
+    meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", metavar="HOST",
+                                     help="Interface Meshcat listens on ('*' for every interface)."),
+    out: Path = typer.Option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
+) -> None:
+    """A robot carries out a task in Drake: grounding, AMDP or LTL planning, OMPL and ruckig, live in Meshcat.
+
+    Builds the station of the scenario's robot in its world, prints the
+    Meshcat URL, runs the task (the scenario's, a --goal, an --ltl formula,
+    or each --command in turn, grounded by a trained model) printing every
+    change of the task stack, reports success, and writes OUT/replay.html (a
+    self-contained Meshcat replay) and OUT/trajectory.png. Exit 0 on
+    success, 1 when the task failed or a command was not understood, 2 on bad input.
+    """
+    from ..systems.episode import random_starts, run_episode
+    from ..systems.trajectory_plot import draw_episode
+
+    scenario = load_scenario_or_exit(scenario_name, robot)
+    if out.exists() and not out.is_dir():
+        fail(f"--out {out} is a file, not a folder", 2)
+    specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
+    if seed is not None:
+        red = tuple(room for letter, room in scenario.world_data.labels.items() if letter == "R")
+        scenario = random_starts(scenario, seed, robot_outside=red if ltl or grounder == "seq2seq" else ())
+    meshcat = None
+    if not headless:
+        from pydrake.geometry import Meshcat, MeshcatParams
+
+        meshcat = Meshcat(MeshcatParams(host=meshcat_host))
+        xmin, ymin, xmax, ymax = scenario.world_data.bounds
+        cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
+        meshcat.SetCameraPose([cx, cy - 1.6, 3.4], [cx, cy, 0.0])
+        console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
+    realtime = (not headless) if realtime is None else realtime
+    s = scenario.start
+    console.print(f"scenario {scenario.name}: {scenario.robot} in world {scenario.world_data.name}, "
+                  f"start ({s.x:.2f}, {s.y:.2f}) m")
+    out.mkdir(parents=True, exist_ok=True)
+
+    def show_task(index: int, spec) -> None:
+        console.print(f"task {index + 1}/{len(specs)}: [bold]{spec.kind} {spec}[/bold]"
+                      + ("  (with perturbation)" if perturb else ""))
+
+    def show(t: float, stack: tuple[str, ...]) -> None:
+        console.print(f"  {t:6.2f} s  " + ("  >  ".join(stack) if stack else "(the task has ended)"))
+
+    report = run_episode(scenario, seed=seed or 0, perturb=perturb, meshcat=meshcat, realtime=realtime, specs=specs,
+                         record_html=str(out / "replay.html") if meshcat is not None else None, on_stack=show,
+                         on_task=show_task)
+    if report.perturbed_at is not None:
+        console.print(f"  (the block was moved by hand at {report.perturbed_at:.2f} s)")
+    for result in report.tasks:
+        verdict = "[green]success[/green]" if result.success else "[red]failure[/red]"
+        console.print(f"{verdict}: {result.spec}: {result.reason} at {result.ended_at:.1f} s")
+    console.print(f"{report.sim_s:.1f} s of sim time in {report.wall_s:.1f} s wall (real-time factor "
+                  f"{report.realtime_factor:.2f}); planner tick median {np.median(report.tick_ms):.2f} ms, "
+                  f"p99 {np.percentile(report.tick_ms, 99):.2f} ms; {report.plan_waits} control ticks held for a plan")
+    for failure in report.failures:
+        console.print(f"  skill failure: {failure}")
+    draw_episode(scenario, report, out / "trajectory.png")
+    console.print(f"saved {out / 'trajectory.png'}" + (f" and {out / 'replay.html'}" if meshcat is not None else ""))
+    if not report.success:
+        raise typer.Exit(1)
+
+
+def register(apps: Apps) -> None:
+    apps.root.command("demo", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan demo[/cyan]\n\n"
+        "  [cyan]groundplan demo --command \"take the chair to the blue room\"[/cyan]\n\n"
+        "  [cyan]groundplan demo --perturb --seed 3[/cyan]\n\n"
+        "  [cyan]groundplan demo --scenario cleanup-4room --ltl \"& F B G ! R\"[/cyan]\n\n"
+        "  [cyan]groundplan demo --scenario cleanup-4room --grounder seq2seq "
+        "--command \"go to the blue room but avoid the red room\"[/cyan]"))(demo)

@@ -1,0 +1,163 @@
+"""``groundplan bench turtlebot`` (seeded episodes, a paced rate test) and ``groundplan bench commands``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich import box
+from rich.progress import Progress
+from rich.table import Table
+
+from ..console import console, fail
+from . import Apps
+from .demo import SCENARIO_HELP, load_scenario_or_exit
+
+
+def _summarise(label: str, reports: list) -> dict:
+    ticks = np.concatenate([r.tick_ms for r in reports])
+    return {
+        "condition": label, "episodes": len(reports), "successes": sum(r.success for r in reports),
+        "success_rate": float(np.mean([r.success for r in reports])),
+        "sim_s_median": float(np.median([r.sim_s for r in reports])),
+        "wall_s_median": float(np.median([r.wall_s for r in reports])),
+        "realtime_factor_median": float(np.median([r.realtime_factor for r in reports])),
+        "tick_ms_median": float(np.median(ticks)), "tick_ms_p99": float(np.percentile(ticks, 99)),
+        "plan_waits_median": float(np.median([r.plan_waits for r in reports])),
+        "failed_seeds": [i for i, r in enumerate(reports) if not r.success],
+    }
+
+
+def _check_json_path(path: Optional[Path]) -> None:
+    if path is not None and path.is_dir():
+        fail(f"--json {path} is a folder; give a file path", 2)
+
+
+def _write_json(path: Optional[Path], result: dict, seeds: dict) -> None:
+    if path is None:
+        return
+    from ..provenance import provenance
+
+    result["provenance"] = provenance(seeds)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2))
+    console.print(f"wrote {path}")
+
+
+def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
+    """The whole station paced at real-time rate 1.0 for ``seconds``, every command timed; with
+    ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
+    from ..robots.turtlebot import body_pose_2d
+    from ..robots.turtlebot_skills import PushBlock
+    from ..systems.episode import _perturb_target
+    from ..systems.rate_harness import run_paced, with_command_logger
+    from ..systems.scenario import Perturbation
+    from ..systems.station import build_station
+
+    if scenario.perturbation is None:
+        scenario = scenario.replace(perturbation=Perturbation())
+    station = build_station(scenario)
+    paced, logger = with_command_logger(station.diagram, "command", 1.0 / station.robot.control_rate_hz)
+    context = paced.CreateDefaultContext()
+    paced.GetInputPort("task").FixValue(context, scenario.task_spec())
+    station.set_blocking(context, False)
+    moved: list[float] = []
+    after = scenario.perturbation.after_push_s
+
+    def person(root) -> None:
+        skill = station.executor.memory(root).skill
+        if perturb and not moved and isinstance(skill, PushBlock) and skill.phase == "push" \
+                and skill.pushed_for(root.get_time()) >= after:
+            plant_context = station.plant.GetMyContextFromRoot(root)
+            robot = body_pose_2d(station.plant.EvalBodyPoseInWorld(plant_context, station.plant.GetBodyByName("base")))
+            block = body_pose_2d(station.plant.EvalBodyPoseInWorld(plant_context, station.plant.GetBodyByName("block")))
+            x, y = _perturb_target(scenario, robot, block)
+            station.set_block_pose(root, skill.block, x, y, 0.0)
+            moved.append(root.get_time())
+
+    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person)
+    memory = station.planner.memory(context)
+    return {"sim_seconds": seconds, "commands": report.publications, "jitter_ms": report.jitter_ms(),
+            "deadline_misses": report.deadline_misses, "achieved_realtime_rate": report.measured_realtime_factor,
+            "perturbed_at": moved[0] if moved else None, "task_done": memory.done, "task_success": memory.success,
+            "replans_after_perturbation": sum(1 for t, _ in memory.history if moved and t > moved[0])}
+
+
+def bench_turtlebot(
+    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded episodes per condition."),
+    perturb: str = typer.Option("both", "--perturb", metavar="off|on|both", help="Which conditions to run."),
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0,
+                                       help="Sim seconds of the paced rate test, with the perturbation (0: skip)."),
+    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the tables as JSON."),
+) -> None:
+    """Success rate, sim time, real-time factor and planner tick times over seeded episodes; a paced rate test.
+
+    Episode i starts the robot at a random free pose and the block at a
+    random spot of the first room (seed i); success is the task's goal in the
+    projected state and in the true poses within the scenario's sim-time
+    limit. The real-time factor is sim seconds per wall second with the LIDAR
+    (30 Hz) and the fiducial camera on; plans arrive at their modelled sim-time
+    latency. The rate test paces the whole diagram to wall clock for
+    --rate-seconds, moves the block mid-push, and times every command.
+    """
+    from ..systems.episode import random_starts, run_episode
+
+    if perturb not in ("off", "on", "both"):
+        fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
+    _check_json_path(json_path)
+    base = load_scenario_or_exit(scenario_name)
+    conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
+    rows = []
+    with Progress(console=console, transient=True) as progress:
+        for with_perturbation in conditions:
+            label = "perturbed" if with_perturbation else "nominal"
+            task = progress.add_task(label, total=episodes)
+            reports = []
+            for i in range(episodes):
+                report = run_episode(random_starts(base, i), seed=i, perturb=with_perturbation)
+                reports.append(report)
+                progress.console.print(
+                    f"  {label} seed {i:>2}: {'success' if report.success else 'FAILURE'} in {report.sim_s:5.1f} s sim, "
+                    f"{report.wall_s:5.1f} s wall" + ("" if report.success else f" ({report.reason})"))
+                progress.advance(task)
+            rows.append(_summarise(label, reports))
+    table = Table(title=f"bench turtlebot: {base.name}, {episodes} seeded episodes per condition",
+                  caption="sim s, wall s, RTF (sim s per wall s) and tick ms are medians over episodes; tick p99 "
+                          "over all planner ticks; waits: control ticks held for a pending plan", box=box.SIMPLE_HEAVY)
+    for column in ("condition", "success", "sim s", "wall s", "RTF", "tick ms", "tick p99 ms", "waits", "failed seeds"):
+        table.add_column(column, justify="left" if column in ("condition", "failed seeds") else "right")
+    for row in rows:
+        table.add_row(row["condition"], f"{row['successes']}/{row['episodes']} ({100 * row['success_rate']:.0f}%)",
+                      f"{row['sim_s_median']:.1f}", f"{row['wall_s_median']:.1f}", f"{row['realtime_factor_median']:.2f}",
+                      f"{row['tick_ms_median']:.2f}", f"{row['tick_ms_p99']:.2f}", f"{row['plan_waits_median']:.0f}",
+                      ", ".join(map(str, row["failed_seeds"])) or "-")
+    console.print(table)
+    result = {"scenario": base.name, "conditions": rows}
+    if rate_seconds > 0:
+        rate = paced_rate_test(base, rate_seconds, perturb=True)
+        jitter = rate["jitter_ms"]
+        rate_table = Table(title=f"paced rate test: {rate_seconds:.0f} s at real-time rate 1.0, 50 ms commands, "
+                                 "block moved mid-push", box=box.SIMPLE_HEAVY,
+                           caption="jitter: |wall-clock interval - 50 ms|; a deadline miss: a command later than "
+                                   "one period behind its wall-clock schedule")
+        for column in ("commands", "jitter ms", "jitter p99 ms", "jitter max ms", "deadline misses", "achieved rate",
+                       "block moved at", "task"):
+            rate_table.add_column(column, justify="right")
+        rate_table.add_row(str(rate["commands"]), f"{jitter['median']:.2f}", f"{jitter['p99']:.2f}",
+                           f"{jitter['max']:.2f}", str(rate["deadline_misses"]), f"{rate['achieved_realtime_rate']:.3f}",
+                           "-" if rate["perturbed_at"] is None else f"{rate['perturbed_at']:.1f} s",
+                           "success" if rate["task_success"] else ("failed" if rate["task_done"] else "running"))
+        console.print(rate_table)
+        result["rate_test"] = rate
+    _write_json(json_path, result, {"episodes": list(range(episodes))})
+
+
+def register(apps: Apps) -> None:
+    apps.bench.command("turtlebot", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan bench turtlebot[/cyan]\n\n"
+        "  [cyan]groundplan bench turtlebot --episodes 5 --perturb on --json out/bench/turtlebot.json[/cyan]"))(bench_turtlebot)
