@@ -1,10 +1,10 @@
 """The ``groundplan`` command line: the app, its command groups and its entry point.
 
 Every verb lives in a capability module of :mod:`groundplan.commands`
-(``demo`` in ``turtlebot``, ``watch``/``plan``/``bench planning`` in
-``planning``, ``ground``/``train``/``eval`` in ``grounding`` and
-``seq2seq``, ...), which adds it to the groups assembled here; a capability
-joins the CLI without editing this file. Output and errors go through
+(``watch``, ``plan`` and ``bench planning`` in ``commands.planning``, the
+grounding and seq2seq verbs in theirs, the robot demo and benchmarks in
+theirs), which adds it to the groups assembled here; a capability joins the
+CLI without editing this file. Output and errors go through
 :mod:`groundplan.console`.
 """
 
@@ -13,9 +13,6 @@ from __future__ import annotations
 import typer
 
 from .console import console
-# Transitional: commands/turtlebot.py still imports ``_fail`` and ``console`` from here. Delete this line
-# in the commit that makes it import ``fail`` and ``console`` from groundplan.console.
-from .console import fail as _fail  # noqa: F401
 
 #: Verbs listed first in ``groundplan --help``, in this order (the main demo, then the planner views).
 FIRST_VERBS = ("demo", "watch", "plan")
