@@ -5,7 +5,9 @@ system behind its command port), adds its sensors with their mounts and
 rates, and supplies its skill table and control rate; it says whether it
 fits a world and where it may start. :func:`groundplan.systems.station.build_station`
 builds any robot's diagram from these; Turtlebot, Baxter and Movo are three
-modules, not three stations.
+modules, not three stations. ``Scenario``, ``World`` and ``Start`` in the annotations are the
+dataclasses of :mod:`groundplan.systems.scenario` and :mod:`groundplan.systems.world` (not imported:
+the systems import the robots).
 """
 
 from __future__ import annotations
@@ -21,8 +23,6 @@ from .skills import Skill, SkillTable
 if TYPE_CHECKING:
     from pydrake.multibody.plant import MultibodyPlant
     from pydrake.systems.framework import DiagramBuilder, InputPort, OutputPort
-
-    from ..systems.scenario import Scenario, Start, World
 
 
 @dataclass(frozen=True)
