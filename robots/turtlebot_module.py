@@ -4,8 +4,12 @@ Its skill table maps the Cleanup AMDP's leaf subtasks to the skills of
 :mod:`.turtlebot_skills`: ``agentToRegion`` to :class:`Navigate`,
 ``blockToRegion`` to :class:`PushBlock` and the level-0 ``gridStep`` to
 :class:`GridStep`; where each should end is computed from the world's
-metric geometry (:class:`SkillTargets`). It fits any Cleanup World whose
-doorways are wide enough for its body.
+metric geometry (:class:`SkillTargets`). An ``agentToRegion`` leaf may
+name rooms after its target (``agentToRegion(room_blue, room_red)``, from the
+formula planner): the navigation keeps the footprint out of them, each room's
+rectangle between its wall lines becoming an obstacle for OMPL
+(:func:`keep_out_rectangle`). It fits any Cleanup World whose doorways are
+wide enough for its body.
 """
 
 from __future__ import annotations
@@ -13,10 +17,12 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
 from pydrake.math import RigidTransform
 
 from ..planning.amdp import Invocation
 from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION
+from ..planning.motion.occupancy import Footprint, Rectangle
 from ..systems.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
                                         region_of_point)
 from .base import LidarMount, RobotModel, RobotModule, TagMount
@@ -78,6 +84,33 @@ class SkillTargets:
         return [(x, y, 0.0)]
 
 
+def _footprint_distance(footprint: Footprint, pose, rect: Rectangle) -> float:
+    """Smallest distance from ``footprint``'s covering circles at ``pose`` (x, y, yaw in W) to ``rect``."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    bx, by, r = footprint.covering_columns
+    points = np.column_stack([pose[0] + c * bx - s * by, pose[1] + s * bx + c * by])
+    return float(np.min(rect.distance(points) - r))
+
+
+def keep_out_rectangle(world, room: str, footprint: Footprint, pose, margin: float,
+                       clearance: float) -> Rectangle | None:
+    """``room`` as an obstacle: its rectangle between its wall lines, grown by ``margin``.
+
+    The footprint at ``pose`` must keep the planner's ``clearance`` from it
+    (else OMPL has no valid start), so the margin shrinks when the robot is
+    already closer, down to the room's floor (its wall faces); None when the
+    footprint is on the floor already (there is no keeping out of it then).
+    """
+    r, c, h = world.layout.rooms[room], world.cell_size, world.wall_thickness / 2
+    bare = Rectangle((r.left + r.right) * c / 2, (r.bottom + r.top) * c / 2, 0.0, (r.right - r.left) * c / 2,
+                     (r.top - r.bottom) * c / 2)
+    spare = _footprint_distance(footprint, pose, bare) - clearance - 1e-3
+    grow = min(margin, spare / math.sqrt(2.0)) if spare > 0 else spare  # growing a corner costs up to sqrt 2
+    if grow <= -h:
+        return None
+    return Rectangle(bare.cx, bare.cy, 0.0, bare.half_length + grow, bare.half_width + grow)
+
+
 def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTable:
     """Leaf node name -> skill factory for the Turtlebot in ``world``."""
     walls = occupancy_map(world)
@@ -87,7 +120,11 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
 
     def navigate(leaf: Invocation, obs: Observation, seed: int):
         here = region_of_point(world, obs.robot[0], obs.robot[1])
-        return Navigate(walls, config, seed, targets.region_poses(leaf.args[0], here), default_size)
+        target, keep_out = leaf.args[0], leaf.args[1:]
+        boxes = [keep_out_rectangle(world, room, TURTLEBOT_FOOTPRINT, obs.robot, config.keep_out_margin, config.margin)
+                 for room in keep_out]
+        free = walls.with_obstacles([b for b in boxes if b is not None])
+        return Navigate(free, config, seed, targets.region_poses(target, here), default_size)
 
     def push(leaf: Invocation, obs: Observation, seed: int):
         block, target = leaf.args

@@ -45,6 +45,7 @@ class SkillConfig:
     push_margin: float = 0.01
     approach_clearance: float = 0.05
     door_lead_in: float = 0.25
+    keep_out_margin: float = 0.02
     plan_edge_checks: int = 1500
     plan_time_s: float = 5.0
     engage_distance: float = 0.16
