@@ -121,8 +121,14 @@ def demo(
         fail(f"--out {out} is a file, not a folder", 2)
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
     if seed is not None:
-        red = tuple(room for letter, room in scenario.world_data.labels.items() if letter == "R")
-        scenario = random_starts(scenario, seed, robot_outside=red if ltl or grounder == "seq2seq" else ())
+        from ..planning.task_spec import FormulaSpec
+        from ..systems.formula_bench import formula_start, globally_forbidden
+
+        if isinstance(specs[0], FormulaSpec):
+            forbidden = globally_forbidden(scenario.world_data, specs[0].formula)
+            scenario = formula_start(scenario, seed, forbidden, outside=tuple(forbidden))
+        else:
+            scenario = random_starts(scenario, seed)
     meshcat = None
     if not headless:
         from pydrake.geometry import Meshcat, MeshcatParams

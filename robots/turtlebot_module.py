@@ -15,7 +15,7 @@ wide enough for its body.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+
 
 import numpy as np
 from pydrake.math import RigidTransform
@@ -30,9 +30,6 @@ from .skills import Observation, SkillTable
 from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
                         add_turtlebot, set_planar_pose)
 from .turtlebot_skills import BackAway, GridStep, Navigate, PushBlock, SkillConfig
-
-if TYPE_CHECKING:
-    from ..systems.scenario import Scenario
 
 GRID_STEP = "gridStep"
 """The leaf of a level-0 step goal (``goNorth``): one grid action, a quarter turn and a one-cell move."""

@@ -24,7 +24,8 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle
-from ..planning.motion.paths import Path, PathPlanningFailure, plan_path, wrap_angle
+from ..planning.motion.paths import Path, PathPlanningFailure, plan_path
+from ..planning.motion.se2 import wrap_angle
 from ..planning.motion.timing import TimedPath, time_path
 from ..planning.motion.tracking import StraightLineController, TurnController, UnicycleTracker
 from ..planning.deferred import deferred_call

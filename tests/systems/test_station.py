@@ -143,7 +143,9 @@ def test_a_goal_naming_a_missing_room_ends_the_episode_with_the_reason():
 
 
 def test_a_spec_kind_without_a_planner_is_reported():
-    report = run_episode(SCENARIO.replace(max_sim_s=5.0), seed=0, specs=[parse_formula_spec("F B", ("B",))])
-    if "formula" in build_station(SCENARIO).planner.kinds:
-        pytest.skip("this station plans formulas")
+    unlabelled = dataclasses.replace(SCENARIO.world_data, labels={})
+    unlabelled.layout = SCENARIO.world_data.layout
+    scenario = SCENARIO.replace(max_sim_s=5.0, world_data=unlabelled)
+    assert "formula" not in build_station(scenario).planner.kinds
+    report = run_episode(scenario, seed=0, specs=[parse_formula_spec("F B", ("B",))])
     assert not report.success and "not a formula" in report.reason
