@@ -50,9 +50,7 @@ def _write_json(path: Optional[Path], result: dict, seeds: dict) -> None:
 def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     """The whole station paced at real-time rate 1.0 for ``seconds``, every command timed; with
     ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
-    from ..robots.turtlebot import body_pose_2d
-    from ..robots.turtlebot_skills import PushBlock
-    from ..systems.episode import _perturb_target
+    from ..systems.episode import move_block_if_due
     from ..systems.rate_harness import run_paced, with_command_logger
     from ..systems.scenario import Perturbation
     from ..systems.station import build_station
@@ -65,18 +63,12 @@ def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     paced.GetInputPort("task").FixValue(context, scenario.task_spec())
     station.set_blocking(context, False)
     moved: list[float] = []
-    after = scenario.perturbation.after_push_s
 
     def person(root) -> None:
-        skill = station.executor.memory(root).skill
-        if perturb and not moved and isinstance(skill, PushBlock) and skill.phase == "push" \
-                and skill.pushed_for(root.get_time()) >= after:
-            plant_context = station.plant.GetMyContextFromRoot(root)
-            robot = body_pose_2d(station.plant.EvalBodyPoseInWorld(plant_context, station.plant.GetBodyByName("base")))
-            block = body_pose_2d(station.plant.EvalBodyPoseInWorld(plant_context, station.plant.GetBodyByName("block")))
-            x, y = _perturb_target(scenario, robot, block)
-            station.set_block_pose(root, skill.block, x, y, 0.0)
-            moved.append(root.get_time())
+        if perturb and not moved:
+            when = move_block_if_due(station, root)
+            if when is not None:
+                moved.append(when)
 
     report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person)
     memory = station.planner.memory(context)

@@ -80,7 +80,7 @@ def _goal_regions(station: Station, spec: TaskSpec) -> list[tuple[str, str]]:
 def _perturb_target(scenario: Scenario, robot: np.ndarray, block: np.ndarray) -> tuple[float, float]:
     """Where the person puts the block: the given point, or the spot of its room farthest from the robot
     (0.1 m farther from the walls than :data:`BLOCK_CLEARANCE`)."""
-    p = scenario.perturbation
+    p = scenario.perturbation or Perturbation()
     if p.x is not None and p.y is not None:
         return p.x, p.y
     world = scenario.world_data
@@ -95,6 +95,25 @@ def _perturb_target(scenario: Scenario, robot: np.ndarray, block: np.ndarray) ->
     far = np.hypot(candidates[:, 0] - robot[0], candidates[:, 1] - robot[1])
     x, y = candidates[int(np.argmax(far))]
     return float(x), float(y)
+
+
+def move_block_if_due(station: Station, root_context) -> float | None:
+    """Figure 3.6's person: once the robot has pushed a block for the scenario's ``after_push_s``, lift it
+    out of the prongs and put it elsewhere (:func:`_perturb_target`); returns when it happened, else None."""
+    skill = station.executor.memory(root_context).skill
+    after = (station.scenario.perturbation or Perturbation()).after_push_s
+    now = root_context.get_time()
+    if not (isinstance(skill, PushBlock) and skill.phase == "push" and skill.pushed_for(now) >= after):
+        return None
+    plant = station.plant
+    plant_context = plant.GetMyContextFromRoot(root_context)
+    base = plant.GetBodyByName(station.robot_model.base_body, station.robot_model.instance)
+    block_body = plant.GetBodyByName("block", plant.GetModelInstanceByName(skill.block))
+    robot = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, base))
+    block = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, block_body))
+    x, y = _perturb_target(station.scenario, robot, block)
+    station.set_block_pose(root_context, skill.block, x, y, 0.0)
+    return now
 
 
 def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshcat: Meshcat | None = None,
@@ -146,12 +165,8 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
                 break
             if memory.done and finished_at is None:
                 finished_at = context.get_time()
-            if (perturb and perturbed_at is None and isinstance(skill, PushBlock) and skill.phase == "push"
-                    and skill.pushed_for(context.get_time()) >= scenario.perturbation.after_push_s):
-                block = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, block_bodies[skill.block]))
-                x, y = _perturb_target(scenario, robot, block)
-                station.set_block_pose(context, skill.block, x, y, 0.0)
-                perturbed_at = context.get_time()
+            if perturb and perturbed_at is None:
+                perturbed_at = move_block_if_due(station, context)
         memory = station.planner.memory(context)
         truth = memory.success
         for entity, region in _goal_regions(station, spec) if memory.error is None else []:
@@ -207,7 +222,6 @@ def random_starts(scenario: Scenario, seed: int, block_room: str | None = None,
         if blocks and math.hypot(rx - blocks[0].x, ry - blocks[0].y) < 0.45:
             continue
         placed = dataclasses.replace(world, blocks=blocks)
-        placed.layout = world.layout
         start = Start(float(rx), float(ry), math.degrees(float(yaw)))
         if module.check_start(placed, start, margin=0.03) is None:
             return scenario.replace(start=start, world_data=placed)

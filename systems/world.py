@@ -14,6 +14,7 @@ fits can work in one.
 """
 
 # No `from __future__ import annotations`: Drake's yaml_load_typed needs real type objects.
+import functools
 import math
 import typing
 from dataclasses import dataclass, field
@@ -110,8 +111,12 @@ class World:
     labels: typing.Dict[str, str] = field(default_factory=dict)
     overhead_camera: OverheadCamera = field(default_factory=OverheadCamera)
 
-    def __post_init__(self) -> None:
-        self.layout = None
+    @functools.cached_property
+    def layout(self) -> CleanupLayout:
+        """The grid Cleanup layout of the rooms and doors; raises ``ConfigurationError`` for a bad one."""
+        first = self.rooms[0]
+        return CleanupLayout(CleanupConfig(rooms=self.room_specs(), doors=self.door_specs(), objects=(),
+                                           agent=AgentSpec(first.left + 1, first.bottom + 1)))
 
     @property
     def bounds(self) -> tuple[float, float, float, float]:
@@ -170,7 +175,7 @@ def positive(where: str, **values: float) -> None:
 
 
 def validate_world(world: World, where: str) -> None:
-    """Grid layout, sizes and block placement; sets ``world.layout`` (the grid Cleanup layout)."""
+    """Grid layout, sizes, labels and block placement."""
     positive(where, cell_size=world.cell_size, wall_thickness=world.wall_thickness, wall_height=world.wall_height,
               door_width=world.door_width)
     if world.overhead_camera.camera_mode not in ("geometric", "image"):
@@ -180,11 +185,8 @@ def validate_world(world: World, where: str) -> None:
         raise ScenarioError(f"{where}: door_width {world.door_width} m is wider than two cells")
     if not world.rooms:
         raise ScenarioError(f"{where}: rooms: a world needs at least one room")
-    first = world.rooms[0]
-    config = CleanupConfig(rooms=world.room_specs(), doors=world.door_specs(), objects=(),
-                           agent=AgentSpec(first.left + 1, first.bottom + 1))
     try:
-        world.layout = CleanupLayout(config)
+        world.layout
     except ConfigurationError as err:
         raise ScenarioError(f"{where}: layout: {err}") from None
     for letter, room in world.labels.items():

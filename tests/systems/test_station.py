@@ -29,7 +29,6 @@ def _drive(command, seconds, robot, block_xy):
     """Simulate the plant and servo alone with a fixed (v, omega) command (the planner has no task)."""
     world = SCENARIO.world_data
     placed = dataclasses.replace(world, blocks=[dataclasses.replace(world.blocks[0], x=block_xy[0], y=block_xy[1])])
-    placed.layout = world.layout
     station = build_station(SCENARIO.replace(start=robot, world_data=placed))
     context = station.diagram.CreateDefaultContext()
     station.set_task(context, None)
@@ -144,7 +143,6 @@ def test_a_goal_naming_a_missing_room_ends_the_episode_with_the_reason():
 
 def test_a_spec_kind_without_a_planner_is_reported():
     unlabelled = dataclasses.replace(SCENARIO.world_data, labels={})
-    unlabelled.layout = SCENARIO.world_data.layout
     scenario = SCENARIO.replace(max_sim_s=5.0, world_data=unlabelled)
     assert "formula" not in build_station(scenario).planner.kinds
     report = run_episode(scenario, seed=0, specs=[parse_formula_spec("F B", ("B",))])
