@@ -1,8 +1,8 @@
-"""Planning off the control tick: plan requests run on a worker thread, results arrive in sim time.
+"""Planning off the control tick: plan requests run on a worker, results arrive in sim time.
 
 A control tick must never wait for OMPL or an AMDP. A system that needs a
 plan calls :func:`deferred_call` inside a *transaction* (:class:`Transaction`):
-the first time, the call is submitted to the process's :class:`PlanWorker`
+the first time, the call is submitted to the :class:`PlanWorker`'s process
 and :class:`PlanPending` is raised; the system then discards what the
 transaction changed, holds its output (the robot stands still) and keeps the
 request and the inputs that led to it in its Context state. On each later
@@ -31,18 +31,37 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from .plan_process import PlanProcess
+
 _WORKER: "PlanWorker | None" = None
 _WORKER_LOCK = threading.Lock()
 
 
 class PlanWorker:
-    """One background thread that runs plan requests in submission order."""
+    """Runs plan requests in submission order: on a background thread, or in a worker process.
+
+    Motion planning (:func:`deferred_call`) goes to the process: OMPL's
+    ``solve`` keeps Python's global interpreter lock for the whole search
+    (its validity checks are Python callables), so on a thread it would stop
+    the control loop for as long as it plans. Its requests are pure
+    functions of picklable arguments. Work on live Python objects (the AMDP's
+    solver, closures and all) runs on the thread (:meth:`submit`), which
+    gives the lock up every few hundred microseconds.
+    """
 
     def __init__(self) -> None:
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="groundplan-planner")
+        self._thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="groundplan-planner")
+        self._process: PlanProcess | None = None
 
     def submit(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Future:
-        return self._pool.submit(fn, *args, **kwargs)
+        """``fn(*args, **kwargs)`` on the planner thread."""
+        return self._thread.submit(fn, *args, **kwargs)
+
+    def submit_to_process(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Future:
+        """``fn(*args, **kwargs)`` in the planner process (:mod:`.plan_process`, started on first use)."""
+        if self._process is None:
+            self._process = PlanProcess()
+        return self._process.submit(fn, *args, **kwargs)
 
 
 def plan_worker() -> PlanWorker:
@@ -91,7 +110,7 @@ class Transaction:
     def call(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
         index, self.calls = self.calls, self.calls + 1
         if index == len(self.pending):
-            future = plan_worker().submit(fn, *args, **kwargs)
+            future = plan_worker().submit_to_process(fn, *args, **kwargs)
             self.pending.append(PendingPlan(future, self.now, self.now + self.latency))
         request = self.pending[index]
         if not request.ready(self.now, self.blocking):

@@ -161,6 +161,8 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
                 on_stack(*history[shown])
                 shown += 1
             skill = station.executor.memory(context).skill
+            if memory.spec != spec:
+                continue  # the planner has not taken the new task yet (its next tick does)
             if memory.error or (memory.done and (skill is None or context.get_time() > (finished_at or 1e18) + 5.0)):
                 break
             if memory.done and finished_at is None:

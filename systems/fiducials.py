@@ -90,6 +90,7 @@ class CameraSpec:
     cx: float
     cy: float
     rate_hz: float = 30.0
+    phase_s: float = 0.0
     position_noise_std: float = 0.002
     yaw_noise_std: float = 0.005
     max_view_angle_deg: float = 75.0
@@ -170,7 +171,7 @@ class FiducialDetector(LeafSystem):
                                           renderer_name)
         self._query_port = self.DeclareAbstractInputPort("geometry_query", AbstractValue.Make(QueryObject()))
         self._detections_index = self.DeclareAbstractState(AbstractValue.Make(()))
-        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / camera.rate_hz, 0.0, self._sample)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / camera.rate_hz, camera.phase_s, self._sample)
         self.DeclareStateOutputPort("detections", self._detections_index)
 
     @property

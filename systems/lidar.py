@@ -30,7 +30,7 @@ class LidarSpec:
     """Scanner parameters; defaults follow a Hokuyo URG-04LX on a Turtlebot.
 
     `height` is the sensor's offset along the body's z axis, used when no
-    explicit mount pose X_BS is given.  Ranges closer than `range_min` or
+    explicit mount pose X_BS is given; scans are taken at `phase_s` + k / `rate_hz`.  Ranges closer than `range_min` or
     farther than `range_max` report `miss_range` (inf by default, following
     ROS REP 117: "no return").
     """
@@ -41,6 +41,7 @@ class LidarSpec:
     range_max: float = 5.6
     noise_std: float = 0.01
     rate_hz: float = 30.0
+    phase_s: float = 0.0
     height: float = 0.2
     miss_range: float = math.inf
 
@@ -97,7 +98,7 @@ class PlanarLidar(LeafSystem):
         # X_WS of the latest scan, as [R_WS row-major (9), p_WS (3)], so the
         # point cloud matches the scan even after the body has moved on.
         self._scan_pose_index = self.DeclareDiscreteState(np.concatenate([np.eye(3).ravel(), np.zeros(3)]))
-        self.DeclarePeriodicDiscreteUpdateEvent(1.0 / spec.rate_hz, 0.0, self._scan)
+        self.DeclarePeriodicDiscreteUpdateEvent(1.0 / spec.rate_hz, spec.phase_s, self._scan)
         self.DeclareStateOutputPort("ranges", self._ranges_index)
         self.DeclareAbstractOutputPort(
             "point_cloud",

@@ -93,14 +93,15 @@ class StateProjection(LeafSystem):
     (the agent and every block of the world; None until each has been seen).
     """
 
-    def __init__(self, world: "World", agent: str, tags: Mapping[int, TrackedTag], rate_hz: float):
+    def __init__(self, world: "World", agent: str, tags: Mapping[int, TrackedTag], rate_hz: float,
+                 offset_s: float = 0.0):
         super().__init__()
         self._world, self._agent = world, agent
         self._tags = dict(tags)
         self._template = state_template(world, agent)
         self.detections_port = self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
         self._index = self.DeclareAbstractState(AbstractValue.Make(ProjectedState({}, {}, None)))
-        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, 0.0, self._update)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, offset_s, self._update)
         self.DeclareStateOutputPort("projected", self._index)
 
     def _update(self, context, state) -> None:

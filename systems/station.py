@@ -11,7 +11,9 @@ The plant comes from the scenario's ``MultibodyPlantConfig``, the world
 (walls, blocks) from its world, the robot (model, drivers, sensors, skill
 table, control rate) from its robot module (:mod:`groundplan.robots`). Each
 system runs at its own rate: the projection at the camera's, the planner at
-``planner_rate_hz``, the executor at the robot's control rate. The diagram's
+``planner_rate_hz`` (half a control period after the executor's ticks), the
+executor at the robot's control rate; sensors are phase-shifted by
+:data:`SENSOR_PHASE_S`, so no other work shares an instant with a command. The diagram's
 input port ``task`` takes a typed task spec (:mod:`groundplan.planning.task_spec`);
 its outputs are ``command``, ``leaf_subtask``, ``detections`` and the robot's
 sensor outputs (``ranges``). ``meshcat=None`` builds it headless.
@@ -45,6 +47,9 @@ from .task_planner import SpecPlanner, TaskPlannerSystem
 from .world import World
 
 BLOCK_TAG_HEIGHT = 0.112
+SENSOR_PHASE_S = 0.01
+"""Sensors (LIDAR, camera, projection) sample at 0.01 s + k / rate: never at the same instant as a 20 Hz
+control tick, as unsynchronised hardware does, so a scan's cost never delays a command."""
 AGENT = "agent0"
 
 
@@ -99,7 +104,7 @@ def overhead_camera(world: World) -> CameraSpec:
     X_WC = RigidTransform(RollPitchYaw(math.pi, 0.0, -math.pi / 2), [(xmin + xmax) / 2, (ymin + ymax) / 2, cam.height_m])
     width, height = cam.camera.width, cam.camera.height
     return CameraSpec(X_WC=X_WC, width=width, height=height, fx=cam.focal_px, fy=cam.focal_px, cx=width / 2,
-                      cy=height / 2, rate_hz=cam.camera.fps, position_noise_std=cam.position_noise_std,
+                      cy=height / 2, rate_hz=cam.camera.fps, phase_s=SENSOR_PHASE_S, position_noise_std=cam.position_noise_std,
                       yaw_noise_std=cam.yaw_noise_std)
 
 
@@ -132,7 +137,7 @@ def build_station(scenario: Scenario, meshcat: Meshcat | None = None, seed: int 
     for name, mount in robot.lidar_mounts(scenario).items():
         cfg = scenario.lidar
         spec = LidarSpec(fov_deg=cfg.fov_deg, rays=cfg.rays, range_max=cfg.range_max, noise_std=cfg.noise_std,
-                         rate_hz=cfg.rate_hz, height=mount.height)
+                         rate_hz=cfg.rate_hz, phase_s=SENSOR_PHASE_S, height=mount.height)
         body = plant.GetBodyByName(mount.body, model.instance)
         lidar = builder.AddNamedSystem(f"lidar_{name}", PlanarLidar(plant, scene_graph, body, spec=spec, seed=seed))
         builder.Connect(scene_graph.get_query_output_port(), lidar.GetInputPort("geometry_query"))
@@ -152,10 +157,11 @@ def build_station(scenario: Scenario, meshcat: Meshcat | None = None, seed: int 
     tracked = {robot.tag.tag_id: TrackedTag(AGENT, robot.tag.X_BT)}
     tracked.update({b.tag_id: TrackedTag(b.name, X_block_tag) for b in world.blocks})
     projection = builder.AddNamedSystem("projection", StateProjection(world, AGENT, tracked,
-                                                                      world.overhead_camera.camera.fps))
+                                                                      world.overhead_camera.camera.fps, SENSOR_PHASE_S))
     builder.Connect(detector.GetOutputPort("detections"), projection.GetInputPort("detections"))
-    planner = builder.AddNamedSystem("planner", TaskPlannerSystem(spec_planners(scenario), scenario.planner_rate_hz,
-                                                                  scenario.planning_latency_s))
+    planner = builder.AddNamedSystem("planner", TaskPlannerSystem(
+        spec_planners(scenario), scenario.planner_rate_hz, scenario.planning_latency_s,
+        offset_s=0.5 / robot.control_rate_hz))
     builder.Connect(projection.GetOutputPort("projected"), planner.GetInputPort("state"))
     builder.ExportInput(planner.GetInputPort("task"), "task")
     executor = builder.AddNamedSystem("executor", SkillExecutor(

@@ -96,13 +96,13 @@ class PlannerMemory:
 class TaskPlannerSystem(LeafSystem):
     """Ports: ``state`` (ProjectedState), ``task`` (TaskSpec or None) in; ``leaf_subtask`` out.
 
-    Updated every ``1 / rate_hz`` s; ``latency_s`` is the modelled planning
+    Updated every ``1 / rate_hz`` s from ``offset_s``; ``latency_s`` is the modelled planning
     time (sim s) before a submitted step's result is used. Numeric parameter
     ``blocking`` (1 by default): wait for a due result (deterministic runs)
     or, when 0, pick it up once finished (paced runs).
     """
 
-    def __init__(self, planners: Mapping[str, SpecPlanner], rate_hz: float, latency_s: float):
+    def __init__(self, planners: Mapping[str, SpecPlanner], rate_hz: float, latency_s: float, offset_s: float = 0.0):
         super().__init__()
         self._planners = dict(planners)
         self._latency = latency_s
@@ -110,7 +110,7 @@ class TaskPlannerSystem(LeafSystem):
         self.task_port = self.DeclareAbstractInputPort("task", AbstractValue.Make(None))
         self._blocking = self.DeclareNumericParameter(BasicVector([1.0]))
         self._index = self.DeclareAbstractState(AbstractValue.Make(_Held(PlannerMemory(), self)))
-        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, 0.0, self._tick)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, offset_s, self._tick)
         self.DeclareAbstractOutputPort("leaf_subtask", lambda: AbstractValue.Make(None), self._calc_leaf,
                                        prerequisites_of_calc={self.abstract_state_ticket(self._index)})
 

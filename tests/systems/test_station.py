@@ -60,7 +60,7 @@ def test_port_contract_of_each_leaf_system():
     assert projection.GetOutputPort("projected") is not None
     context = station.create_context()
     Simulator(station.diagram, context).AdvanceTo(0.99)
-    assert len(station.planner.memory(context).tick_wall_s) == 10, "planner ticks at 0, 0.1, ..., 0.9 s (10 Hz)"
+    assert len(station.planner.memory(context).tick_wall_s) == 10, "planner ticks at 0.025, 0.125, ..., 0.925 s (10 Hz, half a control period late)"
     commands = station.executor.memory(context)
     assert commands.plan_waits + len(commands.log) > 0
 
