@@ -71,7 +71,12 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
         fail(f"give one of --goal, --ltl, --command, not {' and '.join(given)}", 2)
     try:
         if goal:
-            return [parse_goal(goal)]
+            from ..grounding.lifting import bind_goal
+            from ..systems.state_projection import state_template
+
+            spec = parse_goal(goal)
+            bind_goal(spec, state_template(scenario.world_data))
+            return [spec]
         if ltl:
             labels = tuple(scenario.world_data.labels) or None
             return [parse_formula_spec(ltl, labels, "gltl" if gltl else "exact", gltl or 0.99)]

@@ -1,10 +1,11 @@
-"""``groundplan bench turtlebot`` (seeded episodes, a paced rate test) and ``groundplan bench commands``."""
+"""``groundplan bench turtlebot`` (seeded episodes, a paced rate test) and ``groundplan bench commands``
+(real commands end to end)."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import numpy as np
 import typer
@@ -148,8 +149,123 @@ def bench_turtlebot(
     _write_json(json_path, result, {"episodes": list(range(episodes))})
 
 
+def bench_commands(
+    count: int = typer.Option(20, "--count", "-n", min=1, help="Commands drawn from the corpus."),
+    seed: int = typer.Option(0, "--seed", "-s", min=0, help="Seed of the draw, the training and the episodes."),
+    epochs: int = typer.Option(20, "--epochs", min=1, help="Training epochs of the Single-RNN classifier."),
+    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the results as JSON."),
+) -> None:
+    """Real corpus commands end to end in Drake: grounding accuracy and execution success, apart and together.
+
+    Draws COUNT L1/L2 commands of the shipped RSS 2017 corpus whose gold goal
+    the scenario can realise, trains the Single-RNN classifier on the rest of
+    the corpus, grounds each drawn command and runs its goal in the station.
+    """
+    from ..systems.command_bench import run_command_benchmark, summarise
+
+    _check_json_path(json_path)
+    scenario = load_scenario_or_exit(scenario_name)
+    with Progress(console=console, transient=True) as progress:
+        training = progress.add_task("training on the rest of the corpus", total=None)
+        running = progress.add_task("running commands", total=count, visible=False)
+
+        def trained() -> None:
+            progress.update(training, visible=False)
+            progress.update(running, visible=True)
+
+        def ran(run) -> None:
+            verdict = "success" if run.succeeded else "FAILURE"
+            progress.console.print(f"  {'right' if run.grounded_correctly else 'WRONG'} grounding, {verdict}: "
+                                   f"{run.text!r} -> {run.predicted}" + ("" if run.succeeded else f" ({run.reason})"))
+            progress.advance(running)
+
+        try:
+            runs = run_command_benchmark(scenario, count, seed, epochs, on_trained=trained, on_run=ran)
+        except ValueError as err:
+            fail(str(err), 2)
+    summary = summarise(runs)
+    table = Table(title=f"bench commands: {count} real RSS 2017 commands in {scenario.name}, seed {seed}",
+                  caption="grounding: the predicted goal binds to the gold goal's propositions; execution: the "
+                          "episode ends with the goal true in the projected state and the true poses",
+                  box=box.SIMPLE_HEAVY)
+    for column in ("grounding accuracy", "execution | correct grounding", "execution | executed", "end to end",
+                   "unsure"):
+        table.add_column(column, justify="right")
+    given = summary["execution_success_given_correct"]
+    table.add_row(f"{100 * summary['grounding_accuracy']:.0f}%", "-" if given is None else f"{100 * given:.0f}%",
+                  f"{100 * summary['execution_success_of_executed']:.0f}%", f"{100 * summary['end_to_end_success']:.0f}%",
+                  str(summary["unsure"]))
+    console.print(table)
+    _write_json(json_path, {"scenario": scenario.name, **summary}, {"seed": seed})
+
+
+def bench_formulas(
+    formulas: List[str] = typer.Option(["& F B G ! R", "F & C F B"], "--ltl", metavar="FORMULA",
+                                       help="A formula over the world's room letters; repeat for several."),
+    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded starts per formula."),
+    scenario_name: str = typer.Option("cleanup-4room", "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write every episode as JSON."),
+) -> None:
+    """LTL tasks in continuous space: success, satisfaction on the true trajectory, keep-out violations.
+
+    Each episode starts the robot at a seeded random pose outside the red
+    room and clear of every room the formula forbids for good; the continuous
+    trajectory's region trace is checked against the formula, and the
+    robot's footprint against the forbidden rooms' floors.
+    """
+    from ..planning.task_spec import TaskSpecError, parse_formula_spec
+    from ..systems.formula_bench import formula_benchmark
+
+    _check_json_path(json_path)
+    scenario = load_scenario_or_exit(scenario_name)
+    labels = scenario.world_data.labels
+    try:
+        specs = [parse_formula_spec(f, tuple(labels)) for f in formulas]
+    except (TaskSpecError, ValueError) as err:
+        fail(f"--ltl: {err}", 2)
+    red = tuple(room for letter, room in labels.items() if letter == "R")
+    rows = []
+    with Progress(console=console, transient=True) as progress:
+        for spec in specs:
+            task = progress.add_task(str(spec), total=episodes)
+            for seed in range(episodes):
+                rows += formula_benchmark(scenario, [spec], [seed], start_outside=red)
+                progress.advance(task)
+    table = Table(title=f"bench formulas: {scenario.name}, {episodes} seeded starts per formula", box=box.SIMPLE_HEAVY,
+                  caption="satisfied: the true trajectory's room trace satisfies the formula; violations: episodes "
+                          "whose footprint touched a forbidden room; sim and wall s are medians")
+    for column in ("formula", "success", "satisfied", "violations", "sim s", "wall s"):
+        table.add_column(column, justify="left" if column == "formula" else "right")
+    summary = []
+    for spec in specs:
+        mine = [r for r in rows if r["formula"] == str(spec)]
+        entry = {"formula": str(spec), "episodes": len(mine), "successes": sum(r["success"] for r in mine),
+                 "satisfied": sum(r["satisfied"] for r in mine),
+                 "episodes_with_violations": sum(r["violations"] > 0 for r in mine),
+                 "sim_s_median": float(np.median([r["sim_s"] for r in mine])),
+                 "wall_s_median": float(np.median([r["wall_s"] for r in mine]))}
+        summary.append(entry)
+        table.add_row(entry["formula"], f"{entry['successes']}/{len(mine)}", f"{entry['satisfied']}/{len(mine)}",
+                      str(entry["episodes_with_violations"]), f"{entry['sim_s_median']:.1f}",
+                      f"{entry['wall_s_median']:.2f}")
+    console.print(table)
+    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows},
+                {"episodes": list(range(episodes))})
+    if any(e["successes"] < e["episodes"] or e["satisfied"] < e["episodes"] for e in summary):
+        raise typer.Exit(1)
+
+
 def register(apps: Apps) -> None:
     apps.bench.command("turtlebot", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench turtlebot[/cyan]\n\n"
         "  [cyan]groundplan bench turtlebot --episodes 5 --perturb on --json out/bench/turtlebot.json[/cyan]"))(bench_turtlebot)
+    apps.bench.command("commands", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan bench commands[/cyan]\n\n"
+        "  [cyan]groundplan bench commands --count 40 --seed 1 --json out/bench/commands.json[/cyan]"))(bench_commands)
+    apps.bench.command("formulas", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan bench formulas[/cyan]\n\n"
+        "  [cyan]groundplan bench formulas --ltl \"F & Y F C\" --episodes 5 --json out/bench/formulas.json[/cyan]"))(bench_formulas)

@@ -89,8 +89,6 @@ SIGNATURES: dict[str, tuple[tuple[str, ...], ...]] = {
 }
 """Goal function -> the classes each argument may have: the Cleanup domain's propositional functions,
 the corpus's L1/L2 ``In Region`` (a room or a doorway) and the level-0 steps, which take none."""
-GOAL_ARITY = {name: len(signature) for name, signature in SIGNATURES.items()}
-"""The ``functions`` to parse a Cleanup goal with (:func:`parse_reward_function`), door functions included."""
 _BY_CLASSES: dict[tuple[str, ...], PropositionalFunction] = {
     pf.parameter_classes: pf for pf in PROPOSITIONAL_FUNCTIONS.values()}
 _DESCRIPTIONS = (("roomIs", ROOM), ("blockIs", BLOCK), ("doorJoins", DOOR))

@@ -24,12 +24,15 @@ from .ltl.formula import Formula, to_prefix
 
 AGENT_IN_ROOM, BLOCK_IN_ROOM = "agentInRoom", "blockInRoom"
 AGENT_IN_REGION, BLOCK_IN_REGION = "agentInRegion", "blockInRegion"
+AGENT_IN_DOOR, BLOCK_IN_DOOR = "agentInDoor", "blockInDoor"
 STEPS = {"goNorth": "north", "goSouth": "south", "goEast": "east", "goWest": "west"}
 """The level-0 single-step goals of the RSS 2017 corpus and the grid heading each names."""
 CLEANUP_GOAL_ARITY = {AGENT_IN_ROOM: 2, BLOCK_IN_ROOM: 2, AGENT_IN_REGION: 2, BLOCK_IN_REGION: 2,
+                      AGENT_IN_DOOR: 2, BLOCK_IN_DOOR: 2,
                       **{s: 0 for s in STEPS}}
 """Goal function name -> number of arguments in the grounded form (the Cleanup World goals of the
-RSS 2017 corpus README: ``In Room`` at L2 and L0, ``In Region`` (room or doorway) at L1)."""
+RSS 2017 corpus README: ``In Room`` at L2 and L0, ``In Region`` (room or doorway) at L1; ``In Door`` of the
+Cleanup domain)."""
 
 
 class TaskSpecError(ValueError):
@@ -143,13 +146,16 @@ class SymbolSequenceSpec:
 
 
 TaskSpec = Union[GoalSpec, FormulaSpec, SymbolSequenceSpec]
-TASK_KINDS = (GoalSpec.kind, FormulaSpec.kind, SymbolSequenceSpec.kind)
 
 
 def parse_goal(text: str, level: int | None = None,
                functions: Mapping[str, int] = CLEANUP_GOAL_ARITY) -> GoalSpec:
-    """A goal spec from its flat text (``blockInRoom block0 roomIsBlue & agentInRoom agent0 roomIsRed``)."""
-    return GoalSpec(parse_reward_function(text, grounded=True, functions=functions), level)
+    """A goal spec from its flat text (``blockInRoom block0 roomIsBlue & agentInRegion roomIsRed``).
+
+    Atoms about the agent may leave it out (the lifted form), so the number
+    of arguments is checked when the goal is bound to a world
+    (:func:`groundplan.grounding.lifting.bind_goal`)."""
+    return GoalSpec(parse_reward_function(text, grounded=False, functions=functions), level)
 
 
 def parse_formula_spec(text: str, propositions: Collection[str] | None = None, semantics: str = EXACT,

@@ -22,12 +22,12 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
+from ..grounding.lifting import bind_goal
 from ..planning.task_spec import GoalSpec, TaskSpec
 from ..robots import robot_module
 from ..robots.turtlebot import body_pose_2d
 from ..robots.turtlebot_skills import PushBlock
 from .cleanup_geometry import region_of_point
-from .goal_planner import AmdpGoalPlanner
 from .scenario import Perturbation, Scenario, Start
 from .state_projection import state_template
 from .station import AGENT, Station, build_station
@@ -73,7 +73,7 @@ def _goal_regions(station: Station, spec: TaskSpec) -> list[tuple[str, str]]:
     """(entity, region) pairs of a goal spec, for the ground-truth check (none for steps and formulas)."""
     if not isinstance(spec, GoalSpec) or spec.step is not None:
         return []
-    props = AmdpGoalPlanner(station.world.layout).bind(spec, state_template(station.world, AGENT))
+    props = bind_goal(spec, state_template(station.world, AGENT))
     return [tuple(p.arguments) for p in props]
 
 

@@ -57,14 +57,10 @@ class AmdpGoalPlanner(SpecPlanner):
     def __init__(self, layout: CleanupLayout):
         self.layout = layout
 
-    def bind(self, spec: GoalSpec, state: OOState) -> tuple[GroundedProposition, ...]:
-        """The spec's propositions for the objects of ``state``; raises ``BindingError`` (a ValueError)."""
-        return bind_goal(spec, state)
-
     def start(self, spec: GoalSpec, state: OOState):
         if spec.step is not None:
             return GridStepTask(spec, state)
-        return OnlineAMDPSolver(upper_hierarchy(self.layout, self.bind(spec, state), state))
+        return OnlineAMDPSolver(upper_hierarchy(self.layout, bind_goal(spec, state), state))
 
     def copy_task(self, task):
         """Copy the solver's stack and bookkeeping; share its hierarchy, tasks and (exact, final) policies."""

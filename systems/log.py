@@ -40,9 +40,6 @@ class Log:
             node = node._before
         return reversed(entries)
 
-    def __getitem__(self, index: int) -> Any:
-        return list(self)[index]
-
     def __deepcopy__(self, memo) -> "Log":
         return self
 

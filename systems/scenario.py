@@ -20,7 +20,7 @@ from pathlib import Path
 
 from pydrake.multibody.plant import MultibodyPlantConfig
 
-from ..planning.task_spec import TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
+from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
 from .world import MODELS, ScenarioError, World, immutable, load_world, positive, read_yaml, resolve_embedded
 
 SCENARIOS = MODELS / "scenarios"
@@ -170,4 +170,12 @@ def validate(scenario: Scenario) -> None:
     problem = module.check_start(scenario.world_data, scenario.start)
     if problem:
         raise ScenarioError(f"{where}: start: {problem}")
-    task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
+    spec = task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
+    if isinstance(spec, GoalSpec):
+        from ..grounding.lifting import BindingError, bind_goal
+        from .state_projection import state_template
+
+        try:
+            bind_goal(spec, state_template(scenario.world_data))
+        except BindingError as err:
+            raise ScenarioError(f"{where}: task: {err}") from None

@@ -37,6 +37,7 @@ from ..robots.turtlebot import add_block, set_planar_pose
 from .cleanup_geometry import region_of_point
 from .cleanup_world import add_world
 from .fiducials import CameraSpec, FiducialDetector, FiducialTag
+from .formula_planner import formula_planner
 from .goal_planner import AmdpGoalPlanner
 from .lidar import LidarSpec, PlanarLidar
 from .meshcat_overlay import MeshcatOverlay
@@ -111,8 +112,6 @@ def overhead_camera(world: World) -> CameraSpec:
 def spec_planners(scenario: Scenario) -> dict[str, SpecPlanner]:
     """One planner per kind of task spec this station can plan."""
     planners: dict[str, SpecPlanner] = {"goal": AmdpGoalPlanner(scenario.world_data.layout)}
-    from .formula_planner import formula_planner
-
     formula = formula_planner(scenario.world_data, AGENT)
     if formula is not None:
         planners[formula.kind] = formula

@@ -75,7 +75,6 @@ class PlannerMemory:
     error: str | None = None
     state_planned: OOState | None = None
     pending: PendingPlan | None = None
-    started_at: float | None = None
     history: Log = field(default_factory=Log)
     tick_wall_s: Log = field(default_factory=Log)
 
@@ -144,7 +143,7 @@ class TaskPlannerSystem(LeafSystem):
         now = context.get_time()
         if spec != memory.spec:
             memory.spec, memory.task, memory.leaf, memory.error = spec, None, None, None
-            memory.pending, memory.state_planned, memory.started_at = None, None, now
+            memory.pending, memory.state_planned = None, None
             if spec is not None and spec.kind not in self._planners:
                 memory.error = (f"this station plans {', '.join(self._planners) or 'no'} task specs, "
                                 f"not a {spec.kind} ({spec})")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from groundplan.grounding.dataset import corpus_world
-from groundplan.grounding.lifting import GOAL_ARITY, AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
+from groundplan.grounding.lifting import AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
 from groundplan.planning.domains.cleanup import AGENT, PROPOSITIONAL_FUNCTIONS, ROOM
 from groundplan.planning.oomdp import GroundedProposition, ObjectInstance, OOState
 from groundplan.planning.task_spec import Atom, GoalSpec, RewardFunction, parse_reward_function
@@ -50,7 +50,7 @@ def test_binding_follows_the_current_world():
 
 
 def _props(goal: str, world=None, level=None) -> list[str]:
-    spec = GoalSpec(parse_reward_function(goal, grounded=False, functions=GOAL_ARITY), level)
+    spec = GoalSpec(parse_reward_function(goal, grounded=False), level)
     return [str(p) for p in bind_goal(spec, corpus_world() if world is None else world)]
 
 
@@ -67,7 +67,7 @@ def _props(goal: str, world=None, level=None) -> list[str]:
     ("agentInDoor door0", ["agentInDoor agent0 door0"]),
 ])
 def test_bind_goal_accepts_ids_descriptions_and_the_unnamed_agent(goal, expected):
-    props = bind_goal(GoalSpec(parse_reward_function(goal, grounded=False, functions=GOAL_ARITY), 1), corpus_world())
+    props = bind_goal(GoalSpec(parse_reward_function(goal, grounded=False), 1), corpus_world())
     assert [str(p) for p in props] == expected
     assert all(isinstance(p, GroundedProposition) and p.function is PROPOSITIONAL_FUNCTIONS[p.function.name]
                for p in props)
@@ -110,3 +110,10 @@ def test_an_unnamed_agent_needs_exactly_one():
     with pytest.raises(ImpossibleBinding, match=r"the world has 0 agents \(none\), expected one"):
         _props("agentInRegion roomIsGreen", no_agent)
     assert _props("blockInRoom blockIsChair roomIsBlue", no_agent) == ["blockInRoom block0 room2"]
+
+
+def test_the_goal_parser_knows_every_function_the_binder_does():
+    from groundplan.grounding.lifting import SIGNATURES
+    from groundplan.planning.task_spec import CLEANUP_GOAL_ARITY
+
+    assert {name: len(classes) for name, classes in SIGNATURES.items()} == CLEANUP_GOAL_ARITY
