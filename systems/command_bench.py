@@ -50,12 +50,18 @@ class CommandRun:
 
 def realisable(scenario: Scenario, lifted: str) -> bool:
     """Whether the lifted goal binds to the scenario's objects and does not already hold at its start."""
-    state = state_template(scenario.world_data)
+    state = start_state(scenario)
     try:
         props = bind_goal(GoalSpec(parse_reward_function(lifted, grounded=False)), state)
     except (BindingError, ValueError):
         return False
     return bool(props) and not all(p.holds(state) for p in props)
+
+
+def start_state(scenario: Scenario):
+    """The scenario's grid state at its start: its blocks where they are, the robot where it starts."""
+    s = scenario.start
+    return state_template(scenario.world_data, at=(s.x, s.y, s.yaw))
 
 
 def draw_commands(scenario: Scenario, count: int, seed: int):
@@ -87,7 +93,7 @@ def run_command_benchmark(scenario: Scenario, count: int = 20, seed: int = 0, ep
     grounder = ClassifierGrounder(train_classifier("single-rnn", train, labels, seed=seed, epochs=epochs))
     if on_trained is not None:
         on_trained()
-    state = state_template(scenario.world_data)
+    state = start_state(scenario)
     runs = []
     for index, (text, level, gold) in enumerate(drawn):
         grounding = grounder.ground(text, state)

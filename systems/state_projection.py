@@ -69,8 +69,9 @@ def cleanup_ground_state(world: "World", agent: str, poses: Mapping[str, np.ndar
     return template.replace(*objects)
 
 
-def state_template(world: "World", agent: str = "agent0") -> OOState:
-    """Rooms, doors, the agent and every block of ``world`` (positions to be replaced by the projection)."""
+def state_template(world: "World", agent: str = "agent0", at: tuple[float, float, float] | None = None) -> OOState:
+    """Rooms, doors, the agent and every block of ``world``: the blocks in their cells, the agent in the cell of
+    ``at`` (x, y, yaw in W) when given, else in a free room cell (positions the projection replaces)."""
     from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ObjectSpec
 
     cells = [c for c in world.layout.region_at if world.layout.region_at[c] in world.layout.rooms]
@@ -79,9 +80,10 @@ def state_template(world: "World", agent: str = "agent0") -> OOState:
         cell = cell_of_point(world, block.x, block.y) or cells[0]
         objects.append(ObjectSpec(block.name, cell[0], cell[1], block.shape, block.colour))
     taken = {(o.x, o.y) for o in objects}
-    agent_cell = next(c for c in cells if c not in taken)
+    agent_cell = (cell_of_point(world, at[0], at[1]) if at is not None else None) or next(c for c in cells if c not in taken)
+    heading = bearing_of(at[2]) if at is not None else EAST
     placed = CleanupConfig(rooms=world.room_specs(), doors=world.door_specs(), objects=tuple(objects),
-                           agent=AgentSpec(agent_cell[0], agent_cell[1], EAST, agent), move_noise=0.0)
+                           agent=AgentSpec(agent_cell[0], agent_cell[1], heading, agent), move_noise=0.0)
     return CleanupLayout(placed).initial_state()
 
 
