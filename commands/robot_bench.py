@@ -14,6 +14,7 @@ from rich.progress import Progress
 from rich.table import Table
 
 from ..console import console, fail
+from ..provenance import provenance
 from . import Apps
 from .demo import SCENARIO_HELP, load_scenario_or_exit
 
@@ -37,12 +38,11 @@ def _check_json_path(path: Optional[Path]) -> None:
         fail(f"--json {path} is a folder; give a file path", 2)
 
 
-def _write_json(path: Optional[Path], result: dict, seeds: dict) -> None:
+def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
+    """``result`` with its ``origin`` (:func:`groundplan.provenance.provenance`, taken when the run began)."""
     if path is None:
         return
-    from ..provenance import provenance
-
-    result["provenance"] = provenance(seeds)
+    result["provenance"] = origin
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(result, indent=2))
     console.print(f"wrote {path}")
@@ -102,6 +102,7 @@ def bench_turtlebot(
     if perturb not in ("off", "on", "both"):
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
     _check_json_path(json_path)
+    origin = provenance({"episodes": list(range(episodes))})
     base = load_scenario_or_exit(scenario_name)
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
     rows = []
@@ -146,7 +147,7 @@ def bench_turtlebot(
                            "success" if rate["task_success"] else ("failed" if rate["task_done"] else "running"))
         console.print(rate_table)
         result["rate_test"] = rate
-    _write_json(json_path, result, {"episodes": list(range(episodes))})
+    _write_json(json_path, result, origin)
 
 
 def bench_commands(
@@ -165,6 +166,7 @@ def bench_commands(
     from ..systems.command_bench import run_command_benchmark, summarise
 
     _check_json_path(json_path)
+    origin = provenance({"seed": seed})
     scenario = load_scenario_or_exit(scenario_name)
     with Progress(console=console, transient=True) as progress:
         training = progress.add_task("training on the rest of the corpus", total=None)
@@ -197,7 +199,7 @@ def bench_commands(
                   f"{100 * summary['execution_success_of_executed']:.0f}%", f"{100 * summary['end_to_end_success']:.0f}%",
                   str(summary["unsure"]))
     console.print(table)
-    _write_json(json_path, {"scenario": scenario.name, **summary}, {"seed": seed})
+    _write_json(json_path, {"scenario": scenario.name, **summary}, origin)
 
 
 def bench_formulas(
@@ -218,6 +220,7 @@ def bench_formulas(
     from ..systems.formula_bench import formula_benchmark
 
     _check_json_path(json_path)
+    origin = provenance({"episodes": list(range(episodes))})
     scenario = load_scenario_or_exit(scenario_name)
     labels = scenario.world_data.labels
     try:
@@ -250,8 +253,7 @@ def bench_formulas(
                       str(entry["episodes_with_violations"]), f"{entry['sim_s_median']:.1f}",
                       f"{entry['wall_s_median']:.2f}")
     console.print(table)
-    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows},
-                {"episodes": list(range(episodes))})
+    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows}, origin)
     if any(e["successes"] < e["episodes"] or e["satisfied"] < e["episodes"] for e in summary):
         raise typer.Exit(1)
 
