@@ -16,6 +16,8 @@ completes its task when the world changes under it.
 
 from __future__ import annotations
 
+import copy
+
 import time
 from dataclasses import dataclass
 from typing import Any, Callable, Hashable
@@ -27,6 +29,11 @@ from .planners.base import BackupBudget, Planner, PlannerStats, PlanningFailure,
 @dataclass(frozen=True)
 class Invocation:
     """A grounded subtask, ``node(args)``: an abstract action of the level above."""
+
+    def __deepcopy__(self, memo) -> "Invocation":
+        """An invocation is a value: share it."""
+        return self
+
 
     node: str
     args: tuple[Hashable, ...] = ()
@@ -139,6 +146,20 @@ class OnlineAMDPSolver:
         self._ruled_out: dict[Invocation, dict[State, set]] = {}
         self._suspended: list[Frame] = []
         self.on_push: Callable[[list[Frame]], None] | None = None
+
+    def __deepcopy__(self, memo) -> "OnlineAMDPSolver":
+        """An independent solver: its stack frames, ruled-out actions, budget and statistics are copied; the
+        hierarchy and each frame's node, task, planner and (final) policy, which planning never changes, are shared."""
+        shared = {id(self.hierarchy): self.hierarchy, **{id(n): n for n in self.hierarchy.nodes.values()}}
+        for frame in self.stack + self._suspended:
+            for part in (frame.node, frame.task, frame.planner, frame.policy):
+                shared[id(part)] = part
+        memo.update(shared)
+        twin = object.__new__(OnlineAMDPSolver)
+        memo[id(self)] = twin
+        for key, value in vars(self).items():
+            setattr(twin, key, copy.deepcopy(value, memo))
+        return twin
 
     @property
     def task_stack(self) -> list[str]:

@@ -17,6 +17,11 @@ from typing import Any, Callable, Iterable, Iterator, Mapping
 class ObjectInstance:
     """One immutable object of an OO-MDP state: a name, a class, attributes."""
 
+    def __deepcopy__(self, memo) -> "ObjectInstance":
+        """An object instance is immutable (``with_values`` makes a new one): share it."""
+        return self
+
+
     __slots__ = ("name", "cls", "_values", "_key", "_hash")
 
     def __init__(self, name: str, cls: str, values: Mapping[str, Any] | None = None, **attrs: Any):
@@ -63,6 +68,11 @@ class ObjectInstance:
 
 class OOState:
     """An immutable, hashable OO-MDP state: objects addressed by name."""
+
+    def __deepcopy__(self, memo) -> "OOState":
+        """A state is immutable (``replace`` makes a new one): share it."""
+        return self
+
 
     __slots__ = ("_objects", "_key", "_hash")
 
@@ -180,6 +190,11 @@ class PropositionalFunction:
 @dataclass(frozen=True)
 class GroundedProposition:
     """A propositional function bound to object names: ``blockInRoom block0 room1``."""
+
+    def __deepcopy__(self, memo) -> "GroundedProposition":
+        """A grounded proposition is a value: share it."""
+        return self
+
 
     function: PropositionalFunction
     arguments: tuple[str, ...]

@@ -33,6 +33,11 @@ class Observation:
     """What a skill sees each tick: sim time, the robot's base pose (x, y, yaw in W), the objects'
     planar poses by name (W), and the robot's joint positions when it has an arm."""
 
+    def __deepcopy__(self, memo) -> "Observation":
+        """An observation is a value: share it."""
+        return self
+
+
     time: float
     robot: np.ndarray
     objects: Mapping[str, np.ndarray]

@@ -117,6 +117,10 @@ class Detection:
     pixel_center: np.ndarray
     time: float
 
+    def __deepcopy__(self, memo) -> "Detection":
+        """A detection is a value, never changed once made: share it (the detector's state is copied per update)."""
+        return self
+
 
 class FiducialDetector(LeafSystem):
     """Periodically reports the tags visible to a fixed camera.
@@ -125,7 +129,7 @@ class FiducialDetector(LeafSystem):
         geometry_query: SceneGraph's QueryObject.
     Output ports:
         detections: tuple of `Detection`, in the order of `tags`, from the
-            latest sample (taken at time k / rate_hz).
+            latest sample (taken at time phase_s + k / rate_hz).
 
     Geometric mode: the noise of sample k is drawn from
     numpy.random.default_rng([seed, k]), one (x, y, yaw) triple per tag
@@ -183,7 +187,7 @@ class FiducialDetector(LeafSystem):
         return self._camera
 
     def sample_index(self, time: float) -> int:
-        """Index k of the sample taken at `time` = k / rate_hz."""
+        """Index of the sample taken at `time` (phase_s + k / rate_hz): unique per sample."""
         return round(time * self._camera.rate_hz)
 
     def render_image(self, query_object: QueryObject) -> np.ndarray:

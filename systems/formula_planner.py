@@ -106,6 +106,12 @@ class FormulaTask:
         self.status = SolverStatus()
         self.task_stack = [f"LTL {formula}"]
 
+    def __deepcopy__(self, memo) -> "FormulaTask":
+        """A copy with its own automaton state and history; the product and the layout (immutable) are shared."""
+        twin = copy.copy(self)
+        twin.visited, twin.task_stack = list(self.visited), list(self.task_stack)
+        return twin
+
     def observe(self, state: OOState) -> str:
         """Read the agent's region; on a change of region, advance the automaton by the new region's letter."""
         agent = state.object(self.agent)
@@ -162,12 +168,6 @@ class FormulaPlanner(SpecPlanner):
         if task.product.dfa.is_empty:
             task.end(False, f"{spec} is unsatisfiable: no finite trace meets it")
         return task
-
-    def copy_task(self, task: FormulaTask) -> FormulaTask:
-        """A copy with its own automaton state and history; the product (immutable) is shared."""
-        twin = copy.copy(task)
-        twin.visited, twin.task_stack = list(task.visited), list(task.task_stack)
-        return twin
 
 
 def formula_planner(world, agent: str) -> FormulaPlanner | None:

@@ -13,8 +13,6 @@ one leaf, ``gridStep(north)``, until the agent has moved one cell.
 
 from __future__ import annotations
 
-import copy
-
 from ..grounding.lifting import bind_goal
 from ..planning.amdp import AMDPHierarchy, Invocation, OnlineAMDPSolver, SolverStatus
 from ..planning.domains.cleanup import AGENT, OFFSETS, X, Y, CleanupDomain, CleanupLayout
@@ -61,14 +59,3 @@ class AmdpGoalPlanner(SpecPlanner):
         if spec.step is not None:
             return GridStepTask(spec, state)
         return OnlineAMDPSolver(upper_hierarchy(self.layout, bind_goal(spec, state), state))
-
-    def copy_task(self, task):
-        """Copy the solver's stack and bookkeeping; share its hierarchy, tasks and (exact, final) policies."""
-        if not isinstance(task, OnlineAMDPSolver):
-            return copy.deepcopy(task)
-        memo = {id(task.hierarchy): task.hierarchy}
-        for node in task.hierarchy.nodes.values():
-            memo[id(node)] = node
-        for frame in task.stack + task._suspended:
-            memo[id(frame.task)], memo[id(frame.policy)], memo[id(frame.node)] = frame.task, frame.policy, frame.node
-        return copy.deepcopy(task, memo)

@@ -116,7 +116,7 @@ class PlanarLidar(LeafSystem):
         return self._X_BS
 
     def scan_index(self, time: float) -> int:
-        """Index k of the scan sampled at `time` = k / rate_hz."""
+        """Index of the scan sampled at `time` (phase_s + k / rate_hz): unique per scan."""
         return round(time * self._spec.rate_hz)
 
     def measure(self, query_object: QueryObject, scan_index: int) -> tuple[np.ndarray, RigidTransform]:

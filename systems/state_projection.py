@@ -46,6 +46,11 @@ class TrackedTag:
 class ProjectedState:
     """Latest planar poses by entity name (W frame) and the grid state, None until all are seen."""
 
+    def __deepcopy__(self, memo) -> "ProjectedState":
+        """A projected state is a value: share it."""
+        return self
+
+
     poses: Mapping[str, np.ndarray]
     seen_at: Mapping[str, float]
     state: OOState | None

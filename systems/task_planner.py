@@ -13,7 +13,9 @@ the active task to this state" to the plan worker on a copy of the task, keeps
 outputting its current leaf meanwhile, and installs the advanced task and its
 new leaf when the result is due. A new spec on the ``task`` port preempts the
 old one at once (the leaf becomes None: the executor stops). All mutable state
-is in the Context: a cloned Context plans on its own copy.
+is in the Context: a cloned Context plans on its own copy (a running task copies
+its changing parts and shares what planning never changes, see each task's
+``__deepcopy__``).
 """
 
 from __future__ import annotations
@@ -52,10 +54,6 @@ class SpecPlanner(ABC):
     @abstractmethod
     def start(self, spec: TaskSpec, state: OOState) -> ActiveTask:
         """The task solving ``spec`` from ``state``; raises ``ValueError`` naming what cannot be planned."""
-
-    def copy_task(self, task: ActiveTask) -> ActiveTask:
-        """An independent copy of a running task (override to share what never changes)."""
-        return copy.deepcopy(task)
 
 
 def _advance(planner: SpecPlanner, spec: TaskSpec, task: ActiveTask | None, state: OOState):
@@ -108,7 +106,7 @@ class TaskPlannerSystem(LeafSystem):
         self.state_port = self.DeclareAbstractInputPort("state", AbstractValue.Make(ProjectedState({}, {}, None)))
         self.task_port = self.DeclareAbstractInputPort("task", AbstractValue.Make(None))
         self._blocking = self.DeclareNumericParameter(BasicVector([1.0]))
-        self._index = self.DeclareAbstractState(AbstractValue.Make(_Held(PlannerMemory(), self)))
+        self._index = self.DeclareAbstractState(AbstractValue.Make(PlannerMemory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, offset_s, self._tick)
         self.DeclareAbstractOutputPort("leaf_subtask", lambda: AbstractValue.Make(None), self._calc_leaf,
                                        prerequisites_of_calc={self.abstract_state_ticket(self._index)})
@@ -119,25 +117,18 @@ class TaskPlannerSystem(LeafSystem):
 
     def memory(self, root_context) -> PlannerMemory:
         """The planner's state in the diagram's ``root_context``."""
-        return self.GetMyContextFromRoot(root_context).get_abstract_state(self._index).get_value().memory
+        return self.GetMyContextFromRoot(root_context).get_abstract_state(self._index).get_value()
 
     def set_blocking(self, root_context, blocking: bool) -> None:
         self.GetMyMutableContextFromRoot(root_context).get_mutable_numeric_parameter(self._blocking).SetAtIndex(
             0, 1.0 if blocking else 0.0)
 
     def _calc_leaf(self, context, output) -> None:
-        output.set_value(context.get_abstract_state(self._index).get_value().memory.leaf)
-
-    def copy_memory(self, memory: PlannerMemory) -> PlannerMemory:
-        """An independent copy: the task through its planner's ``copy_task``, the rest deep-copied."""
-        task = memory.task
-        planner = self._planners.get(getattr(memory.spec, "kind", None))
-        shared = {id(task): planner.copy_task(task)} if task is not None and planner is not None else {}
-        return copy.deepcopy(memory, shared)
+        output.set_value(context.get_abstract_state(self._index).get_value().leaf)
 
     def _tick(self, context, state) -> None:
         t0 = time.perf_counter()
-        memory: PlannerMemory = state.get_mutable_abstract_state(self._index).get_value().memory
+        memory: PlannerMemory = state.get_mutable_abstract_state(self._index).get_value()
         projected: ProjectedState = self.state_port.Eval(context)
         spec: TaskSpec | None = self.task_port.Eval(context)
         now = context.get_time()
@@ -163,18 +154,7 @@ class TaskPlannerSystem(LeafSystem):
                     memory.history = memory.history.append((now, stack))
         elif memory.task is None or projected.state != memory.state_planned:
             planner = self._planners[spec.kind]
-            snapshot = planner.copy_task(memory.task) if memory.task is not None else None
+            snapshot = copy.deepcopy(memory.task)
             future = plan_worker().submit(_advance, planner, spec, snapshot, projected.state)
             memory.pending, memory.state_planned = PendingPlan(future, now, now + self._latency), projected.state
         memory.tick_wall_s = memory.tick_wall_s.append(time.perf_counter() - t0)
-
-
-class _Held:
-    """The abstract-state box: Drake deep-copies it on every update and on Context clones; the copy
-    goes through the system's :meth:`TaskPlannerSystem.copy_memory`, which shares what never changes."""
-
-    def __init__(self, memory: PlannerMemory, system: TaskPlannerSystem):
-        self.memory, self.system = memory, system
-
-    def __deepcopy__(self, memo) -> "_Held":
-        return _Held(self.system.copy_memory(self.memory), self.system)

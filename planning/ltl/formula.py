@@ -41,6 +41,11 @@ PROPOSITION_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 class Formula:
     """Base of the syntax tree. Nodes are immutable, hashable and compare structurally."""
 
+    def __deepcopy__(self, memo) -> "Formula":
+        """A formula tree is immutable: share it."""
+        return self
+
+
     __slots__ = ()
 
     def __str__(self) -> str:

@@ -49,6 +49,11 @@ class Path:
     ``goal_index`` names which candidate goal the path reaches.
     """
 
+    def __deepcopy__(self, memo) -> "Path":
+        """A path is never changed after planning: share it."""
+        return self
+
+
     poses: np.ndarray
     directions: np.ndarray
     goal_index: int = 0

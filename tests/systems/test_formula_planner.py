@@ -1,6 +1,7 @@
 """The LTL spec planner in the continuous four-room world: product plans on the grid state, keep-out
 regions for OMPL, and two Drake episodes checked on the true trajectory (footprint and region trace)."""
 
+import copy
 import dataclasses
 import math
 
@@ -84,7 +85,7 @@ def test_automaton_advances_on_region_changes_and_copies_are_independent():
     task.act(at("room_yellow"))
     q_yellow = task.q
     assert task.act(at("door_green_yellow")).args == ("room_green",) and task.q == q_yellow
-    twin = planner.copy_task(task)
+    twin = copy.deepcopy(task)
     twin.act(at("room_green"))
     assert twin.q != q_yellow and task.q == q_yellow and task.visited == ["room_yellow", "door_green_yellow"]
     assert twin.act(at("room_green")).args == ("door_green_yellow",), "same region: no second C step"
