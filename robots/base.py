@@ -14,11 +14,11 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 from pydrake.math import RigidTransform
 
-from .skills import Skill, SkillTable
+from .skills import SkillFactory, SkillTable
 
 if TYPE_CHECKING:
     from pydrake.multibody.plant import MultibodyPlant
@@ -95,6 +95,7 @@ class RobotModule(ABC):
     def skill_table(self, scenario: "Scenario") -> SkillTable:
         """Leaf node name -> skill factory for this robot in this scenario."""
 
-    def recovery_skill(self, scenario: "Scenario") -> Callable[[int], Skill] | None:
-        """The skill (from a seed) the executor runs after repeated failures, to free the robot; None: none."""
+    def recovery_skill(self, scenario: "Scenario") -> SkillFactory | None:
+        """The skill the executor runs after repeated failures to free the robot (built like any skill, from
+        the leaf it failed at, the observation and a seed); None: the robot has none."""
         return None

@@ -108,6 +108,15 @@ def keep_out_rectangle(world, room: str, footprint: Footprint, pose, margin: flo
     return Rectangle(bare.cx, bare.cy, 0.0, bare.half_length + grow, bare.half_width + grow)
 
 
+def allowed_space(world, walls, leaf: Invocation, obs: Observation, config: SkillConfig):
+    """The walls plus, for an ``agentToRegion(target, keep_out...)`` leaf, the rooms it must keep out of."""
+    if leaf.node != AGENT_TO_REGION:
+        return walls
+    boxes = [keep_out_rectangle(world, room, TURTLEBOT_FOOTPRINT, obs.robot, config.keep_out_margin, config.margin)
+             for room in leaf.args[1:]]
+    return walls.with_obstacles([b for b in boxes if b is not None])
+
+
 def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTable:
     """Leaf node name -> skill factory for the Turtlebot in ``world``."""
     walls = occupancy_map(world)
@@ -117,11 +126,8 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
 
     def navigate(leaf: Invocation, obs: Observation, seed: int):
         here = region_of_point(world, obs.robot[0], obs.robot[1])
-        target, keep_out = leaf.args[0], leaf.args[1:]
-        boxes = [keep_out_rectangle(world, room, TURTLEBOT_FOOTPRINT, obs.robot, config.keep_out_margin, config.margin)
-                 for room in keep_out]
-        free = walls.with_obstacles([b for b in boxes if b is not None])
-        return Navigate(free, config, seed, targets.region_poses(target, here), default_size)
+        free = allowed_space(world, walls, leaf, obs, config)
+        return Navigate(free, config, seed, targets.region_poses(leaf.args[0], here), default_size)
 
     def push(leaf: Invocation, obs: Observation, seed: int):
         block, target = leaf.args
@@ -178,5 +184,6 @@ class TurtlebotModule(RobotModule):
         return turtlebot_skill_table(scenario.world_data)
 
     def recovery_skill(self, scenario: "Scenario"):
-        walls = occupancy_map(scenario.world_data)
-        return lambda seed: BackAway(walls, SkillConfig(), seed)
+        world, config = scenario.world_data, SkillConfig()
+        walls = occupancy_map(world)
+        return lambda leaf, obs, seed: BackAway(allowed_space(world, walls, leaf, obs, config), config, seed)

@@ -180,7 +180,11 @@ class GridStep(MotionSkill):
 
 
 class BackAway(MotionSkill):
-    """Recovery after repeated failures: reverse a short way, closed loop, to free the footprint."""
+    """Recovery after repeated failures: reverse a short way, closed loop, to free the footprint.
+
+    Only where the reversed footprint stays free in ``world`` (walls, and the
+    rooms the current leaf keeps out of); otherwise it ends at once, unmoved.
+    """
 
     name = "back away"
 
@@ -191,6 +195,11 @@ class BackAway(MotionSkill):
 
     def step(self, obs):
         if self._move is None:
+            c, s = math.cos(obs.robot[2]), math.sin(obs.robot[2])
+            back = np.linspace(0.0, -self.distance, 16)
+            sweep = np.column_stack([obs.robot[0] + back * c, obs.robot[1] + back * s, np.full(16, obs.robot[2])])
+            if not self.world.free_mask(TURTLEBOT_FOOTPRINT, sweep, 0.0).all():
+                return (0.0, 0.0), SkillStatus.DONE
             self._move = _straight(obs.robot, -self.distance, 0.1)
             self._until = obs.time + 4.0
         step = self._move.command(obs.robot)

@@ -6,8 +6,9 @@ Inputs ``leaf_subtask`` (an :class:`Invocation` from the planner) and
 leaf starts its skill; a skill that finishes while the planner still asks
 for the same leaf (the abstract state has not changed yet) starts again from
 where things are; a one-cell grid step finishes its move even after its
-goal cell is reached (``Skill.completes_after_goal``). A running skill is committed to (Algorithm 1 executes a
-subtask until it terminates): a new leaf replaces it only once it ends or
+goal cell is reached (``Skill.completes_after_goal``). A running skill is
+committed to (Algorithm 1 executes a subtask until it terminates): a new
+leaf replaces it only once it ends or
 when an object other than the robot has changed region since it started (the
 world changed under it). A skill that fails is retried after
 ``retry_delay_s`` of standing still, and after every third failure in a row
@@ -34,7 +35,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..planning.amdp import Invocation
 from ..planning.deferred import PendingPlan, PlanPending, Transaction, run_transaction
-from ..robots.skills import Observation, Skill, SkillStatus, SkillTable
+from ..robots.skills import Observation, Skill, SkillFactory, SkillStatus, SkillTable
 from .log import Log
 from .state_projection import ProjectedState
 
@@ -61,13 +62,13 @@ class SkillExecutor(LeafSystem):
     """Runs the skill of the current leaf subtask; ``command`` out at ``rate_hz``.
 
     ``region_of(x, y)`` names the region of a point (to notice the world
-    changing under a running skill); ``recovery(seed)`` builds the skill run
-    after repeated failures; ``robot`` is the agent's entity name in the
+    changing under a running skill); ``recovery(leaf, obs, seed)`` builds the
+    skill run after repeated failures; ``robot`` is the agent's entity name in the
     projected state. Numeric parameter ``blocking`` as in the planner system.
     """
 
     def __init__(self, skills: SkillTable, robot: str, command_size: int, rate_hz: float,
-                 region_of: Callable[[float, float], str | None], recovery: Callable[[int], Skill] | None = None,
+                 region_of: Callable[[float, float], str | None], recovery: SkillFactory | None = None,
                  latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0):
         super().__init__()
         self._skills: Mapping = dict(skills)
@@ -123,7 +124,7 @@ class SkillExecutor(LeafSystem):
             if memory.skill is None and now >= memory.retry_at:
                 recover = (self._recovery is not None and memory.consecutive_failures > 0
                            and memory.consecutive_failures % 3 == 0)
-                memory.skill = self._recovery(self._seed) if recover else self._new_skill(leaf, obs, memory)
+                memory.skill = self._recovery(leaf, obs, self._seed) if recover else self._new_skill(leaf, obs, memory)
                 memory.recovering = recover
                 memory.block_regions = regions
                 memory.log = memory.log.append((now, str(leaf), "recover" if recover else "start"))

@@ -11,9 +11,9 @@ import pytest
 from groundplan.planning.amdp import Invocation
 from groundplan.planning.domains.cleanup import X, Y
 from groundplan.planning.task_spec import parse_formula_spec
-from groundplan.robots.skills import Observation
+from groundplan.robots.skills import Observation, SkillStatus
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
-from groundplan.robots.turtlebot_module import keep_out_rectangle, turtlebot_skill_table
+from groundplan.robots.turtlebot_module import TurtlebotModule, keep_out_rectangle, turtlebot_skill_table
 from groundplan.systems.cleanup_geometry import region_centre
 from groundplan.systems.episode import random_starts, run_episode
 from groundplan.systems.formula_bench import (globally_forbidden, region_trace, trace_satisfies,
@@ -155,3 +155,16 @@ def test_episode_satisfies_the_formula_on_the_continuous_trajectory(text):
     poses = np.vstack([[s.x, s.y, s.yaw], report.trajectory[:, 1:4]])
     assert trace_satisfies(WORLD, spec(text).formula, poses), region_trace(WORLD, poses)
     assert trajectory_violations(WORLD, poses, globally_forbidden(WORLD, spec(text).formula)) == []
+
+
+def test_backing_away_never_reverses_into_a_kept_out_room():
+    recovery = TurtlebotModule().recovery_skill(load_scenario("cleanup-4room"))
+    c = WORLD.cell_size
+    beside_red = np.array([4 * c + 0.16, 2 * c, 0.0])  # in the red-green doorway's green side, facing east
+    obs = Observation(0.0, beside_red, {})
+    free = recovery(Invocation("agentToRegion", ("room_yellow",)), obs, 0)
+    command, status = free.step(obs)
+    assert status is SkillStatus.RUNNING and command[0] < 0, "nothing forbidden behind: it reverses"
+    kept_out = recovery(Invocation("agentToRegion", ("room_yellow", "room_red")), obs, 0)
+    command, status = kept_out.step(obs)
+    assert status is SkillStatus.DONE and command == (0.0, 0.0), "reversing would enter red: it stays"
