@@ -33,22 +33,17 @@ def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "
 def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Optional[str],
                     model: Optional[Path]) -> list["TaskSpec"]:
     """Each command's task spec from the chosen grounder, printed; unsure or unbindable: exit 1."""
-    from ..grounding.default_models import GrounderError, grounder_for
     from ..grounding.lifting import BindingError, bind_goal
-    from ..grounding.model_file import ModelFileError
     from ..planning.task_spec import GoalSpec
     from ..systems.state_projection import state_template
+    from .grounding import cli_grounder, print_grounding
 
-    try:
-        grounder = grounder_for(grounder_kind, model)
-    except (GrounderError, ModelFileError) as err:
-        fail(str(err), 2)
+    grounder = cli_grounder(grounder_kind, model)
     world_state = state_template(scenario.world_data)
     specs = []
     for text in commands:
         grounding = grounder.ground(text, world_state)
-        for label, value in grounding.rows():
-            console.print(f"  {label:>13}: {value}")
+        print_grounding(grounding)
         if grounding.unsure:
             fail(f"the {grounder.kind} grounder is unsure of {text!r} ({grounding.unsure_reason}); "
                  "the robot does not move. Say it another way.", 1)

@@ -156,10 +156,10 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
             blocks = [body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, b)) for b in block_bodies.values()]
             first = blocks[0] if blocks else np.full(3, np.nan)
             trajectory.append((context.get_time(), *robot, first[0], first[1]))
-            history = list(memory.history)
-            while on_stack is not None and shown < len(history):
-                on_stack(*history[shown])
-                shown += 1
+            if on_stack is not None and shown < len(memory.history):
+                for entry in list(memory.history)[shown:]:
+                    on_stack(*entry)
+                shown = len(memory.history)
             skill = station.executor.memory(context).skill
             if memory.spec != spec:
                 continue  # the planner has not taken the new task yet (its next tick does)
