@@ -9,6 +9,7 @@ Nothing here can fail a run: facts that cannot be read (no git checkout, no
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
@@ -117,26 +118,20 @@ def package_versions() -> dict[str, str | None]:
 
 def _cpu_model() -> str | None:
     """The ``model name`` of the first processor in ``/proc/cpuinfo`` (Linux), else what ``platform`` says."""
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as info:
-            for line in info:
-                key, _, value = line.partition(":")
-                if key.strip() == "model name":
-                    return value.strip()
-    except OSError:
-        pass
+    with contextlib.suppress(OSError), open("/proc/cpuinfo", encoding="utf-8", errors="replace") as info:
+        for line in info:
+            key, _, value = line.partition(":")
+            if key.strip() == "model name":
+                return value.strip()
     return platform.processor() or None
 
 
 def _memory_bytes() -> int | None:
     """Total physical memory: ``MemTotal`` of ``/proc/meminfo``, or the page count times the page size."""
-    try:
-        with open("/proc/meminfo", encoding="utf-8") as info:
-            for line in info:
-                if line.startswith("MemTotal:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
+    with contextlib.suppress(OSError, ValueError, IndexError), open("/proc/meminfo", encoding="utf-8") as info:
+        for line in info:
+            if line.startswith("MemTotal:"):
+                return int(line.split()[1]) * 1024
     try:
         return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     except (AttributeError, ValueError, OSError):
