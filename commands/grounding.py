@@ -159,7 +159,7 @@ def train_default_models(
                                                       "Default: classifier and seq2seq."),
     retrain: bool = typer.Option(False, "--retrain", help="Train again even when the cache holds the model."),
 ) -> None:
-    """Train the default grounders into the cache ($GROUNDPLAN_CACHE or ~/.cache/groundplan/models), so that
+    """Train the default grounders into the cache (models/ under $GROUNDPLAN_CACHE or ~/.cache/groundplan), so that
     `ground`, `demo` and CI never train on first use."""
     import time
 

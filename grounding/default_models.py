@@ -10,8 +10,8 @@
   blue room but avoid the red room" becomes ``& F B G ! R``. Hidden size 128
   (the published 256 trains twice as slowly for no gain on this corpus).
 
-A model file lives in :func:`cache_dir` (``$GROUNDPLAN_CACHE``, else
-``~/.cache/groundplan/models``) under a name keyed by the SHA-256 of the
+A model file lives in :func:`cache_dir` (``models/`` of the cache root,
+``$GROUNDPLAN_CACHE`` else ``~/.cache/groundplan``) under a name keyed by the SHA-256 of the
 recipe, :data:`RECIPE_VERSION`, the model-file format version and the
 training data itself, so a changed corpus or recipe trains a new model and
 the same inputs reuse the file. It is written to a temporary file beside
@@ -33,6 +33,7 @@ from typing import Callable, Iterator, Sequence, Union
 
 import torch
 
+from ..cache import cache_root
 from ..datasets import RSS2017_CORPUS
 from ..planning.domains import cleanup_4room
 from .dataset import label_space_of, lifted_examples
@@ -47,7 +48,6 @@ from .seq2seq.translator import LtlTranslator
 from .training import train_classifier
 from .vocabulary import LabelSpace
 
-CACHE_ENV = "GROUNDPLAN_CACHE"
 RECIPE_VERSION = 1
 """Bump when the training code changes what a recipe produces, so cached models are retrained."""
 
@@ -98,8 +98,8 @@ DEFAULT_RECIPES: dict[str, Recipe] = {CLASSIFIER: ClassifierRecipe(), SEQ2SEQ: S
 
 
 def cache_dir() -> Path:
-    """Where default models are kept: ``$GROUNDPLAN_CACHE``, else ``~/.cache/groundplan/models``."""
-    return Path(os.environ.get(CACHE_ENV) or Path.home() / ".cache" / "groundplan" / "models")
+    """Where default models are kept: ``models/`` of the cache root (:func:`groundplan.cache.cache_root`)."""
+    return cache_root() / "models"
 
 
 def _recipe(kind: str, recipe: Recipe | None) -> Recipe:
