@@ -3,7 +3,8 @@
 Its skill table maps the Cleanup AMDP's leaf subtasks to the skills of
 :mod:`.turtlebot_skills`: ``agentToRegion`` to :class:`Navigate`,
 ``blockToRegion`` to :class:`PushBlock` and the level-0 ``gridStep`` to
-:class:`GridStep`; where each should end is computed from the world's
+:class:`GridStep`; in a corridor world, ``driveToPose`` (the symbol
+planner's leaf) to :class:`Navigate` to the poses it names. Where each should end is computed from the world's
 metric geometry (:class:`SkillTargets`). An ``agentToRegion`` leaf may
 name rooms after its target (``agentToRegion(room_blue, room_red)``, from the
 formula planner): the navigation keeps the footprint out of them, each room's
@@ -22,6 +23,7 @@ from pydrake.math import RigidTransform
 
 from ..planning.amdp import Invocation
 from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION
+from ..planning.domains.corridor import DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
 from ..systems.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
                                         region_of_point)
@@ -124,6 +126,9 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
     block_size = {b.name: b.size for b in world.blocks}
     default_size = max(block_size.values(), default=0.11)
 
+    def drive_to(leaf: Invocation, obs: Observation, seed: int):
+        return Navigate(walls, config, seed, [tuple(pose) for pose in leaf.args], default_size)
+
     def navigate(leaf: Invocation, obs: Observation, seed: int):
         here = region_of_point(world, obs.robot[0], obs.robot[1])
         free = allowed_space(world, walls, leaf, obs, config)
@@ -139,6 +144,8 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
     def grid_step(leaf: Invocation, obs: Observation, seed: int):
         return GridStep(walls, config, seed, leaf.args[0], world.cell_size)
 
+    if world.corridor_map is not None:
+        return {DRIVE_TO_POSE: drive_to}
     return {AGENT_TO_REGION: navigate, BLOCK_TO_REGION: push, GRID_STEP: grid_step}
 
 
@@ -152,6 +159,8 @@ class TurtlebotModule(RobotModule):
     lidar = LidarMount(body="base", height=LIDAR_HEIGHT)
 
     def fits(self, world) -> str | None:
+        if getattr(world, "corridor_map", None) is not None:
+            return None
         if not getattr(world, "rooms", None):
             return "it drives between rooms, and the world has none"
         if world.door_width < 2 * BODY_RADIUS + 0.05:

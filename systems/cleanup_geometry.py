@@ -18,6 +18,8 @@ import numpy as np
 
 from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle
 
+CORRIDOR = "corridor"
+"""The one region of a corridor world (its free floor)."""
 
 
 @dataclass(frozen=True)
@@ -80,6 +82,8 @@ def wall_segments(world: "World") -> list[WallSegment]:
 
 
 def wall_rectangles(world: "World") -> list[Rectangle]:
+    if world.corridor_map is not None:
+        return world.corridor_map.wall_rectangles()
     return [s.rectangle(world.wall_thickness) for s in wall_segments(world)]
 
 
@@ -108,7 +112,10 @@ def occupancy_map(world: "World", resolution: float = 0.01) -> OccupancyMap:
 
 
 def region_of_point(world: "World", x: float, y: float) -> str | None:
-    """The doorway or room containing (x, y) in W, or None (inside a wall or outside the map)."""
+    """The doorway or room containing (x, y) in W, or None (inside a wall or outside the map); in a corridor
+    world, ``CORRIDOR`` anywhere on its free floor."""
+    if world.corridor_map is not None:
+        return CORRIDOR if bool(world.corridor_map.is_free(x, y)) else None
     c, h = world.cell_size, world.wall_thickness / 2
     for d in world.doors:
         horizontal_wall = (d.x - 1, d.y) not in world.layout.region_at or (d.x + 1, d.y) not in world.layout.region_at

@@ -4,7 +4,9 @@ A scenario names a world (:mod:`.world`, robot-independent) and a robot
 (:mod:`groundplan.robots`), the robot's start pose, the task (a goal or an
 LTL formula, parsed at this edge into the typed task spec), the plant
 (Drake's ``MultibodyPlantConfig``), the planner's rate and modelled latency,
-the robot's LIDAR and the Figure 3.6 perturbation. Scenario files are YAML
+the robot's LIDAR and the Figure 3.6 perturbation; a corridor scenario also
+writes down each behaviour's ground truth (``behaviours``: the region the
+robot must end in, dissertation ch. 7). Scenario files are YAML
 read by Drake's ``yaml_load_typed`` (unknown keys and wrong types refused),
 with our checks on top: the robot exists and fits the world, and its start
 is free. ``robot=`` swaps the robot; embedded scenarios live in
@@ -20,6 +22,7 @@ from pathlib import Path
 
 from pydrake.multibody.plant import MultibodyPlantConfig
 
+from ..planning.domains.corridor import BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
 from .world import MODELS, ScenarioError, World, immutable, load_world, positive, read_yaml, resolve_embedded
 
@@ -75,6 +78,27 @@ class Perturbation:
 
 @immutable
 @dataclass
+class BehaviourGoal:
+    """A behaviour's ground truth in a corridor scenario: the robot ends in the box (x0, y0)-(x1, y1) (W, m)
+    heading within ``yaw_tol_deg`` of ``yaw_deg`` (:class:`groundplan.planning.domains.corridor.GoalRegion`);
+    the scripted demonstrator's route: ``straight_m`` ahead from the start, then a turn of ``turn_deg``
+    (left positive)."""
+
+    x0: float = 0.0
+    y0: float = 0.0
+    x1: float = 0.0
+    y1: float = 0.0
+    yaw_deg: float = 0.0
+    yaw_tol_deg: float = 30.0
+    straight_m: float = 0.0
+    turn_deg: float = 0.0
+
+    def region(self) -> GoalRegion:
+        return GoalRegion(Box(self.x0, self.y0, self.x1, self.y1), self.yaw_deg, self.yaw_tol_deg)
+
+
+@immutable
+@dataclass
 class Scenario:
     """Everything a station is built from. ``world`` names an embedded world or a world file."""
 
@@ -89,6 +113,7 @@ class Scenario:
     max_sim_s: float = 300.0
     lidar: Lidar = field(default_factory=Lidar)
     perturbation: typing.Optional[Perturbation] = None
+    behaviours: typing.Dict[str, BehaviourGoal] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.world_data: World | None = None
@@ -116,7 +141,10 @@ class Scenario:
         return copy
 
 
-def task_spec_of(task: Task, world: World, where: str) -> TaskSpec:
+def task_spec_of(task: Task, world: World, where: str) -> TaskSpec | None:
+    """The task's spec; None for a corridor world's scenario without one (its commands come from the CLI)."""
+    if not task.goal and not task.ltl and world.corridor_map is not None:
+        return None
     if bool(task.goal) == bool(task.ltl):
         raise ScenarioError(f"{where}: give exactly one of goal or ltl")
     try:
@@ -170,6 +198,12 @@ def validate(scenario: Scenario) -> None:
     problem = module.check_start(scenario.world_data, scenario.start)
     if problem:
         raise ScenarioError(f"{where}: start: {problem}")
+    for name, goal in scenario.behaviours.items():
+        if name not in BEHAVIOURS:
+            raise ScenarioError(f"{where}: behaviours: {name!r} is no behaviour (known: {', '.join(BEHAVIOURS)})")
+        if not (goal.x1 > goal.x0 and goal.y1 > goal.y0):
+            raise ScenarioError(f"{where}: behaviours: {name}: the box ({goal.x0}, {goal.y0})-({goal.x1}, {goal.y1}) "
+                                "is empty")
     spec = task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
     if isinstance(spec, GoalSpec):
         from ..grounding.lifting import BindingError, bind_goal

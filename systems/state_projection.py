@@ -5,7 +5,8 @@ the robot and every block (each tag's body pose is ``X_WB = X_WT X_BT^-1``;
 an entity keeps its last seen pose while its tag is out of view), and those
 into the grid state the AMDP plans over: each position to its cell of the
 level-1 grid (the doorway cell in a doorway, else the nearest interior cell
-of its room) and the robot's yaw to the nearest of the four bearings.
+of its room) and the robot's yaw to the nearest of the four bearings. In a
+corridor world (no grid) the state is the agent's continuous pose.
 """
 
 from __future__ import annotations
@@ -20,13 +21,16 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
 from ..planning.domains.cleanup import AGENT, BLOCK, DIRECTION, EAST, NORTH, SOUTH, WEST, X, Y
-from ..planning.oomdp import OOState
+from ..planning.oomdp import ObjectInstance, OOState
 from .cleanup_geometry import cell_of_point
 
 if TYPE_CHECKING:
     from .world import World
 
 BEARINGS = (EAST, NORTH, WEST, SOUTH)
+YAW = "yaw"
+CORRIDOR_RESOLUTION = 0.01
+"""A corridor world's state keeps the agent's pose to 1 cm and 0.01 rad (continuous planning reads it)."""
 
 
 def bearing_of(yaw: float) -> str:
@@ -58,7 +62,14 @@ class ProjectedState:
 
 def cleanup_ground_state(world: "World", agent: str, poses: Mapping[str, np.ndarray],
                          template: OOState) -> OOState | None:
-    """The Cleanup grid state for continuous poses; None until every entity is seen, or if one is inside a wall."""
+    """The Cleanup grid state for continuous poses; None until every entity is seen, or if one is inside a wall.
+    In a corridor world, the agent's continuous pose (x, y, yaw to :data:`CORRIDOR_RESOLUTION`)."""
+    if world.corridor_map is not None:
+        pose = poses.get(agent)
+        if pose is None:
+            return None
+        return template.replace(template.object(agent).with_values(
+            **{key: round(float(v) / CORRIDOR_RESOLUTION) * CORRIDOR_RESOLUTION for key, v in zip((X, Y, YAW), pose)}))
     objects = []
     for obj in template.objects_of_class(AGENT) + template.objects_of_class(BLOCK):
         pose = poses.get(obj.name)
@@ -79,6 +90,9 @@ def state_template(world: "World", agent: str = "agent0", at: tuple[float, float
     ``at`` (x, y, yaw in W) when given, else in a free room cell (positions the projection replaces)."""
     from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ObjectSpec
 
+    if world.corridor_map is not None:
+        x, y, yaw = at if at is not None else (0.0, 0.0, 0.0)
+        return OOState([ObjectInstance(agent, AGENT, x=float(x), y=float(y), yaw=float(yaw))])
     cells = [c for c in world.layout.region_at if world.layout.region_at[c] in world.layout.rooms]
     objects = []
     for block in world.blocks:

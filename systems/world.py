@@ -23,6 +23,7 @@ from pathlib import Path
 from pydrake.common.yaml import yaml_load_typed
 from pydrake.systems.sensors import CameraConfig
 
+from ..planning.domains.corridor import Box, CorridorMap
 from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ConfigurationError, DoorSpec, RoomSpec
 from .cleanup_geometry import check_block_placement
 
@@ -57,6 +58,17 @@ class Door:
     name: str = ""
     x: int = 0
     y: int = 0
+
+
+@immutable
+@dataclass
+class Corridor:
+    """A box of free floor in a corridor world (W, m); touching or overlapping corridors open into each other."""
+
+    x0: float = 0.0
+    y0: float = 0.0
+    x1: float = 0.0
+    y1: float = 0.0
 
 
 @immutable
@@ -98,7 +110,9 @@ class OverheadCamera:
 @immutable
 @dataclass
 class World:
-    """A continuous Cleanup World; ``labels`` maps an LTL proposition (``B``) to the room it means."""
+    """A continuous Cleanup World (``rooms``, ``doors``), or a corridor world (``corridors``: dissertation
+    ch. 7, :mod:`groundplan.planning.domains.corridor`); ``labels`` maps an LTL proposition (``B``) to the
+    room it means."""
 
     name: str = ""
     cell_size: float = 0.3429
@@ -110,6 +124,14 @@ class World:
     blocks: typing.List[Block] = field(default_factory=list)
     labels: typing.Dict[str, str] = field(default_factory=dict)
     overhead_camera: OverheadCamera = field(default_factory=OverheadCamera)
+    corridors: typing.List[Corridor] = field(default_factory=list)
+
+    @functools.cached_property
+    def corridor_map(self) -> CorridorMap | None:
+        """The corridor geometry of a corridor world (its walls as segments), or None for a Cleanup World."""
+        if not self.corridors:
+            return None
+        return CorridorMap(self.name, tuple(Box(c.x0, c.y0, c.x1, c.y1) for c in self.corridors), self.wall_thickness)
 
     @functools.cached_property
     def layout(self) -> CleanupLayout:
@@ -121,6 +143,8 @@ class World:
     @property
     def bounds(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) of the map in W: the outer walls' outer faces."""
+        if self.corridor_map is not None:
+            return self.corridor_map.bounds
         c, h = self.cell_size, self.wall_thickness / 2
         return (min(r.left for r in self.rooms) * c - h, min(r.bottom for r in self.rooms) * c - h,
                 max(r.right for r in self.rooms) * c + h, max(r.top for r in self.rooms) * c + h)
@@ -183,8 +207,16 @@ def validate_world(world: World, where: str) -> None:
                             f"got {world.overhead_camera.camera_mode!r}")
     if world.door_width >= 2 * world.cell_size:
         raise ScenarioError(f"{where}: door_width {world.door_width} m is wider than two cells")
+    if world.corridors:
+        if world.rooms or world.doors:
+            raise ScenarioError(f"{where}: a world has rooms and doors or corridors, not both")
+        try:
+            world.corridor_map
+        except ValueError as err:
+            raise ScenarioError(f"{where}: corridors: {err}") from None
+        return
     if not world.rooms:
-        raise ScenarioError(f"{where}: rooms: a world needs at least one room")
+        raise ScenarioError(f"{where}: rooms: a world needs at least one room (or corridors)")
     try:
         world.layout
     except ConfigurationError as err:
