@@ -13,6 +13,14 @@ revealed block is in the bin), ``N_<colour>`` (every revealed block not of
 that colour is in the bin; none of that colour is), and ``binned_<colour>``
 (a block of that colour was just put in the bin).
 
+The crowd-sourced corpus of Gopalan et al. (RSS 2018) writes these tasks
+with single letters, "all blocks" as ``G & U S ! A F A`` and "all but red"
+as ``G & U S ! R F R``: :data:`CORPUS_LETTERS` maps its letters onto the
+propositions here (a colour letter ``R`` is ``N_red``). Read over finite
+traces (LTLf, the exact planner's semantics) both are unsatisfiable: at the
+last step ``S U ! A`` needs ``! A`` and ``F A`` needs ``A``; the exact
+planner reports them so, and plans this domain's own formulas above.
+
 The "all but red" experiment run on this domain is :mod:`.pick_place_experiment`.
 """
 
@@ -22,6 +30,7 @@ from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 from ..mdp import Domain
+from ..ltl.formula import Atom, Binary, Formula, Unary
 from ..ltl.labelled import LabelledScenario
 
 NAME = "pick-place"
@@ -30,6 +39,9 @@ SCAN, BIN, ASIDE, WAIT = "scan", "bin", "aside", "wait"
 ACTIONS = (SCAN, BIN, ASIDE, WAIT)
 
 ALL_BUT_RED = "& G F & S N_red G ! binned_red"
+CORPUS_LETTERS = {"S": "S", "A": "A", "R": "N_red", "G": "N_green", "B": "N_blue", "Y": "N_yellow"}
+"""The RSS 2018 pick-and-place corpus's proposition letters -> this domain's propositions."""
+CORPUS_ALL, CORPUS_ALL_BUT_RED = "G & U S ! A F A", "G & U S ! R F R"
 EXAMPLE_FORMULAS = (
     ("all blocks", "G F & S A"),
     ("all but red", ALL_BUT_RED),
@@ -101,6 +113,23 @@ def propositions() -> dict[str, Callable[[PickPlaceState], bool]]:
         tests[f"N_{colour}"] = lambda s, c=colour: s.workspace in (None, c) and s.aside <= {c}
         tests[f"binned_{colour}"] = lambda s, c=colour: s.just_binned == c
     return tests
+
+
+def from_corpus_letters(formula: Formula) -> Formula:
+    """``formula`` with the corpus's letters (:data:`CORPUS_LETTERS`) renamed to this domain's propositions;
+    raises ``ValueError`` naming a letter the domain has no proposition for."""
+    if isinstance(formula, Atom):
+        if formula.name in propositions():
+            return formula
+        if formula.name not in CORPUS_LETTERS:
+            raise ValueError(f"proposition {formula.name!r} means nothing in the pick-and-place domain "
+                             f"(letters: {', '.join(CORPUS_LETTERS)}; propositions: {', '.join(propositions())})")
+        return Atom(CORPUS_LETTERS[formula.name])
+    if isinstance(formula, Unary):
+        return Unary(formula.op, from_corpus_letters(formula.operand))
+    if isinstance(formula, Binary):
+        return Binary(formula.op, from_corpus_letters(formula.left), from_corpus_letters(formula.right))
+    return formula
 
 
 def describe(state: PickPlaceState) -> str:

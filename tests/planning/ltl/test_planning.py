@@ -72,3 +72,14 @@ def test_cli_plan_ltl_prints_plan_trace_and_verdict():
     assert unsat.exit_code == 2 and "unsatisfiable" in unsat.output
     bad = runner.invoke(app, ["plan", "--domain", "cleanup-4room", "--ltl", "F & B"])
     assert bad.exit_code == 2 and "second operand" in bad.output
+
+
+def test_the_corpus_letters_map_onto_the_pick_place_propositions():
+    from groundplan.planning.domains.pick_place import (CORPUS_ALL_BUT_RED, from_corpus_letters, propositions)
+    from groundplan.planning.ltl.formula import atoms, parse_prefix
+
+    mapped = from_corpus_letters(parse_prefix(CORPUS_ALL_BUT_RED))
+    assert set(atoms(mapped)) == {"S", "N_red"} and set(atoms(mapped)) <= set(propositions())
+    with pytest.raises(ValueError, match="'Q' means nothing"):
+        from_corpus_letters(parse_prefix("F Q"))
+

@@ -1,0 +1,180 @@
+"""Baxter's arm planner: grasp and place poses by Drake's inverse kinematics, joint paths by OMPL under a
+Drake collision checker, timed by ruckig (dissertation 5.3.2's pick-and-place, on the real kinematics).
+
+The planner owns a model of its own (Drake's ``RobotDiagramBuilder``): Baxter
+(:mod:`.baxter_model`), the table and bin of the world, and the world's
+blocks as free bodies placed where the robot last saw them, so a path is
+checked against the table, the bin, the blocks and the robot's own torso,
+head and tucked right arm (Drake's ``SceneGraphCollisionChecker``; the
+arm's neighbouring links, overlapping at every pose in the URDF's collision
+shapes, are filtered at a nominal pose). A block held in the gripper is a
+box added to the hand while a path carries it.
+
+Limits (rad/s, rad/s^2, rad/s^3): velocities are the URDF's (1.5 for the
+shoulder and elbow, 4.0 for the wrist), capped at :data:`SPEED_SCALE` of
+them as Rethink's joint trajectory action does by default (its
+``goal_speed_ratio``); accelerations 1.5 and 3.0 and jerks 10 and 20 are our
+choice, below what the arm's 50 / 15 N m effort limits allow for its link
+inertias, so the PD servo can follow the timed path closely.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+from pydrake.geometry import Box
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.planning import CollisionCheckerParams, RobotDiagramBuilder, SceneGraphCollisionChecker
+from pydrake.solvers import Solve
+
+from ..planning.motion.joint_space import JointLimits, JointTrajectory, plan_joint_path, time_joint_path
+from .baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, PAD_GAP_CLOSED, add_baxter
+
+SPEED_SCALE = 0.6
+ARM_LIMITS = JointLimits(velocity=tuple(SPEED_SCALE * v for v in (1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0)),
+                         acceleration=(1.5, 1.5, 1.5, 1.5, 3.0, 3.0, 3.0),
+                         jerk=(10.0, 10.0, 10.0, 10.0, 20.0, 20.0, 20.0))
+HOME = np.array([-0.55, -0.75, 0.0, 1.30, 0.0, 1.0, 0.0])
+"""A pose above the table with the hand looking down (also the scan pose's IK seed)."""
+SELF_OVERLAP = 0.005
+"""The URDF's coarse cylinders of the wrist links touch at some poses the real arm reaches: robot-robot
+pairs may overlap by this much (m) before they count as a collision."""
+
+
+@dataclass(frozen=True)
+class BlockObstacle:
+    """Where a block is for planning: its centre in W and its yaw about z."""
+
+    position: np.ndarray
+    yaw: float
+
+
+def top_down(yaw: float) -> RotationMatrix:
+    """The hand's orientation with its z (along the fingers) straight down and its closing axis at ``yaw``."""
+    return RotationMatrix.MakeZRotation(yaw) @ RotationMatrix.MakeXRotation(math.pi)
+
+
+class ArmPlanner:
+    """IK and collision-free timed joint paths for Baxter's left arm in a table-top world."""
+
+    def __init__(self, world, add_scene, X_WBase: RigidTransform, block_names: tuple[str, ...], block_size: float):
+        builder = RobotDiagramBuilder(time_step=0.0)
+        plant = builder.plant()
+        self.model = add_baxter(plant, X_WBase)
+        add_scene(plant, world)
+        plant.Finalize()
+        self._diagram = builder.Build()
+        self.plant = plant
+        self.block_size = block_size
+        self._block_starts = {n: plant.GetJointByName(n).position_start() for n in block_names}
+        """Each block's free joint (named after it, :mod:`groundplan.systems.tabletop_scene`): [qw qx qy qz x y z]."""
+        self._arm_index = [plant.GetJointByName(j).position_start() for j in ARM_JOINTS]
+        self._finger_index = [plant.GetJointByName(j).position_start() for j in FINGER_JOINTS]
+        params = CollisionCheckerParams()
+        params.model = self._diagram
+        params.robot_model_instances = [self.model.instance]
+        params.edge_step_size = 0.02
+        params.env_collision_padding = 0.005
+        self.checker = SceneGraphCollisionChecker(params)
+        self.lower = plant.GetPositionLowerLimits()[self._arm_index]
+        self.upper = plant.GetPositionUpperLimits()[self._arm_index]
+        self._q = plant.GetPositions(plant.CreateDefaultContext())
+        self._hand = plant.GetBodyByName(HAND_FRAME)
+        self.checker.SetPaddingAllRobotRobotPairs(-SELF_OVERLAP)
+        self._filter_self_overlaps()
+
+    def _filter_self_overlaps(self) -> None:
+        """Filter the robot's body pairs already in contact at :data:`HOME` (overlapping URDF shapes)."""
+        context = self.plant.GetMyMutableContextFromRoot(self._diagram.CreateDefaultContext())
+        self.plant.SetPositions(context, self.full(HOME, {}))
+        query = self.plant.get_geometry_query_input_port().Eval(context)
+        inspector = query.inspector()
+        for pair in query.ComputePointPairPenetration():
+            a = self.plant.GetBodyFromFrameId(inspector.GetFrameId(pair.id_A))
+            b = self.plant.GetBodyFromFrameId(inspector.GetFrameId(pair.id_B))
+            if self.checker.IsPartOfRobot(a) and self.checker.IsPartOfRobot(b):
+                self.checker.SetCollisionFilteredBetween(a, b, True)
+
+    # -- configurations --------------------------------------------------------------------------------
+    def full(self, arm_q: np.ndarray, blocks: Mapping[str, BlockObstacle], finger: float = FINGER_OPEN) -> np.ndarray:
+        """The planning model's positions: the arm at ``arm_q``, each finger ``finger`` m from closed, each block
+        where ``blocks`` puts it (others far below the table)."""
+        q = self._q.copy()
+        q[self._arm_index] = arm_q
+        q[self._finger_index] = [finger, -finger]
+        for slot, (name, start) in enumerate(self._block_starts.items()):
+            obstacle = blocks.get(name)
+            if obstacle is None:
+                q[start:start + 7] = [1, 0, 0, 0, 5.0 + 0.1 * slot, 0.0, -1.0]
+                continue
+            half = obstacle.yaw / 2
+            q[start:start + 7] = [math.cos(half), 0, 0, math.sin(half), *obstacle.position]
+        return q
+
+    def hand_pose(self, arm_q: np.ndarray) -> RigidTransform:
+        context = self.plant.CreateDefaultContext()
+        self.plant.SetPositions(context, self.full(arm_q, {}))
+        return self.plant.EvalBodyPoseInWorld(context, self._hand)
+
+    def solve_ik(self, p_WG: np.ndarray, R_WG: RotationMatrix, seed_q: np.ndarray,
+                 blocks: Mapping[str, BlockObstacle] | None = None, finger: float = FINGER_OPEN,
+                 tolerance: float = 0.002, angle_tolerance: float = 0.02, attempts: int = 6) -> np.ndarray | None:
+        """Collision-free arm joints (against ``blocks`` and the scene) putting the hand frame at ``p_WG`` with
+        orientation ``R_WG``, nearest ``seed_q``; restarts from perturbed seeds; None if none is found."""
+        ik = InverseKinematics(self.plant, self.plant.CreateDefaultContext(), with_joint_limits=True)
+        hand = self.plant.GetFrameByName(HAND_FRAME)
+        ik.AddPositionConstraint(hand, np.zeros(3), self.plant.world_frame(), p_WG - tolerance, p_WG + tolerance)
+        ik.AddOrientationConstraint(self.plant.world_frame(), R_WG, hand, RotationMatrix(), angle_tolerance)
+        q, prog = ik.q(), ik.get_mutable_prog()
+        fixed = [i for i in range(len(self._q)) if i not in self._arm_index]
+        nominal = self.full(seed_q, {})
+        prog.AddBoundingBoxConstraint(nominal[fixed], nominal[fixed], q[fixed])
+        prog.AddQuadraticErrorCost(np.eye(len(self._arm_index)), seed_q, q[self._arm_index])
+        rng = np.random.default_rng(0)
+        for attempt in range(attempts):
+            guess = nominal.copy()
+            if attempt:
+                guess[self._arm_index] = np.clip(seed_q + rng.normal(0, 0.5, len(seed_q)), self.lower, self.upper)
+            prog.SetInitialGuess(q, guess)
+            result = Solve(prog)
+            if not result.is_success():
+                continue
+            arm_q = result.GetSolution(q)[self._arm_index]
+            if self.checker.CheckConfigCollisionFree(self.full(arm_q, blocks or {}, finger)):
+                return arm_q
+        return None
+
+    def grasp_yaw(self, block_yaw: float, seed_q: np.ndarray) -> float:
+        """Of a cube's four equivalent grasp yaws, the one that turns the wrist least from ``seed_q``'s hand."""
+        R = self.hand_pose(seed_q).rotation().matrix()
+        hand_yaw = math.atan2(R[1, 0], R[0, 0])
+        options = [block_yaw + k * math.pi / 2 for k in range(4)]
+        return min(options, key=lambda a: abs(math.remainder(a - hand_yaw, 2 * math.pi)))
+
+    # -- paths -----------------------------------------------------------------------------------------
+    def plan(self, start: np.ndarray, goal: np.ndarray, blocks: Mapping[str, BlockObstacle],
+             holding: bool = False, seed: int = 0, time_limit: float = 2.0) -> JointTrajectory:
+        """A timed collision-free path for the arm; ``holding`` adds a block between the fingers."""
+        group = "held"
+        finger = (self.block_size - PAD_GAP_CLOSED) / 2 if holding else FINGER_OPEN
+        if holding:
+            self.checker.AddCollisionShapeToBody(group, self._hand, Box(*(3 * [self.block_size])),
+                                                 RigidTransform([0.0, 0.0, -0.012]))
+        try:
+            def valid(arm_q: np.ndarray) -> bool:
+                return bool(self.checker.CheckConfigCollisionFree(self.full(arm_q, blocks, finger)))
+
+            vertices = plan_joint_path(start, goal, valid, self.lower, self.upper, time_limit=time_limit, seed=seed)
+        finally:
+            if holding:
+                self.checker.RemoveAllAddedCollisionShapes(group)
+        return time_joint_path(vertices, ARM_LIMITS)
+
+    def straight(self, start: np.ndarray, goal: np.ndarray) -> JointTrajectory:
+        """A timed straight joint move (approach and retreat along a checked few centimetres)."""
+        return time_joint_path(np.array([start, goal]), ARM_LIMITS)
+
