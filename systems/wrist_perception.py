@@ -1,0 +1,365 @@
+"""The wrist camera's block perception: tags and depth, rendered only when a scan is asked for (dissertation 5.3.2).
+
+How the lead uses it (after ``plant.Finalize()``, before ``builder.Build()``)::
+
+    perception = builder.AddSystem(WristPerception(
+        plant, scene_graph, "left_hand_camera", X_BC, world,      # camera body (+ model_instance=...), mount
+        mode="image", seed=seed, blocks=blocks))                 # blocks: needed by mode "geometric" only
+    builder.Connect(scene_graph.get_query_output_port(), perception.GetInputPort("geometry_query"))
+    builder.Connect(scan_counter, perception.GetInputPort("scan_request"))   # 1-vector; or FixValue
+    perception.GetOutputPort("detections")   # tuple[BlockObservation, ...] of the last scan
+    perception.GetOutputPort("scan_count")   # 1-vector: scans completed
+
+A scan skill raises ``scan_request`` (any change of its value asks for one
+scan) and waits until ``scan_count`` grows; the scan is taken at the next
+periodic tick (``rate_hz``, phase ``phase_s``), the camera at its pose at
+that instant: the camera body's frame pose from the query object composed
+with the mount X_BC (frame C as Drake's cameras: z forward, x right, y
+down), so it works on a moving wrist. No tick renders without a request.
+
+Mode ``"image"`` (the default) renders the colour and depth images with
+SceneGraph's VTK renderer (``renderer_name``, added unless the scene graph
+has one of that name), detects tag36h11 tags with ``pupil-apriltags``
+(Olson 2011; Wang & Olson 2016) and finds the blocks in the depth cloud
+(:mod:`groundplan.systems.block_clusters`). A tag alone gives a block by the
+pose of its corners' homography (:func:`square_pose`; source ``"tag"``); a tag on a depth cluster is
+fused: its four corners' rays are cut with the plane of the block's top
+face measured in depth, which fixes the tag's scale and removes AprilTag's
+planar pose ambiguity (source ``"fused"``); a cluster with no tag is still a
+block, its colour read from its pixels (source ``"depth"``, ``tag_id``
+None). Mode ``"geometric"`` reports every block of ``blocks`` whose centre
+is in view above the table, at its true pose plus noise drawn from
+``numpy.random.default_rng([seed, scan])`` (no occlusion; for speed).
+Image mode adds seeded white noise to the rendered images (Drake renders
+them exact): ``depth_noise_std`` (m, along each ray) and ``pixel_noise_std``
+(grey levels), from the same per-scan generator.
+Images stay out of the Context: only the detection tuple and two counters
+are state; :attr:`last_scan` keeps the last images and timings for tests.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import pupil_apriltags
+from pydrake.common.value import AbstractValue
+from pydrake.geometry import (
+    ClippingRange,
+    ColorRenderCamera,
+    DepthRange,
+    DepthRenderCamera,
+    MakeRenderEngineVtk,
+    QueryObject,
+    RenderCameraCore,
+    RenderEngineVtkParams,
+    SceneGraph,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.systems.framework import Context, LeafSystem, State
+from pydrake.systems.sensors import CameraInfo
+
+from .apriltag_textures import BORDER_CELLS, TOTAL_CELLS
+from .block_clusters import Intrinsics, TableScene, depth_to_cloud, find_blocks, nearest_colour, \
+    wrap_quarter_turn
+from .tabletop_scene import TILE_LIFT, TaggedBlock
+from .tabletop_world import TabletopWorld
+
+SCAN_RATE_HZ = 30.0
+SCAN_PHASE_S = 0.01
+DEPTH_NOISE_STD = 0.001
+"""m: the depth noise of a short-range RGB-D camera at 0.4 m (about 0.25% of the range), white, seeded per scan."""
+PIXEL_NOISE_STD = 2.0
+"""Grey levels of white noise on the colour image (the same on r, g and b), seeded per scan."""
+FUSE_DISTANCE = 0.02
+"""A tag and a depth cluster within this distance in xy (m, half a block) are the same block."""
+
+
+@dataclass(frozen=True, eq=False)
+class BlockObservation:
+    """One block seen in one scan: its centre p_W (3,), yaw about z (rad, in (-pi/4, pi/4]), colour, tag id.
+
+    ``source``: "tag" (a tag alone), "depth" (a cluster without a tag;
+    colour from its pixels), "fused" (a tag on a cluster). ``scan`` is the
+    scan's number (1 for the first), ``time`` the instant it was taken.
+    """
+
+    tag_id: int | None
+    colour: str
+    p_W: np.ndarray
+    yaw: float
+    source: str
+    scan: int
+    time: float
+
+    def __deepcopy__(self, memo) -> "BlockObservation":
+        """A value, never changed once made: share it when the Context is copied."""
+        return self
+
+
+@dataclass(frozen=True, eq=False)
+class TagSighting:
+    """A decoded tag: its id, its corners in the image (4, 2) and the block the tag's own pose estimate gives."""
+
+    tag_id: int
+    corners_px: np.ndarray
+    p_W: np.ndarray
+    yaw: float
+
+
+@dataclass(eq=False)
+class ScanResult:
+    """Everything one scan produced; ``observations`` is what the ``detections`` port reports."""
+
+    observations: tuple[BlockObservation, ...]
+    tags: tuple[TagSighting, ...] = ()
+    scene: TableScene | None = None
+    X_WC: RigidTransform | None = None
+    rgb: np.ndarray | None = None
+    depth: np.ndarray | None = None
+    timing_ms: dict[str, float] = field(default_factory=dict)
+
+
+def yaw_of_x_axis(R_WA: np.ndarray) -> float:
+    return wrap_quarter_turn(math.atan2(R_WA[1, 0], R_WA[0, 0]))
+
+
+def tag_corners_on_plane(corners_px: np.ndarray, intrinsics: Intrinsics, X_WC: RigidTransform,
+                         height: float) -> np.ndarray:
+    """The tag's corners (4, 3) in W: their pixels' rays from the camera cut with the level plane z = ``height``."""
+    d_W = intrinsics.rays_C(corners_px[:, 0], corners_px[:, 1]) @ X_WC.rotation().matrix().T
+    p_WC = X_WC.translation()
+    return p_WC + d_W * ((height - p_WC[2]) / d_W[:, 2])[:, None]
+
+
+def square_yaw(corners_W: np.ndarray) -> float:
+    """Yaw (modulo 90 degrees) of a square from its corners in order: the mean of its four edges' angles."""
+    edges = np.roll(corners_W, -1, axis=0)[:, :2] - corners_W[:, :2]
+    angles = np.arctan2(edges[:, 1], edges[:, 0])
+    return wrap_quarter_turn(math.atan2(np.sin(4 * angles).sum(), np.cos(4 * angles).sum()) / 4)
+
+
+def square_pose(corners_px: np.ndarray, intrinsics: Intrinsics, edge: float) -> tuple[np.ndarray, np.ndarray]:
+    """(R_CA, p_CA) of a square of ``edge`` (m) from its corners' pixels in cyclic order: the homography pose.
+
+    The plane-to-image homography of the four corners (DLT), decomposed with
+    the intrinsics (Zhang 2000), its rotation projected onto SO(3); A's
+    origin is the square's centre, its x along an edge, its z the outward
+    normal (towards the camera). AprilTag's own refinement is not used: its
+    C code prints to stdout when it meets two minima.
+    """
+    h = edge / 2
+    square = np.array([[-h, -h], [h, -h], [h, h], [-h, h]])
+    rows = []
+    for (x, y), (u, v) in zip(square, corners_px):
+        rows.append([x, y, 1, 0, 0, 0, -u * x, -u * y, -u])
+        rows.append([0, 0, 0, x, y, 1, -v * x, -v * y, -v])
+    H = np.linalg.svd(np.array(rows))[2][-1].reshape(3, 3)
+    k = intrinsics
+    K_inv = np.array([[1 / k.fx, 0, -k.cx / k.fx], [0, 1 / k.fy, -k.cy / k.fy], [0, 0, 1]])
+    M = K_inv @ H
+    M /= (np.linalg.norm(M[:, 0]) + np.linalg.norm(M[:, 1])) / 2
+    if M[2, 2] < 0:
+        M = -M
+    r1, r2, p_CA = M[:, 0], M[:, 1], M[:, 2]
+    r3 = np.cross(r1, r2)
+    if r3 @ p_CA > 0:  # mirrored corner order: keep A right-handed with z facing the camera
+        r2, r3 = -r2, -r3
+    U, _, Vt = np.linalg.svd(np.stack([r1, r2, r3], axis=1))
+    return U @ Vt, p_CA
+
+
+class WristPerception(LeafSystem):
+    """Blocks seen by a camera mounted on a body, one scan per change of ``scan_request``.
+
+    Input ports: ``geometry_query`` (SceneGraph's QueryObject), ``scan_request`` (1-vector).
+    Output ports: ``detections`` (tuple of :class:`BlockObservation`), ``scan_count`` (1-vector).
+    """
+
+    def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, camera_body: str, X_BC: RigidTransform,
+                 world: TabletopWorld, model_instance: ModelInstanceIndex | str | None = None, mode: str = "image",
+                 seed: int = 0, blocks: Sequence[TaggedBlock] = (), rate_hz: float = SCAN_RATE_HZ,
+                 phase_s: float = SCAN_PHASE_S, renderer_name: str = "wrist_vtk",
+                 position_noise_std: float = 0.001, yaw_noise_std: float = math.radians(0.5),
+                 depth_noise_std: float = DEPTH_NOISE_STD, pixel_noise_std: float = PIXEL_NOISE_STD):
+        super().__init__()
+        if mode not in ("image", "geometric"):
+            raise ValueError(f"WristPerception mode {mode!r} is not supported; use 'image' or 'geometric'")
+        if isinstance(model_instance, str):
+            model_instance = plant.GetModelInstanceByName(model_instance)
+        body = (plant.GetBodyByName(camera_body) if model_instance is None
+                else plant.GetBodyByName(camera_body, model_instance))
+        self._frame_id = plant.GetBodyFrameIdOrThrow(body.index())
+        self._X_BC = X_BC
+        self._world = world
+        self._mode = mode
+        self._seed = seed
+        self._noise = (position_noise_std, yaw_noise_std)
+        self._image_noise = (depth_noise_std, pixel_noise_std)
+        self._blocks = tuple((block, plant.GetBodyFrameIdOrThrow(block.body)) for block in blocks)
+        cam = world.camera
+        info = CameraInfo(cam.width, cam.height, math.radians(cam.fov_y_deg))
+        self.intrinsics = Intrinsics(cam.width, cam.height, info.focal_x(), info.focal_y(), info.center_x(),
+                                     info.center_y())
+        if mode == "image":
+            if not scene_graph.HasRenderer(renderer_name):
+                scene_graph.AddRenderer(renderer_name, MakeRenderEngineVtk(RenderEngineVtkParams()))
+            core = RenderCameraCore(renderer_name, info, ClippingRange(0.5 * cam.depth_min, cam.depth_max + 1.0),
+                                    RigidTransform())
+            self._color_camera = ColorRenderCamera(core, False)
+            self._depth_camera = DepthRenderCamera(core, DepthRange(cam.depth_min, cam.depth_max))
+            self._detector = pupil_apriltags.Detector(families="tag36h11", nthreads=1, quad_decimate=1.0,
+                                                      quad_sigma=0.8)
+        self.last_scan: ScanResult | None = None
+        self.render_count = 0
+        self._query_port = self.DeclareAbstractInputPort("geometry_query", AbstractValue.Make(QueryObject()))
+        self._request_port = self.DeclareVectorInputPort("scan_request", 1)
+        self._detections = self.DeclareAbstractState(AbstractValue.Make(()))
+        self._request_seen = self.DeclareDiscreteState(1)
+        self._count = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, phase_s, self._tick)
+        self.DeclareStateOutputPort("detections", self._detections)
+        self.DeclareStateOutputPort("scan_count", self._count)
+
+    @property
+    def mode(self) -> str:
+        return self._mode
+
+    def camera_pose(self, query_object: QueryObject) -> RigidTransform:
+        """X_WC: the camera's pose in W now."""
+        return query_object.GetPoseInWorld(self._frame_id) @ self._X_BC
+
+    def scan(self, query_object: QueryObject, scan: int, time_s: float) -> ScanResult:
+        """One scan from the camera's current pose (renders in mode "image"); also kept as :attr:`last_scan`."""
+        result = self._scan_image(query_object, scan, time_s) if self._mode == "image" else \
+            self._scan_geometric(query_object, scan, time_s)
+        self.last_scan = result
+        return result
+
+    def _tick(self, context: Context, state: State) -> None:
+        request = self._request_port.Eval(context)[0] if self._request_port.HasValue(context) else 0.0
+        if request == context.get_discrete_state(self._request_seen).GetAtIndex(0):
+            return
+        count = int(context.get_discrete_state(self._count).GetAtIndex(0)) + 1
+        result = self.scan(self._query_port.Eval(context), count, context.get_time())
+        state.get_mutable_abstract_state(self._detections).set_value(result.observations)
+        state.get_mutable_discrete_state(self._request_seen).SetAtIndex(0, request)
+        state.get_mutable_discrete_state(self._count).SetAtIndex(0, count)
+
+    def render(self, query_object: QueryObject) -> tuple[np.ndarray, np.ndarray]:
+        """The colour (h, w, 3) uint8 and depth (h, w) float32 images from the camera's current pose."""
+        self.render_count += 1
+        rgb = query_object.RenderColorImage(self._color_camera, self._frame_id, self._X_BC).data[..., :3]
+        depth = query_object.RenderDepthImage(self._depth_camera, self._frame_id, self._X_BC).data[..., 0]
+        return rgb, depth
+
+    def _scan_image(self, query_object: QueryObject, scan: int, time_s: float) -> ScanResult:
+        world = self._world
+        clock = time.perf_counter()
+        X_WC = self.camera_pose(query_object)
+        rgb, depth = self.render(query_object)
+        timing = {"render": time.perf_counter() - clock}
+        clock = time.perf_counter()
+        rng = np.random.default_rng([self._seed, scan])
+        depth_std, pixel_std = self._image_noise
+        if pixel_std > 0:
+            noisy = rgb + pixel_std * rng.standard_normal(size=rgb.shape[:2] + (1,), dtype=np.float32)
+            rgb = np.clip(noisy, 0, 255).astype(np.uint8)
+        tags = self.detect_tags(rgb, X_WC)
+        timing["tags"] = time.perf_counter() - clock
+        clock = time.perf_counter()
+        points_W, pixels = depth_to_cloud(depth, self.intrinsics, X_WC.GetAsMatrix4())
+        if depth_std > 0:
+            # Noise along each pixel's ray, as a depth camera's: scale the point about the camera's centre.
+            p_WC = X_WC.translation()
+            rays = points_W - p_WC
+            z = rays @ X_WC.rotation().matrix()[:, 2]
+            points_W = p_WC + rays * (1.0 + rng.normal(0.0, depth_std, size=len(z)) / z)[:, None]
+        scene = find_blocks(points_W, pixels, world.block_size, world.table.z, seed=self._seed + scan)
+        timing["depth"] = time.perf_counter() - clock
+        observations = self.fuse(tags, scene, rgb, X_WC, scan, time_s)
+        timing = {key: 1000 * value for key, value in timing.items()}
+        return ScanResult(observations, tags, scene, X_WC, rgb, depth, timing)
+
+    def detect_tags(self, rgb: np.ndarray, X_WC: RigidTransform) -> tuple[TagSighting, ...]:
+        """The known tags in the colour image, each with the block its own pose estimate gives."""
+        world = self._world
+        gray = (rgb.astype(np.uint16) @ np.array([77, 150, 29], dtype=np.uint16) >> 8).astype(np.uint8)  # BT.601
+        black_edge = world.tag_edge * BORDER_CELLS / TOTAL_CELLS
+        sightings = []
+        for result in self._detector.detect(gray):
+            if result.tag_id not in world.tag_colours:
+                continue
+            corners = np.asarray(result.corners, float)
+            R_CA, p_CA = square_pose(corners, self.intrinsics, black_edge)
+            R_WA = X_WC.rotation().matrix() @ R_CA
+            p_W = X_WC @ p_CA - R_WA[:, 2] * (world.block_size / 2 + TILE_LIFT)
+            sightings.append(TagSighting(result.tag_id, corners, p_W, yaw_of_x_axis(R_WA)))
+        return tuple(sorted(sightings, key=lambda sighting: sighting.tag_id))
+
+    def fuse(self, tags: Sequence[TagSighting], scene: TableScene, rgb: np.ndarray, X_WC: RigidTransform,
+             scan: int, time_s: float) -> tuple[BlockObservation, ...]:
+        """Each tag fused with the cluster its corners land on; unmatched tags and clusters on their own.
+
+        A tag's corners are cut with each cluster's top plane; the tag goes
+        with the cluster whose centre that puts it nearest, within
+        ``FUSE_DISTANCE`` in xy.
+        """
+        world = self._world
+        observations = []
+        unmatched = list(scene.blocks)
+        for tag in tags:
+            colour = world.tag_colours[tag.tag_id]
+            best = None
+            for cluster in unmatched:
+                corners_W = tag_corners_on_plane(tag.corners_px, self.intrinsics, X_WC, cluster.top_z + TILE_LIFT)
+                distance = float(np.hypot(*(corners_W[:, :2].mean(axis=0) - cluster.p_W[:2])))
+                if distance <= FUSE_DISTANCE and (best is None or distance < best[0]):
+                    best = (distance, cluster, corners_W)
+            if best is None:
+                observations.append(BlockObservation(tag.tag_id, colour, tag.p_W, tag.yaw, "tag", scan, time_s))
+                continue
+            _, cluster, corners_W = best
+            unmatched.remove(cluster)
+            p_W = np.append(corners_W[:, :2].mean(axis=0), cluster.top_z - TILE_LIFT - world.block_size / 2)
+            observations.append(BlockObservation(tag.tag_id, colour, p_W, square_yaw(corners_W), "fused", scan, time_s))
+        colours = {name: world.rgb(name) for name in world.colours}
+        for cluster in unmatched:
+            colour = nearest_colour(rgb, cluster.pixels, colours)
+            observations.append(BlockObservation(None, colour, cluster.p_W, cluster.yaw, "depth", scan, time_s))
+        return tuple(observations)
+
+    def _scan_geometric(self, query_object: QueryObject, scan: int, time_s: float) -> ScanResult:
+        world, k = self._world, self.intrinsics
+        X_WC = self.camera_pose(query_object)
+        X_CW = X_WC.inverse()
+        rng = np.random.default_rng([self._seed, scan])
+        position_std, yaw_std = self._noise
+        observations = []
+        colours = {name: world.rgb(name) for name in world.colours}
+        for block, frame_id in self._blocks:
+            noise = rng.normal(size=3) * [position_std, position_std, yaw_std]  # drawn for every block, seen or not
+            X_WB = query_object.GetPoseInWorld(frame_id)
+            p_C = X_CW @ X_WB.translation()
+            u, v = k.fx * p_C[0] / p_C[2] + k.cx, k.fy * p_C[1] / p_C[2] + k.cy
+            seen = (world.camera.depth_min <= p_C[2] <= world.camera.depth_max and 0 <= u < k.width
+                    and 0 <= v < k.height and X_WB.translation()[2] > world.table.z)
+            if not seen:
+                continue
+            R = X_WB.rotation().matrix()
+            colour = world.tag_colours[block.tag_id] if block.tag_id is not None else \
+                _nearest_rgb(block.rgb, colours)
+            observations.append(BlockObservation(
+                block.tag_id, colour, X_WB.translation() + [noise[0], noise[1], 0.0],
+                wrap_quarter_turn(math.atan2(R[1, 0], R[0, 0]) + noise[2]),
+                "tag" if block.tag_id is not None else "depth", scan, time_s))
+        return ScanResult(tuple(observations), X_WC=X_WC)
+
+
+def _nearest_rgb(rgb, colours: dict[str, np.ndarray]) -> str:
+    return min(colours, key=lambda name: float(np.linalg.norm(colours[name] - np.asarray(rgb))))
