@@ -17,7 +17,7 @@ files) through :func:`parse_goal` or :func:`parse_formula_spec`. Its kinds:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Collection, Mapping, Union
 
 from .ltl.formula import Formula, to_prefix
@@ -136,9 +136,14 @@ class FormulaSpec:
 
 @dataclass(frozen=True)
 class SymbolSequenceSpec:
-    """Learned symbols to reach one after another (dissertation ch. 7)."""
+    """Learned symbols to reach one after another (dissertation ch. 7).
+
+    ``model`` is the learned symbol model the ids belong to (its classifiers
+    and skills, :class:`groundplan.symbols.model.SymbolModel`); it does not
+    take part in comparisons."""
 
     symbols: tuple[str, ...]
+    model: object = field(default=None, compare=False, repr=False)
     kind = "symbols"
 
     def __str__(self) -> str:
