@@ -1,0 +1,177 @@
+"""The wrist camera's perception: one render per scan request, ids and poses in W from a moving camera, a hidden tag
+found by depth with its colour from its pixels, touching blocks split, the geometric mode, the port contract."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import FixedOffsetFrame, PrismaticJoint, SpatialInertia
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import BasicVector, DiagramBuilder, PortDataType
+
+from groundplan.systems.block_clusters import min_area_rectangle, wrap_quarter_turn
+from groundplan.systems.tabletop_scene import (
+    add_tabletop,
+    add_tagged_block,
+    add_world_blocks,
+    block_pose,
+    park_block,
+    place_block,
+)
+from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.systems.wrist_perception import BlockObservation, WristPerception
+
+WORLD = load_tabletop_world("baxter-table")
+R = WORLD.reveal
+# The wrist frame B sits 0.45 m above the reveal area's centre, turned a quarter turn about z; the camera C
+# hangs 5 cm below it looking down, so C's image right is W's +y: X_WC = X_WF X_FB(slide) X_BC.
+X_WF = RigidTransform(RotationMatrix.MakeZRotation(math.pi / 2), [R.x, R.y, WORLD.table.z + 0.45])
+X_BC = RigidTransform(RotationMatrix.MakeXRotation(math.pi), [0.0, 0.0, -0.05])
+YAW = 0.2
+PLACED = {  # block name -> (x, y, yaw) in W: four tagged, two of them touching, and a red block without a tag
+    "block0": (R.x - 0.06, R.y - 0.07, 0.3),
+    "block5": (R.x + 0.05, R.y - 0.06, -0.6),
+    "block9": (R.x - 0.01, R.y + 0.05, YAW),
+    "block13": (R.x - 0.01 + 0.041 * math.cos(YAW), R.y + 0.05 + 0.041 * math.sin(YAW), YAW),
+    "untagged": (R.x - 0.07, R.y + 0.02, 0.5),
+}
+
+
+def _build(mode: str):
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(time_step=0.002, discrete_contact_approximation="sap"),
+                                           builder)
+    add_tabletop(plant, WORLD)
+    blocks = add_world_blocks(plant, WORLD) + [add_tagged_block(plant, "untagged", 0.04, WORLD.rgb("red"), None)]
+    arm = plant.AddModelInstance("arm")
+    wrist = plant.AddRigidBody("wrist", arm, SpatialInertia.SolidBoxWithMass(0.5, 0.05, 0.05, 0.05))
+    mount = plant.AddFrame(FixedOffsetFrame("mount", plant.world_frame(), X_WF))
+    plant.AddJoint(PrismaticJoint("slide", mount, wrist.body_frame(), [1.0, 0.0, 0.0]))
+    plant.Finalize()
+    perception = builder.AddSystem(WristPerception(plant, scene_graph, "wrist", X_BC, WORLD, model_instance="arm",
+                                                   mode=mode, seed=4, blocks=blocks))
+    builder.Connect(scene_graph.get_query_output_port(), perception.GetInputPort("geometry_query"))
+    builder.ExportInput(perception.GetInputPort("scan_request"), "scan_request")
+    diagram = builder.Build()
+    return diagram, plant, perception, {block.name: block for block in blocks}
+
+
+@pytest.fixture(scope="module")
+def image_station():
+    return _build("image")
+
+
+def _scene(station):
+    diagram, plant, perception, blocks = station
+    simulator = Simulator(diagram)
+    root = simulator.get_mutable_context()
+    context = plant.GetMyMutableContextFromRoot(root)
+    for slot, block in enumerate(blocks.values()):
+        park_block(plant, context, block, WORLD, slot)
+    for name, (x, y, yaw) in PLACED.items():
+        place_block(plant, context, blocks[name], WORLD, x, y, yaw, drop=0.0)
+    diagram.GetInputPort("scan_request").FixValue(root, [0.0])
+    return simulator, root, context
+
+
+def _outputs(station, root):
+    perception = station[2]
+    context = perception.GetMyContextFromRoot(root)
+    return (perception.GetOutputPort("detections").Eval(context),
+            int(perception.GetOutputPort("scan_count").Eval(context)[0]))
+
+
+def _check_against_truth(station, context, detections, position_tol=0.003, yaw_tol_deg=3.0):
+    _, plant, _, blocks = station
+    assert len(detections) == len(PLACED)
+    by_id = {d.tag_id: d for d in detections}
+    assert set(by_id) == {0, 5, 9, 13, None}
+    for name in PLACED:
+        block = blocks[name]
+        found = by_id[block.tag_id]
+        X_WB = block_pose(plant, context, block)
+        assert np.linalg.norm(found.p_W - X_WB.translation()) < position_tol, (name, found.p_W, X_WB.translation())
+        truth_yaw = X_WB.rotation().ToRollPitchYaw().yaw_angle()
+        assert abs(math.degrees(wrap_quarter_turn(found.yaw - truth_yaw))) < yaw_tol_deg
+        assert -math.pi / 4 < found.yaw <= math.pi / 4
+    return by_id
+
+
+def test_the_ports_and_their_types(image_station):
+    perception = image_station[2]
+    query, request = perception.GetInputPort("geometry_query"), perception.GetInputPort("scan_request")
+    assert query.get_data_type() == PortDataType.kAbstractValued
+    assert request.get_data_type() == PortDataType.kVectorValued and request.size() == 1
+    detections, count = perception.GetOutputPort("detections"), perception.GetOutputPort("scan_count")
+    assert detections.get_data_type() == PortDataType.kAbstractValued
+    assert count.get_data_type() == PortDataType.kVectorValued and count.size() == 1
+    assert isinstance(detections.Allocate(), AbstractValue)
+    assert isinstance(count.Allocate().get_value(), BasicVector)
+    context = perception.CreateDefaultContext()
+    assert detections.Eval(context) == () and count.Eval(context)[0] == 0
+
+
+def test_one_render_per_scan_request_finds_every_block_and_reads_an_untagged_ones_colour(image_station):
+    diagram, plant, perception, _ = image_station
+    simulator, root, context = _scene(image_station)
+    renders = perception.render_count
+    simulator.AdvanceTo(0.2)
+    assert perception.render_count == renders and _outputs(image_station, root) == ((), 0)
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.25)
+    detections, count = _outputs(image_station, root)
+    assert perception.render_count == renders + 1 and count == 1
+    by_id = _check_against_truth(image_station, context, detections)
+    assert all(isinstance(d, BlockObservation) and d.scan == 1 and 0.2 < d.time <= 0.25 for d in detections)
+    assert {by_id[i].colour for i in (0, 5, 9, 13)} == {"red", "green", "blue", "yellow"}
+    assert by_id[9].source == by_id[13].source == "fused"  # the touching pair was split into two blocks
+    assert by_id[None].source == "depth" and by_id[None].colour == "red"
+    rgb, depth = perception.last_scan.rgb, perception.last_scan.depth
+    assert rgb.shape == (WORLD.camera.height, WORLD.camera.width, 3) and depth.shape == rgb.shape[:2]
+    simulator.AdvanceTo(0.4)
+    assert perception.render_count == renders + 1 and _outputs(image_station, root)[1] == 1
+
+
+def test_the_camera_is_where_the_wrist_is_at_the_scan(image_station):
+    diagram, plant, perception, _ = image_station
+    simulator, root, context = _scene(image_station)
+    slide = plant.GetJointByName("slide")
+    poses = []
+    for request, offset in ((1.0, 0.0), (2.0, 0.03)):
+        slide.set_translation(context, offset)
+        diagram.GetInputPort("scan_request").FixValue(root, [request])
+        simulator.AdvanceTo(simulator.get_context().get_time() + 0.05)
+        detections, count = _outputs(image_station, root)
+        assert count == int(request)
+        _check_against_truth(image_station, context, detections)
+        poses.append(perception.last_scan.X_WC)
+    assert np.allclose(poses[1].translation() - poses[0].translation(), [0.0, 0.03, 0.0], atol=1e-6)
+
+
+def test_geometric_mode_reports_blocks_in_view_with_seeded_noise_and_never_renders():
+    station = _build("geometric")
+    diagram, plant, perception, _ = station
+    simulator, root, context = _scene(station)
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.05)
+    detections, count = _outputs(station, root)
+    assert count == 1 and perception.render_count == 0
+    by_id = _check_against_truth(station, context, detections, position_tol=0.006)
+    assert by_id[None].colour == "red" and by_id[5].colour == "green"
+    again = _scene(station)
+    diagram.GetInputPort("scan_request").FixValue(again[1], [1.0])
+    again[0].AdvanceTo(0.05)
+    assert [d.p_W.tolist() for d in _outputs(station, again[1])[0]] == [d.p_W.tolist() for d in detections]
+
+
+def test_min_area_rectangle_and_the_quarter_turn():
+    grid = np.stack(np.meshgrid(np.linspace(-0.02, 0.02, 25), np.linspace(-0.02, 0.02, 25)), axis=-1).reshape(-1, 2)
+    c, s = math.cos(0.7), math.sin(0.7)
+    angle, sides, centre = min_area_rectangle(grid @ np.array([[c, s], [-s, c]]) + [0.5, 0.2])
+    assert angle == pytest.approx(0.7, abs=1e-6) and sides == pytest.approx((0.04, 0.04))
+    assert centre == pytest.approx([0.5, 0.2])
+    assert wrap_quarter_turn(math.radians(100)) == pytest.approx(math.radians(10))
+    assert wrap_quarter_turn(math.radians(-45)) == pytest.approx(math.radians(45))
