@@ -19,22 +19,24 @@ down), so it works on a moving wrist. No tick renders without a request.
 
 Mode ``"image"`` (the default) renders the colour and depth images with
 SceneGraph's VTK renderer (``renderer_name``, added unless the scene graph
-has one of that name), detects tag36h11 tags with ``pupil-apriltags``
-(Olson 2011; Wang & Olson 2016) and finds the blocks in the depth cloud
-(:mod:`groundplan.systems.block_clusters`). A tag alone gives a block by the
-pose of its corners' homography (:func:`square_pose`; source ``"tag"``); a tag on a depth cluster is
-fused: its four corners' rays are cut with the plane of the block's top
-face measured in depth, which fixes the tag's scale and removes AprilTag's
-planar pose ambiguity (source ``"fused"``); a cluster with no tag is still a
-block, its colour read from its pixels (source ``"depth"``, ``tag_id``
-None). Mode ``"geometric"`` reports every block of ``blocks`` whose centre
-is in view above the table, at its true pose plus noise drawn from
-``numpy.random.default_rng([seed, scan])`` (no occlusion; for speed).
-Image mode adds seeded white noise to the rendered images (Drake renders
-them exact): ``depth_noise_std`` (m, along each ray) and ``pixel_noise_std``
-(grey levels), from the same per-scan generator.
+has one of that name), adds seeded white noise to them (Drake renders them
+exact: ``depth_noise_std`` m along each ray, ``pixel_noise_std`` grey
+levels, from ``numpy.random.default_rng([seed, scan])``), detects tag36h11
+tags with ``pupil-apriltags`` (Olson 2011; Wang & Olson 2016) and finds the
+blocks in the depth cloud (:mod:`groundplan.systems.block_clusters`). A tag
+alone gives a block by the pose of its corners' homography
+(:func:`square_pose`; source ``"tag"``); a tag on a depth cluster is fused:
+its four corners' rays are cut with the plane of the block's top face
+measured in depth, which fixes the tag's scale and removes the planar pose
+ambiguity of a small tag seen face-on (source ``"fused"``); a cluster with
+no tag is still a block, its colour read from its pixels (source
+``"depth"``, ``tag_id`` None). Mode ``"geometric"`` reports every block of
+``blocks`` whose centre is in view and at a resting height on the table
+(or in the bin: not held in the gripper), at its true pose plus
+noise from the same generator (no occlusion, no rendering; for speed).
 Images stay out of the Context: only the detection tuple and two counters
-are state; :attr:`last_scan` keeps the last images and timings for tests.
+are state; :attr:`last_scan` keeps the last scan's images, camera pose and
+timings for debugging and tests.
 """
 
 from __future__ import annotations
@@ -77,7 +79,7 @@ DEPTH_NOISE_STD = 0.001
 PIXEL_NOISE_STD = 2.0
 """Grey levels of white noise on the colour image (the same on r, g and b), seeded per scan."""
 FUSE_DISTANCE = 0.02
-"""A tag and a depth cluster within this distance in xy (m, half a block) are the same block."""
+"""m (half a block): a tag is fused with the cluster its corners, cut with the cluster's top plane, centre on."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -190,6 +192,8 @@ class WristPerception(LeafSystem):
         super().__init__()
         if mode not in ("image", "geometric"):
             raise ValueError(f"WristPerception mode {mode!r} is not supported; use 'image' or 'geometric'")
+        if mode == "geometric" and not blocks:
+            raise ValueError("WristPerception mode 'geometric' needs the blocks it reports")
         if isinstance(model_instance, str):
             model_instance = plant.GetModelInstanceByName(model_instance)
         body = (plant.GetBodyByName(camera_body) if model_instance is None
@@ -342,13 +346,14 @@ class WristPerception(LeafSystem):
         position_std, yaw_std = self._noise
         observations = []
         colours = {name: world.rgb(name) for name in world.colours}
+        resting_z_max = world.table.z + 1.25 * world.block_size  # as image mode: not a block held above the table
         for block, frame_id in self._blocks:
             noise = rng.normal(size=3) * [position_std, position_std, yaw_std]  # drawn for every block, seen or not
             X_WB = query_object.GetPoseInWorld(frame_id)
             p_C = X_CW @ X_WB.translation()
             u, v = k.fx * p_C[0] / p_C[2] + k.cx, k.fy * p_C[1] / p_C[2] + k.cy
             seen = (world.camera.depth_min <= p_C[2] <= world.camera.depth_max and 0 <= u < k.width
-                    and 0 <= v < k.height and X_WB.translation()[2] > world.table.z)
+                    and 0 <= v < k.height and world.table.z < X_WB.translation()[2] <= resting_z_max)
             if not seen:
                 continue
             R = X_WB.rotation().matrix()
