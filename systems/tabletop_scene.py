@@ -12,20 +12,24 @@ How the lead uses it (before ``plant.Finalize()``)::
 
 Every block is a free body (a ``QuaternionFloatingJoint`` to W named after
 it): a box collision shape with Coulomb friction 1.0 (static and dynamic)
-and compliant hydroelastic properties (used when the plant's contact model
-is hydroelastic, e.g. Drake's default ``hydroelastic_with_fallback``; point
-contact otherwise), a coloured visual box, and a tag36h11 tile on its top
-face: the textured mesh of :mod:`groundplan.systems.apriltag_textures`,
-registered with illustration and perception roles (as the fiducial
-camera's image mode does), the printed face ``TILE_LIFT`` above the top
-face. The table top and the bin (a floor and four walls) are rigid
-hydroelastic boxes welded to W, so a dropped block lands in the bin or on
-the table; the floor is a 4 m square slab with its top at z = 0 (point contact; a
-half-space would make Drake warn about deformable contact). The aside and reveal areas
-are marked by thin plates with the illustration role only (Meshcat shows
-them, the wrist camera does not see them). Parked blocks sit on the floor
-under the table with their joints locked (Drake's joint locking needs a
-discrete plant), so they cost no contact and cannot be seen from above.
+and compliant hydroelastic properties, a coloured visual box, and a
+tag36h11 tile on its top face: the textured mesh of
+:mod:`groundplan.systems.apriltag_textures`, registered with illustration
+and perception roles (as the fiducial camera's image mode does), its
+printed face ``TILE_LIFT`` above the top face. The table top and the bin (a
+floor and four walls) are rigid hydroelastic boxes welded to W, so a
+dropped block lands in the bin or on the table. Under Drake's default
+contact model (``hydroelastic_with_fallback``) block-table, block-bin and
+block-block contacts are hydroelastic, and a block against a shape without
+hydroelastic properties (fingers, the floor) falls back to point contact;
+with ``contact_model="point"`` all of it is point contact. Both discrete
+approximations (``sap``, ``lagged``) are tested. The floor is a 4 m slab
+with its top at z = 0 (a half-space would make Drake warn about deformable
+contact). The aside and reveal areas are marked by thin plates with the
+illustration role only (Meshcat shows them, the wrist camera does not).
+Parked blocks wait a millimetre above the floor under the table with their
+joints locked (Drake's joint locking needs a discrete plant), so they cost
+no contact and cannot be seen from above.
 """
 
 from __future__ import annotations
