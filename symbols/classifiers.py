@@ -4,8 +4,8 @@ Per skill, the scans at its segments' ends are clustered by DBSCAN
 (scikit-learn; ``min_samples`` 5 as published, ``eps`` for our features:
 ranges in metres, misses and everything beyond ``feature_range`` at that
 limit, so a place is told by its local geometry); each cluster gets a
-one-class SVM (gamma ``1 / (D var(X))`` from the cluster's data, on scans
-centred on the cluster's mean; the published sigmoid kernel is an option,
+one-class SVM (gamma ``1 / (D var(X))`` from the variance of the skill's
+end scans, on scans centred on the cluster's mean; the published sigmoid kernel is an option,
 but on our scans it fires on 37-96% of an unseen map's free poses, so the
 default is the RBF kernel, whose regions are the places), and two
 classifiers of one skill merge when each labels more than ``merge_inlier``
@@ -71,11 +71,10 @@ class Symbol:
         return self.decision(features) > 0
 
 
-def fit_symbol(symbol_id: str, skill: int, points: np.ndarray, config: SymbolConfig) -> Symbol:
-    """A one-class SVM on ``points`` (features), kept as arrays."""
+def fit_symbol(symbol_id: str, skill: int, points: np.ndarray, config: SymbolConfig, variance: float) -> Symbol:
+    """A one-class SVM on ``points`` (features) with gamma ``1 / (D variance)``, kept as arrays."""
     mean = points.mean(axis=0)
     centred = points - mean
-    variance = float(centred.var())
     gamma = 1.0 / (points.shape[1] * variance) if variance > 0 else 1.0
     svm = OneClassSVM(kernel=config.kernel, gamma=gamma, nu=config.nu).fit(centred)
     return Symbol(symbol_id, skill, config.kernel, gamma, float(svm.coef0), mean, svm.support_vectors_.copy(),
@@ -110,9 +109,10 @@ def learn_symbols(end_scans: np.ndarray, skills: np.ndarray, config: SymbolConfi
         rows = np.flatnonzero(skills == skill)
         labels = DBSCAN(eps=config.eps, min_samples=config.min_samples).fit_predict(features[rows])
         groups = [rows[labels == c] for c in sorted(set(labels) - {-1})]
-        groups = _merge_groups(skill, groups, features, config, merges)
+        variance = float(features[rows].var())
+        groups = _merge_groups(skill, groups, features, config, variance, merges)
         for c, group in enumerate(groups):
-            symbol = fit_symbol(f"k{skill}.{c}", skill, features[group], config)
+            symbol = fit_symbol(f"k{skill}.{c}", skill, features[group], config, variance)
             symbols.append(symbol)
             assignment[group] = symbol.id
     log = list(merges)
@@ -124,11 +124,11 @@ def learn_symbols(end_scans: np.ndarray, skills: np.ndarray, config: SymbolConfi
 
 
 def _merge_groups(skill: int, groups: list[np.ndarray], features: np.ndarray, config: SymbolConfig,
-                  log: list[MergeRecord]) -> list[np.ndarray]:
+                  variance: float, log: list[MergeRecord]) -> list[np.ndarray]:
     """Merge clusters of one skill while two classifiers label > ``merge_inlier`` of each other's points inliers;
     each merge is appended to ``log``."""
     while True:
-        fitted = [fit_symbol("", skill, features[g], config) for g in groups]
+        fitted = [fit_symbol("", skill, features[g], config, variance) for g in groups]
         pair = None
         for i in range(len(groups)):
             for j in range(i + 1, len(groups)):

@@ -36,6 +36,7 @@ class RolloutConfig:
     min_skill_s: float = 1.0
     straight_deadband: float = 0.05
     clearance: float = 0.02
+    heading_fan_deg: tuple[float, ...] = (0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0)
 
 
 class NoSymbolTarget(ValueError):
@@ -68,13 +69,28 @@ def rollout(corridor: CorridorMap, footprint: Footprint, start: Sequence[float],
 
 def symbol_target(model, symbol_id: str, corridor: CorridorMap, footprint: Footprint, pose: Sequence[float],
                   config: RolloutConfig = RolloutConfig()) -> tuple[float, float, float]:
-    """Where running ``symbol_id``'s skill from ``pose`` first enters its region (x, y, yaw in W)."""
+    """Where running ``symbol_id``'s skill from ``pose`` first enters its region (x, y, yaw in W).
+
+    The rollout starts at the robot's heading and, if that one never enters
+    the region, at headings off by up to the demonstrator's heading noise
+    (``heading_fan_deg``): the demonstrated skill steers itself along the
+    corridor, its nominal motion does not."""
+    for offset in config.heading_fan_deg:
+        start = (pose[0], pose[1], pose[2] + math.radians(offset))
+        target = _first_entry(model, symbol_id, corridor, footprint, start, pose, config)
+        if target is not None:
+            return target
+    raise NoSymbolTarget(f"{symbol_id}: running {model.describe_skill(model.symbol(symbol_id).skill)} from "
+                         f"({pose[0]:.2f}, {pose[1]:.2f}, {math.degrees(pose[2]):.0f} deg) never enters its region")
+
+
+def _first_entry(model, symbol_id: str, corridor: CorridorMap, footprint: Footprint, start, pose,
+                 config: RolloutConfig) -> tuple[float, float, float] | None:
     symbol = model.symbol(symbol_id)
     skill = model.skills[symbol.skill]
-    path = rollout(corridor, footprint, pose, skill.mean_action, config)
+    path = rollout(corridor, footprint, start, skill.mean_action, config)
     if len(path) == 0:
-        raise NoSymbolTarget(f"{symbol_id}: {model.describe_skill(symbol.skill)} cannot move from "
-                             f"({pose[0]:.2f}, {pose[1]:.2f}) without touching a wall")
+        return None
     scores = symbol.decision(symbol_features(model.scanner.true_ranges(corridor.segments, path), model.config))
     start_scores = symbol.decision(symbol_features(model.scanner.true_ranges(corridor.segments, np.asarray(pose)[None]),
                                                    model.config))
@@ -92,8 +108,7 @@ def symbol_target(model, symbol_id: str, corridor: CorridorMap, footprint: Footp
             end += 1
         best = i + int(np.argmax(scores[i:end]))
         return tuple(float(v) for v in path[best])
-    raise NoSymbolTarget(f"{symbol_id}: running {model.describe_skill(symbol.skill)} from "
-                         f"({pose[0]:.2f}, {pose[1]:.2f}, {math.degrees(pose[2]):.0f} deg) never enters its region")
+    return None
 
 
 def plan_sequence(model, symbols: Sequence[str], corridor: CorridorMap, footprint: Footprint,
