@@ -157,6 +157,7 @@ class TurtlebotModule(RobotModule):
     command_size = 2
     tag = ROBOT_TAG
     lidar = LidarMount(body="base", height=LIDAR_HEIGHT)
+    footprint = TURTLEBOT_FOOTPRINT
 
     def fits(self, world) -> str | None:
         if getattr(world, "corridor_map", None) is not None:
