@@ -12,6 +12,8 @@ the planner consumes (design card, Key interfaces):
 - :class:`Seq2SeqGrounder`: the GRU encoder-decoder (Gopalan et al., RSS
   2018; dissertation ch. 5) gives a :class:`FormulaSpec`; its propositions
   name regions of the scenario, so ``world`` is not used.
+- :class:`SymbolsGrounder`: learned symbols (dissertation ch. 7) give a
+  :class:`SymbolSequenceSpec` carrying its symbol model.
 
 :func:`load_grounder` reads any grounding model file
 (:mod:`.model_file`, checked and loaded with ``torch.load(weights_only=True)``)
@@ -32,11 +34,12 @@ from .result import DEFAULT_THRESHOLD, FormulaGrounding, GoalGrounding, Groundin
 from .seq2seq import translator as seq2seq_translator
 from .seq2seq.end_to_end import ground_formula
 from .seq2seq.translator import LtlTranslator
+from ..symbols import model as symbol_model
 
 CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", "parser", "symbols"
 GROUNDER_KINDS = (CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS)
-"""Every ``--grounder`` kind of the CLI; the semantic parser and learned symbols are not built yet."""
-FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ}
+"""Every ``--grounder`` kind of the CLI; the semantic parser is not built yet."""
+FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ, symbol_model.KIND: SYMBOLS}
 """A model file's ``kind`` field -> the grounder kind that reads it."""
 
 
@@ -73,20 +76,34 @@ class Seq2SeqGrounder:
         return ground_formula(self.translator, text, self.threshold)
 
 
+@dataclass
+class SymbolsGrounder:
+    """A learned symbol model (:mod:`groundplan.symbols.model`) as a grounder: instructions to symbol sequences."""
+
+    model: symbol_model.SymbolModel
+    threshold: float = DEFAULT_THRESHOLD
+    kind = SYMBOLS
+
+    def ground(self, text: str, world: OOState | None = None) -> symbol_model.SymbolGrounding:
+        return self.model.ground(text, world, self.threshold)
+
+
 def grounder_from_payload(payload: dict, path: str | Path = "<model>",
-                          threshold: float = DEFAULT_THRESHOLD) -> ClassifierGrounder | Seq2SeqGrounder:
+                          threshold: float = DEFAULT_THRESHOLD) -> Grounder:
     """The grounder for a checked model-file payload (:func:`.model_file.read_model_file`)."""
     kind = FILE_KINDS.get(payload["kind"])
     if kind == CLASSIFIER:
         return ClassifierGrounder(classifier_from_payload(payload, path), threshold)
     if kind == SEQ2SEQ:
         return Seq2SeqGrounder(LtlTranslator.from_payload(payload, path), threshold)
+    if kind == SYMBOLS:
+        return SymbolsGrounder(symbol_model.SymbolModel.from_payload(payload, path), threshold)
     raise ModelFileError(f"{path} holds a {payload['kind']!r} model; groundplan grounds with model files of kind "
                          f"{', '.join(map(repr, FILE_KINDS))}")
 
 
 def load_grounder(path: str | Path, threshold: float = DEFAULT_THRESHOLD,
-                  expected_labels: Sequence[tuple[int, str]] | None = None) -> ClassifierGrounder | Seq2SeqGrounder:
+                  expected_labels: Sequence[tuple[int, str]] | None = None) -> Grounder:
     """The grounder a model file holds, of the kind the file records; a missing, foreign, unreadable or
     inconsistent file raises :class:`ModelFileError` naming it. ``expected_labels`` (a corpus's label
     space) refuses a classifier trained for other labels, as :func:`.model_file.load_classifier` does."""
