@@ -11,8 +11,9 @@ How the lead uses it (before ``plant.Finalize()``)::
     block_pose(plant, plant_context, block)            # X_WB, the block's centre frame
 
 Every block is a free body (a ``QuaternionFloatingJoint`` to W named after
-it): a box collision shape with Coulomb friction 1.0 (static and dynamic)
-and compliant hydroelastic properties, a coloured visual box, and a
+it): a box collision shape with Coulomb friction 1.0 (static and dynamic),
+compliant hydroelastic (or, the world's ``block_contact: corners``, with
+corner spheres for point contact), a coloured visual box, and a
 tag36h11 tile on its top face: the textured mesh of
 :mod:`groundplan.systems.apriltag_textures`, registered with illustration
 and perception roles (as the fiducial camera's image mode does), its
@@ -34,6 +35,7 @@ no contact and cannot be seen from above.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,6 +50,7 @@ from pydrake.geometry import (
     ProximityProperties,
     RenderLabel,
     Rgba,
+    Sphere,
 )
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
@@ -61,12 +64,14 @@ from pydrake.multibody.tree import (
 )
 
 from .apriltag_textures import tag_mesh_path
-from .tabletop_world import Area, TabletopWorld
+from .tabletop_world import BLOCK_CONTACTS, Area, TabletopWorld
 
 BLOCK_FRICTION = CoulombFriction(1.0, 1.0)
 SURFACE_FRICTION = CoulombFriction(0.6, 0.6)
 BLOCK_HYDROELASTIC_MODULUS = 2.0e6
 """Pa: a stiff plastic-like block (softer than real, as Drake's examples do, for a well-conditioned contact)."""
+CORNER_RADIUS = 0.001
+"""m: the contact spheres inside a "corners" block's corners (their surfaces touch its faces)."""
 TILE_LIFT = 0.0005
 """The tag tile's printed face floats this far above the block's top face (m), so it never z-fights with it."""
 TABLE_RGBA = np.array([0.62, 0.5, 0.38, 1.0])
@@ -173,19 +178,31 @@ def add_tabletop(plant: MultibodyPlant, world: TabletopWorld, name: str = "table
 
 
 def add_tagged_block(plant: MultibodyPlant, name: str, size: float, rgb, tag_id: int | None, mass: float = 0.05,
-                     tag_edge: float = 0.036) -> TaggedBlock:
+                     tag_edge: float = 0.036, contact: str = "hydroelastic") -> TaggedBlock:
     """A free cube of edge ``size`` (m) and colour ``rgb`` with tag ``tag_id`` (None: no tag) on its top face.
 
     The body frame B is at the cube's centre, its faces normal to B's axes;
     the tag's image right is B's +x and image up B's +y. Inertia: a solid
-    cube of ``mass``. Its own model instance is named ``name``.
+    cube of ``mass``. Its own model instance is named ``name``. ``contact``:
+    "hydroelastic" (a compliant box) or "corners" (a box without hydroelastic
+    properties plus eight ``CORNER_RADIUS`` spheres inside its corners, which
+    give a resting block four point contacts: about half the simulation cost
+    of hydroelastic blocks; a lone point-contact box spins and sinks).
     """
+    if contact not in BLOCK_CONTACTS:
+        raise ValueError(f"block contact {contact!r} is not one of {BLOCK_CONTACTS}")
     instance = plant.AddModelInstance(name)
     body = plant.AddRigidBody(name, instance, SpatialInertia.SolidBoxWithMass(mass, size, size, size))
     plant.AddJoint(QuaternionFloatingJoint(name, plant.world_frame(), body.body_frame()))
     properties = ProximityProperties()
     properties.AddProperty("material", "coulomb_friction", BLOCK_FRICTION)
-    AddCompliantHydroelasticProperties(size / 4, BLOCK_HYDROELASTIC_MODULUS, properties)
+    if contact == "hydroelastic":
+        AddCompliantHydroelasticProperties(size / 4, BLOCK_HYDROELASTIC_MODULUS, properties)
+    else:
+        inset = size / 2 - CORNER_RADIUS
+        for i, signs in enumerate(itertools.product((-1.0, 1.0), repeat=3)):
+            plant.RegisterCollisionGeometry(body, RigidTransform(inset * np.array(signs)), Sphere(CORNER_RADIUS),
+                                            f"{name}_corner{i}", properties)
     plant.RegisterCollisionGeometry(body, RigidTransform(), Box(size, size, size), f"{name}_box", properties)
     _visual(plant, body, RigidTransform(), Box(size, size, size), f"{name}_box", np.append(np.asarray(rgb, float), 1.0))
     if tag_id is not None:
@@ -195,9 +212,19 @@ def add_tagged_block(plant: MultibodyPlant, name: str, size: float, rgb, tag_id:
 
 
 def add_world_blocks(plant: MultibodyPlant, world: TabletopWorld) -> list[TaggedBlock]:
-    """One block per tag id of ``world.tags`` (named ``block<id>``), in the colour of its id, in id order."""
+    """One block per tag id of ``world.tags`` (named ``block<id>``), in the colour of its id, in id order.
+
+    Their contact is the world's ``block_contact``.
+    """
     return [add_tagged_block(plant, f"block{tag_id}", world.block_size, world.rgb(world.tag_colours[tag_id]), tag_id,
-                             tag_edge=world.tag_edge) for tag_id in world.tag_ids]
+                             tag_edge=world.tag_edge, contact=world.block_contact) for tag_id in world.tag_ids]
+
+
+def world_blocks(plant: MultibodyPlant, world: TabletopWorld) -> list[TaggedBlock]:
+    """The blocks :func:`add_world_blocks` put into ``plant``, looked up by their names."""
+    return [TaggedBlock(f"block{i}", plant.GetBodyByName(f"block{i}").index(),
+                        plant.GetModelInstanceByName(f"block{i}"), i, world.block_size,
+                        tuple(float(v) for v in world.rgb(world.tag_colours[i]))) for i in world.tag_ids]
 
 
 def _joint(plant: MultibodyPlant, block: TaggedBlock) -> QuaternionFloatingJoint:

@@ -33,6 +33,8 @@ import numpy as np
 from .apriltag_textures import TAG36H11_CODES
 from .world import WORLDS, ScenarioError, immutable, positive, read_yaml, resolve_embedded
 
+BLOCK_CONTACTS = ("hydroelastic", "corners")
+
 
 @immutable
 @dataclass
@@ -121,7 +123,12 @@ class WristCamera:
 @immutable
 @dataclass
 class TabletopWorld:
-    """A table with a bin, an aside area and a reveal area; tagged blocks of four colours."""
+    """A table with a bin, an aside area and a reveal area; tagged blocks of four colours.
+
+    ``block_contact``: how blocks touch (:data:`BLOCK_CONTACTS`): "hydroelastic"
+    (compliant boxes) or "corners" (point contact at corner spheres, about
+    half the simulation cost; see :func:`~groundplan.systems.tabletop_scene.add_tagged_block`).
+    """
 
     name: str = ""
     table: Table = field(default_factory=Table)
@@ -130,6 +137,7 @@ class TabletopWorld:
     reveal: Area = field(default_factory=Area)
     block_size: float = 0.04
     tag_edge: float = 0.036
+    block_contact: str = "hydroelastic"
     colours: typing.Dict[str, list[float]] = field(default_factory=dict)
     tags: typing.Dict[str, list[int]] = field(default_factory=dict)
     camera: WristCamera = field(default_factory=WristCamera)
@@ -185,6 +193,9 @@ def validate_tabletop_world(world: TabletopWorld, where: str) -> None:
         positive(f"{where}: {key}", length=area.length, width=area.width)
     if world.tag_edge > world.block_size:
         raise ScenarioError(f"{where}: tag_edge {world.tag_edge} m is wider than the block's top ({world.block_size} m)")
+    if world.block_contact not in BLOCK_CONTACTS:
+        raise ScenarioError(f"{where}: block_contact must be one of {', '.join(BLOCK_CONTACTS)}, "
+                            f"got {world.block_contact!r}")
     if not c.fov_y_deg < 180 or c.depth_min >= c.depth_max:
         raise ScenarioError(f"{where}: camera: needs fov_y_deg < 180 and depth_min < depth_max")
     if min(b.length, b.width) <= world.block_size:

@@ -10,6 +10,7 @@ aside: {x: 0.56, y: 0.02, length: 0.14, width: 0.14}
 reveal: {x: 0.68, y: 0.3, length: 0.2, width: 0.24}
 block_size: 0.04
 tag_edge: 0.036          # the printed square including its white border
+block_contact: hydroelastic   # or "corners": point contact at corner spheres, about half the simulation cost
 colours:
   red: [0.85, 0.15, 0.15]
   green: [0.15, 0.65, 0.25]

@@ -1,5 +1,6 @@
 """The table-top scene: free tagged blocks rest on the table by contact, land in the bin, park out of sight."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -25,20 +26,21 @@ from groundplan.systems.tabletop_world import load_tabletop_world
 WORLD = load_tabletop_world("baxter-table")
 
 
-def _simulator(approximation: str = "sap"):
+def _simulator(approximation: str = "sap", contact: str = "hydroelastic"):
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=0.002, discrete_contact_approximation=approximation), builder)
     add_tabletop(plant, WORLD)
-    blocks = add_world_blocks(plant, WORLD)
+    blocks = add_world_blocks(plant, dataclasses.replace(WORLD, block_contact=contact))
     plant.Finalize()
     simulator = Simulator(builder.Build())
     return simulator, plant, scene_graph, blocks
 
 
-@pytest.mark.parametrize("approximation", ["sap", "lagged"])
-def test_a_placed_block_rests_on_the_table_and_one_dropped_over_the_bin_lands_in_it(approximation):
-    simulator, plant, _, blocks = _simulator(approximation)
+@pytest.mark.parametrize("approximation, contact", [("sap", "hydroelastic"), ("lagged", "hydroelastic"),
+                                                    ("sap", "corners")])
+def test_a_placed_block_rests_on_the_table_and_one_dropped_over_the_bin_lands_in_it(approximation, contact):
+    simulator, plant, _, blocks = _simulator(approximation, contact)
     context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
     for slot, block in enumerate(blocks):
         park_block(plant, context, block, WORLD, slot)
