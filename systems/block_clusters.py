@@ -22,8 +22,8 @@ block's upper half seen from above); the block's centre is the top face's
 centroid half a block below the face's median height, its yaw (modulo 90 degrees, in (-45, 45]) the
 angle of the top face's minimal-area rectangle (rotating calipers on the
 convex hull, Freeman & Shapira 1975). A cluster whose top face is two to
-four blocks large (blocks touching) is split by k-means. Nothing here
-imports ``pydrake``.
+four blocks large (blocks touching) is split by k-means; one cut by the
+image's border is left out. Nothing here imports ``pydrake``.
 """
 
 from __future__ import annotations
@@ -210,9 +210,20 @@ def _blocks_of_cluster(points: np.ndarray, pixels: np.ndarray, heights: np.ndarr
     return _single_block(points, pixels, heights, block_size)
 
 
+def _touches_border(pixels: np.ndarray, image_size: tuple[int, int]) -> bool:
+    width, height = image_size
+    margin = CLOUD_STRIDE
+    return bool(np.any(pixels.min(axis=0) < margin) or pixels[:, 0].max() >= height - margin
+                or pixels[:, 1].max() >= width - margin)
+
+
 def find_blocks(points_W: np.ndarray, pixels: np.ndarray, block_size: float, table_z: float,
-                seed: int = 0) -> TableScene:
-    """The table plane and the blocks resting on it (or in a shallow bin on it) in the cloud ``points_W``."""
+                seed: int = 0, image_size: tuple[int, int] | None = None) -> TableScene:
+    """The table plane and the blocks resting on it (or in a shallow bin on it) in the cloud ``points_W``.
+
+    With the image's (width, height), a cluster that touches the image's
+    border is left out: part of it is out of view, so its centre would be off.
+    """
     plane = fit_table_plane(points_W, table_z, seed)
     if plane is None:
         return TableScene(None, ())
@@ -226,6 +237,8 @@ def find_blocks(points_W: np.ndarray, pixels: np.ndarray, block_size: float, tab
     blocks = []
     for label in range(int(labels.max(initial=-1)) + 1):
         member = labels == label
+        if image_size is not None and _touches_border(pixels[member], image_size):
+            continue
         blocks += _blocks_of_cluster(points[member], pixels[member], heights[member], block_size)
     blocks.sort(key=lambda block: (round(block.p_W[0], 4), round(block.p_W[1], 4)))
     return TableScene(plane, tuple(blocks))

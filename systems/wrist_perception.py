@@ -180,7 +180,8 @@ class WristPerception(LeafSystem):
     """Blocks seen by a camera mounted on a body, one scan per change of ``scan_request``.
 
     Input ports: ``geometry_query`` (SceneGraph's QueryObject), ``scan_request`` (1-vector).
-    Output ports: ``detections`` (tuple of :class:`BlockObservation`), ``scan_count`` (1-vector).
+    Output ports: ``detections`` (tuple of :class:`BlockObservation`), ``scan_count`` (1-vector),
+    ``scan_camera`` (X_WC of the last scan, None before the first).
     """
 
     def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, camera_body: str, X_BC: RigidTransform,
@@ -227,8 +228,10 @@ class WristPerception(LeafSystem):
         self._request_seen = self.DeclareDiscreteState(1)
         self._count = self.DeclareDiscreteState(1)
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, phase_s, self._tick)
+        self._scan_camera = self.DeclareAbstractState(AbstractValue.Make(None))
         self.DeclareStateOutputPort("detections", self._detections)
         self.DeclareStateOutputPort("scan_count", self._count)
+        self.DeclareStateOutputPort("scan_camera", self._scan_camera)
 
     @property
     def mode(self) -> str:
@@ -252,6 +255,7 @@ class WristPerception(LeafSystem):
         count = int(context.get_discrete_state(self._count).GetAtIndex(0)) + 1
         result = self.scan(self._query_port.Eval(context), count, context.get_time())
         state.get_mutable_abstract_state(self._detections).set_value(result.observations)
+        state.get_mutable_abstract_state(self._scan_camera).set_value(result.X_WC)
         state.get_mutable_discrete_state(self._request_seen).SetAtIndex(0, request)
         state.get_mutable_discrete_state(self._count).SetAtIndex(0, count)
 
@@ -284,7 +288,8 @@ class WristPerception(LeafSystem):
             rays = points_W - p_WC
             z = rays @ X_WC.rotation().matrix()[:, 2]
             points_W = p_WC + rays * (1.0 + rng.normal(0.0, depth_std, size=len(z)) / z)[:, None]
-        scene = find_blocks(points_W, pixels, world.block_size, world.table.z, seed=self._seed + scan)
+        scene = find_blocks(points_W, pixels, world.block_size, world.table.z, seed=self._seed + scan,
+                            image_size=(self.intrinsics.width, self.intrinsics.height))
         timing["depth"] = time.perf_counter() - clock
         observations = self.fuse(tags, scene, rgb, X_WC, scan, time_s)
         timing = {key: 1000 * value for key, value in timing.items()}

@@ -151,6 +151,21 @@ def test_the_camera_is_where_the_wrist_is_at_the_scan(image_station):
     assert np.allclose(poses[1].translation() - poses[0].translation(), [0.0, 0.03, 0.0], atol=1e-6)
 
 
+def test_a_block_cut_by_the_image_border_is_not_reported_off_its_place(image_station):
+    diagram, plant, perception, blocks = image_station
+    simulator, root, context = _scene(image_station)
+    edge = blocks["block2"]  # three quarters of its top in view, past the image's top border (image down: W's +x)
+    half_view = (0.40 - WORLD.block_size) * math.tan(math.radians(WORLD.camera.fov_y_deg / 2))
+    place_block(plant, context, edge, WORLD, R.x - half_view + 0.01, R.y, 0.0, drop=0.0)
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.05)
+    detections, _ = _outputs(image_station, root)
+    truths = [block_pose(plant, context, blocks[name]).translation() for name in [*PLACED, "block2"]]
+    for detection in detections:
+        assert min(np.linalg.norm(detection.p_W - p) for p in truths) < 0.003, detection
+    assert not [d for d in perception.last_scan.scene.blocks if abs(d.p_W[0] - truths[-1][0]) < 0.03]
+
+
 def test_geometric_mode_reports_blocks_in_view_with_seeded_noise_and_never_renders():
     station = _build("geometric")
     diagram, plant, perception, _ = station
