@@ -78,7 +78,11 @@ class MethodAccuracy:
 
 @dataclass(frozen=True)
 class DetectionAccuracy:
-    """Tags alone and fused, the hidden-tag blocks found (by depth, no tag) and their colours, ms per scan."""
+    """Tags alone and fused, the hidden-tag blocks found (by depth, no tag) and their colours, ms per scan.
+
+    ``scan_ms`` leaves out the first scan, ``first_scan_ms``: VTK builds its
+    render pipeline then (a few hundred ms, once per renderer).
+    """
 
     placements: int
     seed: int
@@ -91,6 +95,7 @@ class DetectionAccuracy:
     false_blocks: int
     scan_ms: tuple[float, ...]
     stage_ms: dict[str, float]
+    first_scan_ms: float
 
     def as_json(self) -> dict:
         return {"placements": self.placements, "seed": self.seed, "tags_alone": self.tags.as_json(),
@@ -98,7 +103,7 @@ class DetectionAccuracy:
                 "hidden_tag_found": self.hidden_found, "hidden_tag_colour_correct": self.hidden_colour_correct,
                 "found_without_tag": self.found_without_tag, "false_blocks": self.false_blocks,
                 "scan_ms_median": float(np.median(self.scan_ms)), "scan_ms_max": float(np.max(self.scan_ms)),
-                "stage_ms_median": self.stage_ms}
+                "stage_ms_median": self.stage_ms, "first_scan_ms": self.first_scan_ms}
 
 
 def _median_max(values) -> tuple[float, float]:
@@ -150,6 +155,8 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyMutableContextFromRoot(context)
+    warm_up = perception.scan(scene_graph.get_query_output_port().Eval(scene_graph.GetMyContextFromRoot(context)), 0,
+                              0.0)  # VTK builds its pipeline on the first render: timed apart, not scored
     rng = np.random.default_rng(seed)
     tags, fused = _Scores(), _Scores()
     hidden_placed = hidden_found = hidden_colour = without_tag = false_blocks = 0
@@ -191,7 +198,8 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
             on_placement(index)
     stage_ms = {key: float(np.median([s[key] for s in stages])) for key in stages[0]} if stages else {}
     return DetectionAccuracy(placements, seed, tags.result(), fused.result(), hidden_placed, hidden_found,
-                             hidden_colour, without_tag, false_blocks, tuple(scan_ms), stage_ms)
+                             hidden_colour, without_tag, false_blocks, tuple(scan_ms), stage_ms,
+                             sum(warm_up.timing_ms.values()))
 
 
 def accuracy_table(result: DetectionAccuracy) -> Table:
@@ -210,7 +218,7 @@ def accuracy_table(result: DetectionAccuracy) -> Table:
                      f"{result.hidden_colour_correct} with the right colour; tagged blocks reported without a tag: "
                      f"{result.found_without_tag}; reports matching no block: {result.false_blocks}; "
                      f"ms per scan: median {np.median(result.scan_ms):.1f}, max {np.max(result.scan_ms):.1f} "
-                     f"({stages})")
+                     f"({stages}); the first scan (VTK's warm-up, not scored) {result.first_scan_ms:.0f}")
     return table
 
 
