@@ -12,7 +12,7 @@ file cannot run code. :meth:`SymbolModel.ground` turns an instruction into a
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +47,8 @@ class SymbolModel:
     config: SymbolConfig
     scanner: ScanModel
     translator: SymbolTranslator
+    references: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """Scoring only: per labelled behaviour, the symbol sequence most of its training demonstrations reached."""
     kind = KIND
 
     def symbol(self, symbol_id: str) -> Symbol:
@@ -79,6 +81,7 @@ class SymbolModel:
                                 "model": translator["model"], "training": translator["training"],
                                 "max_target_length": translator["max_target_length"]},
             "weights": translator["weights"],
+            "references": {b: list(seq) for b, seq in self.references.items()},
             "skills": [{"id": s.id, "count": s.count, "mean_action": list(s.mean_action),
                         "mean_duration_s": s.mean_duration_s} for s in self.skills],
             "symbols": [{"id": s.id, "skill": s.skill, "kernel": s.kernel, "gamma": s.gamma, "coef0": s.coef0,
@@ -100,7 +103,8 @@ class SymbolModel:
             translator = SymbolTranslator.from_payload({
                 "vocabulary": payload["vocabulary"], "labels": payload["labels"], "model": hp["model"],
                 "training": hp["training"], "max_target_length": hp["max_target_length"], "weights": payload["weights"]})
-            return cls(skills, symbols, SymbolConfig(**hp["symbols"]), ScanModel(**hp["scanner"]), translator)
+            references = {str(b): tuple(str(x) for x in seq) for b, seq in payload.get("references", {}).items()}
+            return cls(skills, symbols, SymbolConfig(**hp["symbols"]), ScanModel(**hp["scanner"]), translator, references)
         except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as err:
             raise ModelFileError(f"{path}: inconsistent {KIND} model file ({type(err).__name__}: {err})") from None
 

@@ -120,7 +120,8 @@ def train_symbol_model(demos: Sequence[Demonstration], config: PipelineConfig = 
     translator = SymbolTranslator.fit([demos[i].instruction for i in usable], [sequences[i] for i in usable],
                                       config.training, config.attention, embeddings)
     seconds["translator"] = time.perf_counter() - t0
-    model = SymbolModel(segmentation.skills, symbols, config.symbols, scanner, translator)
+    model = SymbolModel(segmentation.skills, symbols, config.symbols, scanner, translator,
+                        reference_sequences(demos, sequences))
     report = TrainingReport(segmentation, sequences, end_symbols, true_places(demos, segmentation), merges, seconds)
     return model, report
 

@@ -1,0 +1,257 @@
+"""``groundplan record-demos``, ``train symbols``, ``eval symbols`` (dissertation ch. 7: symbols from demonstrations).
+
+The robot learns symbols (where its skills end) from demonstrations of
+LIDAR scans and twist commands paired with instructions, learns to
+translate an instruction into a sequence of them, and follows new
+instructions in corridor maps it has never seen (:mod:`groundplan.symbols`).
+``groundplan ground --model MODEL "..."`` prints an instruction's symbols;
+``groundplan demo --scenario corridor-unseen-1 --grounder symbols --model MODEL --command "..."``
+runs one in Meshcat; ``groundplan eval symbols`` and ``bench symbols`` live in :mod:`.symbols_bench`.
+"""
+
+from __future__ import annotations
+
+import math
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich import box
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from ..console import console, fail
+from ..provenance import write_json
+from . import Apps
+
+TRAINING_WORLDS = ",".join(f"corridor-train-{i}" for i in range(1, 6))
+UNSEEN_WORLDS = ",".join(f"corridor-unseen-{i}" for i in range(1, 4))
+
+
+@contextmanager
+def progress_bar(title: str, total: int):
+    """A rich progress bar; yields the function that advances it by one."""
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=console) as progress:
+        task = progress.add_task(title, total=total)
+        yield lambda: progress.advance(task)
+
+
+def corridor_scenarios(names: str):
+    """The corridor scenarios named (comma-separated); a bad name or a non-corridor world exits 2."""
+    from ..systems.scenario import load_scenario
+    from ..systems.world import ScenarioError
+
+    out = []
+    for name in [n.strip() for n in names.split(",") if n.strip()]:
+        try:
+            scenario = load_scenario(name)
+        except ScenarioError as err:
+            fail(str(err), 2)
+        if scenario.world_data.corridor_map is None or not scenario.behaviours:
+            fail(f"--worlds: {name} is not a corridor scenario with behaviours (its world has no corridors)", 2)
+        out.append(scenario)
+    if not out:
+        fail("--worlds: name at least one corridor scenario", 2)
+    return out
+
+
+def start_of(scenario) -> tuple[float, float, float]:
+    return (scenario.start.x, scenario.start.y, math.radians(scenario.start.yaw_deg))
+
+
+def record_set(scenarios, per_behaviour: int, out: Path, seed: int, count: Optional[int] = None,
+               part: str = "train", progress=None) -> int:
+    """Record demonstrations round-robin over behaviours and worlds into ``out``; returns how many."""
+    from ..planning.domains.corridor import BEHAVIOURS
+    from ..symbols.demos import save_demo
+    from ..symbols.language import InstructionGenerator
+    from ..symbols.recorder import Route, record_demo
+
+    rng = np.random.default_rng(seed)
+    generator = InstructionGenerator(seed=seed)
+    total = count if count is not None else per_behaviour * len(BEHAVIOURS)
+    for k in range(total):
+        behaviour = BEHAVIOURS[k % len(BEHAVIOURS)]
+        scenario = scenarios[(k // len(BEHAVIOURS)) % len(scenarios)]
+        goal = scenario.behaviours[behaviour]
+        demo = record_demo(scenario.world_data.corridor_map, Route(start_of(scenario), goal.straight_m, goal.turn_deg),
+                           behaviour, generator.draw(behaviour, part, rng), f"demo_{k:04d}", rng)
+        save_demo(demo, out)
+        if progress is not None:
+            progress()
+    return total
+
+
+def load_demos_or_exit(folder: Path):
+    from ..symbols.demos import DemoError, load_demos
+
+    try:
+        return load_demos(folder)
+    except DemoError as err:
+        fail(str(err), 2)
+
+
+def record_demos(
+    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The demonstrating robot (turtlebot)."),
+    worlds: str = typer.Option(TRAINING_WORLDS, "--worlds", metavar="W1,W2", help="Corridor scenarios to record in."),
+    per_behaviour: int = typer.Option(6, "--per-behaviour", "-n", min=1, metavar="N", help="Demonstrations per behaviour."),
+    count: Optional[int] = typer.Option(None, "--count", min=1, metavar="N",
+                                        help="Total demonstrations instead (round-robin over behaviours: 26 is the published set)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", metavar="DIR", help="Folder to write the demonstrations to."),
+    check: Optional[Path] = typer.Option(None, "--check", metavar="DIR",
+                                         help="Only validate a folder of demonstrations (yours or recorded) and summarise it."),
+    commands_out: Optional[Path] = typer.Option(None, "--commands-out", metavar="FILE",
+                                                help="Also write test-phrasing commands (command<TAB>behaviour) for eval symbols."),
+    commands_per_behaviour: int = typer.Option(6, "--commands-per-behaviour", min=1, metavar="N"),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
+) -> None:
+    """Record demonstrations: a scripted, noisy expert drives the five behaviours while LIDAR and twist are logged.
+
+    Writes NAME.npz (observations, t_observations, actions, t_actions), NAME.txt
+    (the instruction) and NAME.label.json (behaviour and phase ends, for scoring
+    only). The expert is a kinematic unicycle with the Turtlebot's limits,
+    scanned by the same numpy LIDAR model and wall segments the Drake world
+    is built from. With --check, validate a folder instead (exit 2 naming the bad file).
+    """
+    if check is not None:
+        demos = load_demos_or_exit(check)
+        behaviours = sorted({d.label.behaviour for d in demos if d.label is not None})
+        console.print(f"{check}: {len(demos)} demonstrations, observations {demos[0].observations.shape[1]} wide at "
+                      f"{np.median([d.observation_rate_hz for d in demos]):.1f} Hz, actions "
+                      f"{demos[0].actions.shape[1]} wide at {np.median([d.action_rate_hz for d in demos]):.1f} Hz; "
+                      f"labelled behaviours: {', '.join(behaviours) or 'none'}")
+        return
+    if robot != "turtlebot":
+        fail(f"--robot {robot}: demonstrations are recorded for the turtlebot (the Movo follows)", 2)
+    if out is None:
+        fail("--out DIR is required (or --check DIR to validate a folder)", 2)
+    if out.exists() and any(out.glob("*.npz")):
+        fail(f"--out {out} already holds demonstrations; choose an empty folder", 2)
+    scenarios = corridor_scenarios(worlds)
+    from ..planning.domains.corridor import BEHAVIOURS
+
+    total = count if count is not None else per_behaviour * len(BEHAVIOURS)
+    with progress_bar("recording demonstrations", total) as advance:
+        record_set(scenarios, per_behaviour, out, seed, count, progress=advance)
+    console.print(f"wrote {total} demonstrations to {out} ({', '.join(s.name for s in scenarios)})")
+    if commands_out is not None:
+        write_commands(commands_out, commands_per_behaviour, seed)
+        console.print(f"wrote test-phrasing commands to {commands_out}")
+
+
+def write_commands(path: Path, per_behaviour: int, seed: int) -> Path:
+    """``command<TAB>behaviour`` lines of test phrasings (never used for training demonstrations)."""
+    from ..planning.domains.corridor import BEHAVIOURS
+    from ..symbols.language import InstructionGenerator
+
+    rng = np.random.default_rng(seed + 1)
+    generator = InstructionGenerator(seed=seed)
+    lines = [f"{c}\t{b}" for b in BEHAVIOURS for c in generator.draw_distinct(b, "test", per_behaviour, rng)]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def read_commands(path: Path) -> list[tuple[str, str]]:
+    """``command<TAB>behaviour`` lines; a bad line exits 2 naming the file and line."""
+    from ..planning.domains.corridor import BEHAVIOURS
+
+    if not path.is_file():
+        fail(f"--commands {path}: no such file", 2)
+    out = []
+    for number, line in enumerate(path.read_text().splitlines(), start=1):
+        if not line.strip():
+            continue
+        parts = line.split("\t")
+        if len(parts) != 2 or not parts[0].strip():
+            fail(f"{path}:{number}: expected 'command<TAB>behaviour', got {line!r}", 2)
+        if parts[1].strip() not in BEHAVIOURS:
+            fail(f"{path}:{number}: behaviour {parts[1].strip()!r} is none of {', '.join(BEHAVIOURS)}", 2)
+        out.append((parts[0].strip(), parts[1].strip()))
+    if not out:
+        fail(f"{path}: no commands", 2)
+    return out
+
+
+def train_symbols(
+    demos: Path = typer.Option(..., "--demos", "-d", metavar="DIR", help="Folder of demonstrations (record-demos)."),
+    out: Path = typer.Option(..., "--out", "-o", metavar="MODEL", help="Model file to write."),
+    kernel: str = typer.Option("rbf", "--kernel", metavar="KIND", help="One-class SVM kernel: rbf, or sigmoid (published)."),
+    eps: float = typer.Option(4.0, "--eps", min=0.0, metavar="M", help="DBSCAN eps on the end scans (metres, 270-D)."),
+    min_skill_s: float = typer.Option(1.0, "--min-skill-s", min=0.0, metavar="S", help="Minimum skill length (0.5 on the Movo)."),
+    epochs: int = typer.Option(40, "--epochs", min=1, metavar="N", help="Translator training epochs."),
+    glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe vectors for the translator."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the report as JSON."),
+) -> None:
+    """Learn skills, symbols and the translator from demonstrations (unsupervised; labels only score)."""
+    import torch
+
+    from ..grounding.seq2seq.training import TrainingConfig
+    from ..symbols.classifiers import SymbolConfig
+    from ..symbols.hmm import StickyHmmConfig
+    from ..symbols.model import save_symbol_model
+    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+
+    if kernel not in ("rbf", "sigmoid"):
+        fail(f"--kernel must be rbf or sigmoid, not {kernel!r}", 2)
+    torch.set_num_threads(1)
+    loaded = load_demos_or_exit(demos)
+    embeddings = None
+    if glove is not None:
+        from ..grounding.seq2seq.pretrained import glove_embeddings
+
+        if not glove.is_file():
+            fail(f"--glove {glove}: no such file", 2)
+        embeddings = glove_embeddings(glove, seed)
+    config = PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=SymbolConfig(eps=eps, kernel=kernel),
+                            training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed), min_skill_s=min_skill_s)
+    with console.status("training") as status:
+        model, report = train_symbol_model(loaded, config, embeddings=embeddings, on_stage=status.update)
+    save_symbol_model(model, out, str(demos))
+    summary = describe_training(loaded, model, report)
+    console.print(f"saved {out}")
+    if json_path is not None:
+        write_json(json_path, summary, {"seed": seed})
+
+
+def describe_training(demos, model, report) -> dict:
+    """Print the skills, symbols, merge log and scores of a training run; returns them as a dict."""
+    from ..symbols.pipeline import report_f1
+
+    table = Table("skill", "segments", "mean v (m/s)", "mean omega (rad/s)", "mean length (s)", box=box.SIMPLE_HEAD,
+                  title="skills (sticky HDP-AR-HMM)")
+    for s in model.skills:
+        table.add_row(str(s.id), str(s.count), f"{s.mean_action[0]:.3f}", f"{s.mean_action[1]:+.3f}", f"{s.mean_duration_s:.1f}")
+    console.print(table)
+    table = Table("symbol", "skill", "end scans", "support vectors", "own inliers", box=box.SIMPLE_HEAD,
+                  title="symbols (DBSCAN + one-class SVM)")
+    for s in model.symbols:
+        table.add_row(s.id, str(s.skill), str(len(s.members)), str(len(s.support_vectors)), f"{s.fires(s.members).mean():.0%}")
+    console.print(table)
+    for record in report.merges:
+        console.print(f"  merge rule: {record.first} / {record.second}: {record.first_in_second:.0%} and "
+                      f"{record.second_in_first:.0%} inliers -> {'merged' if record.merged else 'kept apart'}")
+    f1, ari = report_f1(demos, report), report.adjusted_rand()
+    console.print(f"segmentation boundary F1 (within 3 steps) {f1:.3f}; symbols {report.symbol_count} "
+                  f"(published: 4); ARI against the true end places {ari:.3f}; "
+                  + ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items()))
+    for behaviour, sequence in sorted(model.references.items()):
+        console.print(f"  {behaviour}: {' -> '.join(sequence)}")
+    return {"demonstrations": len(demos), "segmentation_f1": f1, "adjusted_rand_index": ari,
+            "symbol_count": report.symbol_count, "skills": len(model.skills), "seconds": report.seconds,
+            "references": {b: list(s) for b, s in model.references.items()},
+            "merges": [vars(m) for m in report.merges], "eps": model.config.eps, "kernel": model.config.kernel}
+
+
+def register(apps: Apps) -> None:
+    apps.root.command("record-demos", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan record-demos --robot turtlebot --per-behaviour 30 --out out/symbols/demos150[/cyan]\n\n"
+        "  [cyan]groundplan record-demos --check my_demos/[/cyan]"))(record_demos)
+    apps.train.command("symbols", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan train symbols --demos out/symbols/demos150 --out out/symbols/model150.pt[/cyan]"))(train_symbols)

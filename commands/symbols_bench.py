@@ -1,0 +1,213 @@
+"""``groundplan eval symbols`` (commands on unseen maps) and ``bench symbols`` (the symbol pipeline end to end).
+
+Records the published-size set (26 demonstrations) and a larger one (150),
+trains a model on each, and reports segmentation F1, ARI and symbol count,
+translation accuracy (5 runs x 5-fold, as published, and on test phrasings
+never seen in training), success on the three unseen maps (3 maps x 5
+behaviours x 6 phrasings: planned on the map for both models, run in the
+Drake station for the larger one), the wall time of every stage, and plots
+(the segments of a demonstration, the symbol regions on each map).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich import box
+from rich.table import Table
+
+from ..console import console, fail
+from ..provenance import write_json
+from . import Apps
+from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training, progress_bar, record_set,
+                      start_of, write_commands, read_commands)
+
+
+def drake_run(scenario, spec, seed: int):
+    """One symbol sequence run by the Drake station from the scenario's start: (final pose, report)."""
+    from ..systems.episode import run_episode
+
+    report = run_episode(scenario, seed=seed, specs=[spec])
+    return tuple(float(v) for v in report.trajectory[-1][1:4]), report
+
+
+def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -> dict:
+    """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs."""
+    from ..robots import robot_module
+    from ..symbols.evaluation import map_success, success_table, unseen_phrasing_accuracy
+    from ..symbols.evaluation import MapRun
+
+    footprint = robot_module("turtlebot").footprint
+    worlds = {s.name: (s.world_data.corridor_map, start_of(s), {b: g.region() for b, g in s.behaviours.items()})
+              for s in scenarios}
+    accuracy, per_behaviour = unseen_phrasing_accuracy(model.translator.translate, pairs, model.references)
+    runs = map_success(model, pairs, worlds, footprint, model.references)
+    table = success_table(runs)
+    result = {"translation_accuracy": accuracy, "translation_per_behaviour": per_behaviour,
+              "map_success_rate": table["success_rate"], "map_per_world": table["per_world"],
+              "map_per_behaviour": table["per_behaviour"], "runs": len(runs)}
+    limit = len(runs) if drake is None else min(drake, len(runs))
+    drake_runs = []
+    if limit:
+        by_name = {s.name: s for s in scenarios}
+        wall0 = time.perf_counter()
+        with progress_bar("Drake station runs", limit) as advance:
+            for run in runs[:limit]:
+                scenario = by_name[run.world]
+                spec = model.ground(run.command).spec
+                if not spec.symbols:
+                    drake_runs.append(MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
+                                             False, None, "no symbol"))
+                    advance()
+                    continue
+                end, report = drake_run(scenario, spec, seed)
+                ok = scenario.behaviours[run.behaviour].region().holds(*end)
+                drake_runs.append(MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
+                                         ok, end, report.reason))
+                advance()
+        drake_table = success_table(drake_runs)
+        result.update({"drake_runs": limit, "drake_success_rate": drake_table["success_rate"],
+                       "drake_per_world": drake_table["per_world"], "drake_per_behaviour": drake_table["per_behaviour"],
+                       "drake_wall_s": time.perf_counter() - wall0,
+                       "drake_failures": [vars(r) for r in drake_runs if not r.success]})
+        headline = drake_table
+    else:
+        headline = table
+    result.update({"success_rate": headline["success_rate"], "per_world": headline["per_world"],
+                   "per_behaviour": headline["per_behaviour"],
+                   "success_from": "drake station" if limit else "map (no simulator)"})
+    show = Table("", *table["per_world"], "all", box=box.SIMPLE_HEAD, title="success on unseen maps")
+    show.add_row("map", *(f"{v:.0%}" for v in table["per_world"].values()), f"{table['success_rate']:.0%}")
+    if limit:
+        show.add_row(f"Drake ({limit} runs)", *(f"{drake_table['per_world'].get(w, float('nan')):.0%}"
+                                                for w in table["per_world"]), f"{drake_table['success_rate']:.0%}")
+    console.print(show)
+    console.print(f"translation accuracy on these commands: {accuracy:.1%}")
+    for r in (drake_runs or runs):
+        if not r.success:
+            console.print(f"  failed: {r.world} {r.behaviour} {r.command!r} -> {' '.join(r.symbols)}: {r.reason}")
+    return result
+
+
+def eval_symbols(
+    model_path: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A symbols model file (train symbols)."),
+    commands: Path = typer.Option(..., "--commands", "-c", metavar="FILE", help="Lines command<TAB>behaviour."),
+    worlds: str = typer.Option(UNSEEN_WORLDS, "--worlds", metavar="W1,W2,W3", help="Corridor scenarios to run in."),
+    drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
+                                        help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the results as JSON."),
+) -> None:
+    """Each command in each world from its start; success when the behaviour's ground truth holds at the end.
+
+    Every run is planned on the map (symbol regions by the ray caster) and,
+    for the first --drake pairs (all by default), executed by the real Drake
+    station: the Turtlebot, its LIDAR and overhead camera, the symbol planner
+    and OMPL + ruckig navigation. Exit 1 if no run succeeds.
+    """
+    import torch
+
+    from ..grounding.model_file import ModelFileError
+    from ..symbols.model import load_symbol_model
+
+    torch.set_num_threads(1)
+    try:
+        model = load_symbol_model(model_path)
+    except ModelFileError as err:
+        fail(str(err), 2)
+    pairs = read_commands(commands)
+    scenarios = corridor_scenarios(worlds)
+    result = evaluate_on_maps(model, pairs, scenarios, drake, seed)
+    if json_path is not None:
+        write_json(json_path, result, {"seed": seed})
+        console.print(f"wrote {json_path}")
+    if result["success_rate"] == 0:
+        raise typer.Exit(1)
+
+
+def bench_symbols(
+    out: Path = typer.Option(Path("out/symbols"), "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
+    sizes: str = typer.Option("26,150", "--sizes", metavar="N1,N2", help="Demonstration set sizes."),
+    folds: int = typer.Option(5, "--folds", min=2, metavar="K"),
+    runs: int = typer.Option(5, "--runs", min=1, metavar="R"),
+    drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
+                                        help="Drake station runs for the largest set (default all 90; 0: map only)."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the results as JSON."),
+) -> None:
+    """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots."""
+    import shutil
+
+    import torch
+
+    from ..symbols.demos import load_demos
+    from ..symbols.evaluation import cross_validate_translation
+    from ..symbols.model import save_symbol_model
+    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+    from ..symbols.planning import symbol_regions
+    from ..symbols.plots import plot_regions, plot_segments
+
+    torch.set_num_threads(1)
+    training, unseen = corridor_scenarios(TRAINING_WORLDS), corridor_scenarios(UNSEEN_WORLDS)
+    commands_file = write_commands(out / "commands.tsv", 6, seed)
+    pairs = read_commands(commands_file)
+    counts = [int(n) for n in sizes.split(",")]
+    results = {}
+    for n in counts:
+        folder = out / f"demos{n}"
+        shutil.rmtree(folder, ignore_errors=True)
+        t0 = time.perf_counter()
+        record_set(training, 0, folder, seed, count=n)
+        record_s = time.perf_counter() - t0
+        demos = load_demos(folder)
+        t0 = time.perf_counter()
+        with console.status(f"training on {n} demonstrations") as status:
+            model, report = train_symbol_model(demos, PipelineConfig(), on_stage=status.update)
+        train_s = time.perf_counter() - t0
+        save_symbol_model(model, out / f"model{n}.pt", str(folder))
+        console.rule(f"{n} demonstrations")
+        entry = describe_training(demos, model, report)
+        entry.update({"record_s": record_s, "pipeline_s": train_s})
+        t0 = time.perf_counter()
+        with progress_bar(f"translation {runs} x {folds}-fold", runs * folds) as advance:
+            cv = cross_validate_translation([d.instruction for d in demos], report.sequences, folds, runs, seed=seed,
+                                            on_fold=advance)
+        entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
+                      "cross_validation_s": time.perf_counter() - t0})
+        console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published 52.8% +- 4.6 on 26)")
+        largest = n == max(counts)
+        entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed)
+        plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
+        for scenario in unseen:
+            poses, fires = symbol_regions(model, scenario.world_data.corridor_map)
+            plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
+                         start_of(scenario))
+        results[str(n)] = entry
+    table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
+                  "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
+    for n, e in results.items():
+        u = e["unseen_maps"]
+        table.add_row(n, f"{e['segmentation_f1']:.3f}", f"{e['adjusted_rand_index']:.3f}", str(e["symbol_count"]),
+                      f"{e['cross_validation_accuracy']:.1%}", f"{u['translation_accuracy']:.1%}",
+                      f"{u['map_success_rate']:.1%}",
+                      f"{u['drake_success_rate']:.1%}" if "drake_success_rate" in u else "-", f"{e['pipeline_s']:.0f}")
+    console.print(table)
+    console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
+    if json_path is not None:
+        write_json(json_path, results, {"seed": seed})
+        console.print(f"wrote {json_path}")
+
+
+def register(apps: Apps) -> None:
+    apps.evaluate.command("symbols", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan eval symbols --model out/symbols/model150.pt --commands out/symbols/commands.tsv "
+        "--worlds corridor-unseen-1,corridor-unseen-2,corridor-unseen-3 --json out/symbols/eval.json[/cyan]"))(eval_symbols)
+    apps.bench.command("symbols", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan bench symbols --json out/symbols/bench.json[/cyan]\n\n"
+        "  [cyan]groundplan bench symbols --sizes 26 --drake 0[/cyan]"))(bench_symbols)
