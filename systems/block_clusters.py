@@ -143,23 +143,26 @@ def fit_table_plane(points_W: np.ndarray, table_z: float, seed: int) -> np.ndarr
 
 
 def min_area_rectangle(xy: np.ndarray) -> tuple[float, tuple[float, float], np.ndarray]:
-    """(angle of one side in (-pi/4, pi/4], (its two sides), centre (2,)) of the minimal-area rectangle of ``xy``."""
+    """(angle of one side in (-pi/4, pi/4], (its two sides), centre (2,)) of the minimal-area rectangle of ``xy``.
+
+    The minimal rectangle has a side along an edge of the convex hull: every
+    edge's direction (modulo 90 degrees) is tried at once.
+    """
     try:
         hull = xy[ConvexHull(xy).vertices]
     except QhullError:
         return 0.0, (0.0, 0.0), xy.mean(axis=0)
     edges = np.roll(hull, -1, axis=0) - hull
-    best = None
-    for angle in np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), math.pi / 2)):
-        c, s = math.cos(angle), math.sin(angle)
-        local = hull @ np.array([[c, -s], [s, c]])
-        low, high = local.min(axis=0), local.max(axis=0)
-        area = float(np.prod(high - low))
-        if best is None or area < best[0]:
-            centre = np.array([[c, -s], [s, c]]) @ ((low + high) / 2)
-            best = (area, angle, tuple(high - low), centre)
-    _, angle, sides, centre = best
-    return wrap_quarter_turn(angle), sides, centre
+    angles = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), math.pi / 2))
+    c, s = np.cos(angles), np.sin(angles)
+    along = hull[:, :1] * c + hull[:, 1:] * s  # (vertices, angles): coordinates along each candidate side
+    across = -hull[:, :1] * s + hull[:, 1:] * c
+    lengths, widths = np.ptp(along, axis=0), np.ptp(across, axis=0)
+    best = int(np.argmin(lengths * widths))
+    mid_along = (along[:, best].max() + along[:, best].min()) / 2
+    mid_across = (across[:, best].max() + across[:, best].min()) / 2
+    centre = np.array([c[best] * mid_along - s[best] * mid_across, s[best] * mid_along + c[best] * mid_across])
+    return wrap_quarter_turn(float(angles[best])), (float(lengths[best]), float(widths[best])), centre
 
 
 def _kmeans(xy: np.ndarray, k: int, iterations: int = 20) -> np.ndarray:
@@ -181,13 +184,16 @@ def _top_face(heights: np.ndarray) -> np.ndarray:
     return heights >= np.percentile(heights, 90) - TOP_BAND
 
 
-def _single_block(points: np.ndarray, pixels: np.ndarray, heights: np.ndarray,
-                  block_size: float) -> list[BlockCluster]:
-    """The block of one cluster's points, or none if its top face is not a block's at a block's height."""
-    top = _top_face(heights)
+def _single_block(points: np.ndarray, pixels: np.ndarray, heights: np.ndarray, block_size: float,
+                  top: np.ndarray | None = None, rectangle=None) -> list[BlockCluster]:
+    """The block of one cluster's points, or none if its top face is not a block's at a block's height.
+
+    ``top`` and ``rectangle`` (its minimal-area rectangle) when already known.
+    """
+    top = _top_face(heights) if top is None else top
     if top.sum() < 10 or not 0.75 * block_size <= float(np.median(heights[top])) <= 1.5 * block_size:
         return []
-    yaw, sides, _ = min_area_rectangle(points[top, :2])
+    yaw, sides, _ = min_area_rectangle(points[top, :2]) if rectangle is None else rectangle
     if not all(0.7 * block_size <= side <= 1.3 * block_size for side in sides):
         return []
     centre_xy = points[top, :2].mean(axis=0)
@@ -199,15 +205,17 @@ def _blocks_of_cluster(points: np.ndarray, pixels: np.ndarray, heights: np.ndarr
                        block_size: float) -> list[BlockCluster]:
     """The blocks of one cluster: one, or (blocks touching: a top face 2 to 4 blocks large) k-means parts."""
     top = _top_face(heights)
-    if top.sum() >= 10:
-        _, sides, _ = min_area_rectangle(points[top, :2])
-        count = round(sides[0] * sides[1] / block_size**2)
-        if 2 <= count <= 4 and max(sides) > 1.4 * block_size:
-            labels = _kmeans(points[top, :2], count)
-            owner = labels[cKDTree(points[top, :2]).query(points[:, :2])[1]]
-            return [block for j in range(count) for block in _single_block(
-                points[owner == j], pixels[owner == j], heights[owner == j], block_size)]
-    return _single_block(points, pixels, heights, block_size)
+    if top.sum() < 10:
+        return []
+    rectangle = min_area_rectangle(points[top, :2])
+    sides = rectangle[1]
+    count = round(sides[0] * sides[1] / block_size**2)
+    if 2 <= count <= 4 and max(sides) > 1.4 * block_size:
+        labels = _kmeans(points[top, :2], count)
+        owner = labels[cKDTree(points[top, :2]).query(points[:, :2])[1]]
+        return [block for j in range(count) for block in _single_block(
+            points[owner == j], pixels[owner == j], heights[owner == j], block_size)]
+    return _single_block(points, pixels, heights, block_size, top, rectangle)
 
 
 def _touches_border(pixels: np.ndarray, image_size: tuple[int, int]) -> bool:
@@ -232,8 +240,11 @@ def find_blocks(points_W: np.ndarray, pixels: np.ndarray, block_size: float, tab
     points, pixels, heights = points_W[band], pixels[band], heights[band]
     if len(points) < 10:
         return TableScene(plane, ())
-    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    labels = np.asarray(cloud.cluster_dbscan(CLUSTER_EPS, 8, print_progress=False))
+    # DBSCAN on a checkerboard of the cloud's grid (half the points); the others join their nearest's cluster.
+    coarse = np.flatnonzero((pixels[:, 0] // CLOUD_STRIDE + pixels[:, 1] // CLOUD_STRIDE) % 2 == 0)
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points[coarse]))
+    coarse_labels = np.asarray(cloud.cluster_dbscan(CLUSTER_EPS, 5, print_progress=False))
+    labels = coarse_labels[cKDTree(points[coarse]).query(points)[1]]
     blocks = []
     for label in range(int(labels.max(initial=-1)) + 1):
         member = labels == label

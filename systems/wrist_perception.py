@@ -19,9 +19,10 @@ down), so it works on a moving wrist. No tick renders without a request.
 
 Mode ``"image"`` (the default) renders the colour and depth images with
 SceneGraph's VTK renderer (``renderer_name``, added unless the scene graph
-has one of that name), adds seeded white noise to them (Drake renders them
-exact: ``depth_noise_std`` m along each ray, ``pixel_noise_std`` grey
-levels, from ``numpy.random.default_rng([seed, scan])``), detects tag36h11
+has one of that name), adds seeded white noise (Drake renders exact
+images: ``depth_noise_std`` m along each ray of the cloud, ``pixel_noise_std``
+grey levels on the grey image the tags are read in, from
+``numpy.random.default_rng([seed, scan])``), detects tag36h11
 tags with ``pupil-apriltags`` (Olson 2011; Wang & Olson 2016) and finds the
 blocks in the depth cloud (:mod:`groundplan.systems.block_clusters`). A tag
 alone gives a block by the pose of its corners' homography
@@ -77,7 +78,7 @@ SCAN_PHASE_S = 0.01
 DEPTH_NOISE_STD = 0.001
 """m: the depth noise of a short-range RGB-D camera at 0.4 m (about 0.25% of the range), white, seeded per scan."""
 PIXEL_NOISE_STD = 2.0
-"""Grey levels of white noise on the colour image (the same on r, g and b), seeded per scan."""
+"""Grey levels of white noise on the grey image the tags are detected in, seeded per scan."""
 FUSE_DISTANCE = 0.02
 """m (half a block): a tag is fused with the cluster its corners, cut with the cluster's top plane, centre on."""
 
@@ -275,10 +276,10 @@ class WristPerception(LeafSystem):
         clock = time.perf_counter()
         rng = np.random.default_rng([self._seed, scan])
         depth_std, pixel_std = self._image_noise
+        gray = rgb.astype(np.float32) @ np.array([0.299, 0.587, 0.114], dtype=np.float32)  # ITU-R BT.601 luma
         if pixel_std > 0:
-            noisy = rgb + pixel_std * rng.standard_normal(size=rgb.shape[:2] + (1,), dtype=np.float32)
-            rgb = np.clip(noisy, 0, 255).astype(np.uint8)
-        tags = self.detect_tags(rgb, X_WC)
+            gray += pixel_std * rng.standard_normal(size=gray.shape, dtype=np.float32)
+        tags = self.detect_tags(np.clip(gray, 0, 255).astype(np.uint8), X_WC)
         timing["tags"] = time.perf_counter() - clock
         clock = time.perf_counter()
         points_W, pixels = depth_to_cloud(depth, self.intrinsics, X_WC.GetAsMatrix4())
@@ -295,10 +296,9 @@ class WristPerception(LeafSystem):
         timing = {key: 1000 * value for key, value in timing.items()}
         return ScanResult(observations, tags, scene, X_WC, rgb, depth, timing)
 
-    def detect_tags(self, rgb: np.ndarray, X_WC: RigidTransform) -> tuple[TagSighting, ...]:
-        """The known tags in the colour image, each with the block its own pose estimate gives."""
+    def detect_tags(self, gray: np.ndarray, X_WC: RigidTransform) -> tuple[TagSighting, ...]:
+        """The known tags in the grey (h, w) uint8 image, each with the block its own pose estimate gives."""
         world = self._world
-        gray = (rgb.astype(np.uint16) @ np.array([77, 150, 29], dtype=np.uint16) >> 8).astype(np.uint8)  # BT.601
         black_edge = world.tag_edge * BORDER_CELLS / TOTAL_CELLS
         sightings = []
         for result in self._detector.detect(gray):
