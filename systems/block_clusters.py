@@ -12,8 +12,9 @@ The pipeline follows the usual table-top segmentation (Rusu 2009; open3d's
 tutorials): the depth image is back-projected to a point cloud in W (camera
 frame C as in Drake: z forward, x right, y down); the dominant plane is
 found by RANSAC (Fischler & Bolles 1981) on a thinned cloud and refined by
-least squares on its inliers, which makes it independent of RANSAC's
-random draws (open3d's RANSAC runs threaded); points between half a block
+least squares on its inliers, three times over, which makes it independent
+of RANSAC's random draws (open3d's RANSAC runs threaded and differs from
+run to run even seeded); points between half a block
 and 1.75 blocks above that plane are the blocks' upper halves (the bin's
 floor and the tag tiles are below that band, a gripper above it); DBSCAN
 (Ester et al. 1996) groups them. A cluster's top face is its points within
@@ -45,6 +46,7 @@ CLUSTER_EPS = 0.006
 CLOUD_STRIDE = 2
 """The cloud takes every second pixel of every second row: a 4 cm top face 0.36 m away is about 24 x 24 points."""
 _RANSAC_STRIDE = 4
+_REFINEMENTS = 3
 
 
 @dataclass(frozen=True)
@@ -132,11 +134,12 @@ def fit_table_plane(points_W: np.ndarray, table_z: float, seed: int) -> np.ndarr
     normal, offset = normal / scale, offset / scale
     if normal[2] < 0:
         normal, offset = -normal, -offset
-    inliers = sample[np.abs(sample @ normal + offset) <= PLANE_THRESHOLD]
-    centroid = inliers.mean(axis=0)
-    normal = np.linalg.svd(inliers - centroid, full_matrices=False)[2][2]
-    normal = normal if normal[2] > 0 else -normal
-    offset = -float(normal @ centroid)
+    for _ in range(_REFINEMENTS):
+        inliers = sample[np.abs(sample @ normal + offset) <= PLANE_THRESHOLD]
+        centroid = inliers.mean(axis=0)
+        normal = np.linalg.svd(inliers - centroid, full_matrices=False)[2][2]
+        normal = normal if normal[2] > 0 else -normal
+        offset = -float(normal @ centroid)
     if normal[2] < math.cos(math.radians(PLANE_MAX_TILT_DEG)) or abs(-offset / normal[2] - table_z) > PLANE_MAX_OFFSET:
         return None
     return np.append(normal, offset)

@@ -12,7 +12,7 @@ from pydrake.multibody.tree import FixedOffsetFrame, PrismaticJoint, SpatialIner
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import BasicVector, DiagramBuilder, PortDataType
 
-from groundplan.systems.block_clusters import min_area_rectangle, wrap_quarter_turn
+from groundplan.systems.block_clusters import fit_table_plane, min_area_rectangle, wrap_quarter_turn
 from groundplan.systems.tabletop_scene import (
     add_tabletop,
     add_tagged_block,
@@ -190,3 +190,14 @@ def test_min_area_rectangle_and_the_quarter_turn():
     assert centre == pytest.approx([0.5, 0.2])
     assert wrap_quarter_turn(math.radians(100)) == pytest.approx(math.radians(10))
     assert wrap_quarter_turn(math.radians(-45)) == pytest.approx(math.radians(45))
+
+
+def test_the_table_plane_is_the_same_on_every_run_though_open3ds_ransac_is_threaded():
+    rng = np.random.default_rng(0)
+    points = np.c_[rng.uniform(0.0, 0.5, (64000, 2)), 0.75 + rng.normal(0.0, 0.001, 64000)]
+    points[:5000, 2] += 0.03  # blocks' tops: not the plane
+    planes = {tuple(fit_table_plane(points, 0.75, seed=3)) for _ in range(20)}
+    assert len(planes) == 1
+    normal_z, offset = next(iter(planes))[2:]
+    assert normal_z > 0.9999 and -offset / normal_z == pytest.approx(0.75, abs=1e-4)
+    assert fit_table_plane(points, 0.70, seed=3) is None  # not near the expected height
