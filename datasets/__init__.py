@@ -3,6 +3,9 @@
 ``RSS2017_CORPUS`` is the crowd-sourced multi-level Cleanup World corpus of
 Arumugam et al. (RSS 2017, dissertation 4.3), the default training data of
 the grounding verbs and of the default classifier grounder.
+``ICRA2018_CORPUS`` is the weakly supervised Cleanup corpus of Williams et
+al. (ICRA 2018, dissertation ch. 6): commands with (start, end) state pairs,
+the training data of the semantic parser.
 """
 
 from __future__ import annotations
@@ -11,3 +14,4 @@ from pathlib import Path
 
 DATASETS = Path(__file__).resolve().parent
 RSS2017_CORPUS = DATASETS / "cleanup-rss2017"
+ICRA2018_CORPUS = DATASETS / "cleanup-icra2018" / "train.jsonl"
