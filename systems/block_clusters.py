@@ -13,18 +13,18 @@ tutorials): the depth image is back-projected to a point cloud in W (camera
 frame C as in Drake: z forward, x right, y down); the dominant plane is
 found by RANSAC (Fischler & Bolles 1981) on a thinned cloud and refined by
 least squares on its inliers, three times over, which makes it independent
-of RANSAC's random draws (open3d's RANSAC runs threaded and differs from
-run to run even seeded); points between half a block
-and 1.75 blocks above that plane are the blocks' upper halves (the bin's
-floor and the tag tiles are below that band, a gripper above it); DBSCAN
-(Ester et al. 1996) groups them. A cluster's top face is its points within
-``TOP_BAND`` below its 90th height percentile (the top face is most of a
-block's upper half seen from above); the block's centre is the top face's
-centroid half a block below the face's median height, its yaw (modulo 90 degrees, in (-45, 45]) the
-angle of the top face's minimal-area rectangle (rotating calipers on the
-convex hull, Freeman & Shapira 1975). A cluster whose top face is two to
-four blocks large (blocks touching) is split by k-means; one cut by the
-image's border is left out. Nothing here imports ``pydrake``.
+of RANSAC's random draws (open3d's RANSAC runs threaded and differs from run
+to run even seeded); points between half a block and 1.75 blocks above that
+plane are the blocks' upper halves (the bin's floor and the tag tiles are
+below that band, a gripper above it); DBSCAN (Ester et al. 1996) groups
+them. A cluster's top face is its points within ``TOP_BAND`` below its 90th
+height percentile (the top face is most of a block's upper half seen from
+above); the block's centre is the top face's centroid half a block below the
+face's median height, its yaw (modulo 90 degrees, in (-45, 45]) the angle of
+the top face's minimal-area rectangle (rotating calipers on the convex hull,
+Freeman & Shapira 1975). A cluster whose top face is two to four blocks
+large (blocks touching) is split by k-means; one cut by the image's border
+is left out. Nothing here imports ``pydrake``.
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ _REFINEMENTS = 3
 
 @dataclass(frozen=True)
 class Intrinsics:
-    """A pinhole camera: pixel (u, v) = (fx x / z + cx, fy y / z + cy) for p_C = (x, y, z); pixel centres at integers."""
+    """A pinhole camera: pixel (u, v) = (fx x / z + cx, fy y / z + cy) of p_C = (x, y, z); pixel centres at integers."""
 
     width: int
     height: int

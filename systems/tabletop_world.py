@@ -192,7 +192,8 @@ def validate_tabletop_world(world: TabletopWorld, where: str) -> None:
     for key, area in (("aside", world.aside), ("reveal", world.reveal)):
         positive(f"{where}: {key}", length=area.length, width=area.width)
     if world.tag_edge > world.block_size:
-        raise ScenarioError(f"{where}: tag_edge {world.tag_edge} m is wider than the block's top ({world.block_size} m)")
+        raise ScenarioError(f"{where}: tag_edge {world.tag_edge} m is wider than the block's top "
+                            f"({world.block_size} m)")
     if world.block_contact not in BLOCK_CONTACTS:
         raise ScenarioError(f"{where}: block_contact must be one of {', '.join(BLOCK_CONTACTS)}, "
                             f"got {world.block_contact!r}")
