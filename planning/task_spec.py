@@ -13,6 +13,10 @@ files) through :func:`parse_goal` or :func:`parse_formula_spec`. Its kinds:
   planned exactly (LTLf automaton x environment) or as GLTL (dissertation ch. 5).
 - :class:`SymbolSequenceSpec`: a sequence of learned symbols to reach in
   turn (dissertation ch. 7); filled in by the symbol-learning pipeline.
+- :class:`LogicalGoalSpec`: a lambda-calculus goal condition from the
+  semantic parser (Williams et al., ICRA 2018; dissertation ch. 6), its
+  references resolved in the state planning starts from
+  (:mod:`.logical_eval`).
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Collection, Mapping, Union
 
+from .logical_form import Term, parse_term, to_text
 from .ltl.formula import Formula, to_prefix
 
 AGENT_IN_ROOM, BLOCK_IN_ROOM = "agentInRoom", "blockInRoom"
@@ -150,7 +155,19 @@ class SymbolSequenceSpec:
         return " -> ".join(self.symbols)
 
 
-TaskSpec = Union[GoalSpec, FormulaSpec, SymbolSequenceSpec]
+@dataclass(frozen=True)
+class LogicalGoalSpec:
+    """A goal condition of type ``t`` over the Cleanup ontology (:mod:`.logical_eval`), e.g. ``(near agent (the
+    (lambda $0 e (and (chair $0) (red $0)))))``; ``the``/``argmax``/``argmin`` are resolved where planning starts."""
+
+    form: Term
+    kind = "logical"
+
+    def __str__(self) -> str:
+        return to_text(self.form)
+
+
+TaskSpec = Union[GoalSpec, FormulaSpec, SymbolSequenceSpec, LogicalGoalSpec]
 
 
 def parse_goal(text: str, level: int | None = None,
@@ -170,3 +187,18 @@ def parse_formula_spec(text: str, propositions: Collection[str] | None = None, s
     from .ltl.planner import parse_formula
 
     return FormulaSpec(parse_formula(text, propositions), semantics, mu)
+
+
+def parse_logical_spec(text: str) -> LogicalGoalSpec:
+    """A logical goal spec from its s-expression; :class:`TaskSpecError` names a bad token or a type error."""
+    from .logical_eval import signature
+    from .logical_form import LogicError, type_of
+
+    try:
+        form = parse_term(text)
+        typ = type_of(form, signature)
+    except LogicError as err:
+        raise TaskSpecError(str(err)) from None
+    if typ != "t":
+        raise TaskSpecError(f"a goal condition has type t; {text!r} has type {typ}")
+    return LogicalGoalSpec(form)
