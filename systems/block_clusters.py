@@ -29,6 +29,7 @@ is left out. Nothing here imports ``pydrake``.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -45,6 +46,10 @@ PLANE_MAX_OFFSET = 0.03
 CLUSTER_EPS = 0.006
 CLOUD_STRIDE = 2
 """The cloud takes every second pixel of every second row: a 4 cm top face 0.36 m away is about 24 x 24 points."""
+MIN_COLOUR_PIXELS = 40
+MAX_CHROMA_DISTANCE = 0.12
+"""A block's colour is read from at least 40 pixels with a hue within this chromaticity distance of a colour's."""
+FOOTPRINT_MARGIN = 0.003
 _RANSAC_STRIDE = 4
 _REFINEMENTS = 3
 
@@ -78,8 +83,8 @@ class BlockCluster:
     ``top_z`` is the median height in W of the top face's points (a tag
     tile's, on a tagged block); ``p_W`` is their centroid, half a block down.
 
-    ``pixels`` (n, 2) are the (row, column) image pixels of its points, for
-    reading its colour; ``top_extent`` the sides (m) of its top face's
+    ``pixels`` (n, 2) are the (row, column) image pixels of the cloud's
+    points inside its footprint (its top and sides), for reading its colour; ``top_extent`` the sides (m) of its top face's
     minimal-area rectangle.
     """
 
@@ -238,37 +243,65 @@ def find_blocks(points_W: np.ndarray, pixels: np.ndarray, block_size: float, tab
     plane = fit_table_plane(points_W, table_z, seed)
     if plane is None:
         return TableScene(None, ())
-    heights = points_W @ plane[:3] + plane[3]
-    band = (heights >= 0.5 * block_size) & (heights <= 1.75 * block_size)
-    points, pixels, heights = points_W[band], pixels[band], heights[band]
+    heights_W = points_W @ plane[:3] + plane[3]
+    band = (heights_W >= 0.5 * block_size) & (heights_W <= 1.75 * block_size)
+    points, band_pixels, heights = points_W[band], pixels[band], heights_W[band]
     if len(points) < 10:
         return TableScene(plane, ())
     # DBSCAN on a checkerboard of the cloud's grid (half the points); the others join their nearest's cluster.
-    coarse = np.flatnonzero((pixels[:, 0] // CLOUD_STRIDE + pixels[:, 1] // CLOUD_STRIDE) % 2 == 0)
+    coarse = np.flatnonzero((band_pixels[:, 0] // CLOUD_STRIDE + band_pixels[:, 1] // CLOUD_STRIDE) % 2 == 0)
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points[coarse]))
     coarse_labels = np.asarray(cloud.cluster_dbscan(CLUSTER_EPS, 5, print_progress=False))
     labels = coarse_labels[cKDTree(points[coarse]).query(points)[1]]
     blocks = []
     for label in range(int(labels.max(initial=-1)) + 1):
         member = labels == label
-        if image_size is not None and _touches_border(pixels[member], image_size):
+        if image_size is not None and _touches_border(band_pixels[member], image_size):
             continue
-        blocks += _blocks_of_cluster(points[member], pixels[member], heights[member], block_size)
+        blocks += _blocks_of_cluster(points[member], band_pixels[member], heights[member], block_size)
+    above = (heights_W >= FOOTPRINT_MARGIN) & (heights_W <= 1.75 * block_size)
+    blocks = [_with_footprint_pixels(block, points_W[above], pixels[above]) for block in blocks]
     blocks.sort(key=lambda block: (round(block.p_W[0], 4), round(block.p_W[1], 4)))
     return TableScene(plane, tuple(blocks))
 
 
-def nearest_colour(rgb_image: np.ndarray, pixels: np.ndarray, colours: dict[str, np.ndarray]) -> str:
+def nearest_colour(rgb_image: np.ndarray, pixels: np.ndarray, colours: dict[str, np.ndarray],
+                   stride: int = CLOUD_STRIDE) -> str | None:
     """The colour of ``colours`` nearest in chromaticity (r, g, b over their sum) to a block's saturated pixels.
 
-    Greys (the tag's black and white, shadows) carry no hue and are left
-    out; shading scales r, g and b alike and leaves the chromaticity as it is.
+    ``pixels`` are the block's cloud points' (row, column); each stands for
+    the ``stride`` x ``stride`` pixels it was sampled from. Greys (the tag's
+    black and white, a plate over it) carry no hue and are left out; shading
+    scales r, g and b alike and leaves the chromaticity as it is. None when
+    fewer than ``MIN_COLOUR_PIXELS`` pixels carry a hue (a covered top seen
+    from straight above) or the hue is far from every colour's
+    (``MAX_CHROMA_DISTANCE``): the block's colour is then unknown.
     """
-    values = rgb_image[pixels[:, 0], pixels[:, 1], :3].astype(float)
-    saturation = values.max(axis=1) - values.min(axis=1)
-    saturated = values[(saturation >= 0.25 * values.max(axis=1)) & (values.max(axis=1) >= 20)]
-    chosen = saturated if len(saturated) else values
-    chroma = np.median(chosen / np.maximum(chosen.sum(axis=1, keepdims=True), 1e-9), axis=0)
+    height, width = rgb_image.shape[:2]
+    offsets = np.array([(dr, dc) for dr in range(stride) for dc in range(stride)])
+    every = (pixels[:, None, :] + offsets[None]).reshape(-1, 2)
+    every = every[(every[:, 0] < height) & (every[:, 1] < width)]
+    values = rgb_image[every[:, 0], every[:, 1], :3].astype(float)
+    brightest = values.max(axis=1)
+    saturated = values[(brightest - values.min(axis=1) >= 0.25 * brightest) & (brightest >= 20)]
+    if len(saturated) < MIN_COLOUR_PIXELS:
+        return None
+    chroma = np.median(saturated / saturated.sum(axis=1, keepdims=True), axis=0)
     names = list(colours)
     references = np.array([np.asarray(colours[n], float) / max(float(np.sum(colours[n])), 1e-9) for n in names])
-    return names[int(np.argmin(np.linalg.norm(references - chroma, axis=1)))]
+    distances = np.linalg.norm(references - chroma, axis=1)
+    best = int(np.argmin(distances))
+    return names[best] if distances[best] <= MAX_CHROMA_DISTANCE else None
+
+
+def _with_footprint_pixels(block: BlockCluster, points_W: np.ndarray, pixels: np.ndarray) -> BlockCluster:
+    """``block`` with the pixels of the points (above the table) inside its footprint: its sides' too.
+
+    A cluster holds a block's upper half; its colour is read from all the
+    camera sees of it.
+    """
+    c, s = math.cos(block.yaw), math.sin(block.yaw)
+    d = points_W[:, :2] - block.p_W[:2]
+    half = np.asarray(block.top_extent) / 2 + FOOTPRINT_MARGIN
+    inside = (np.abs(d @ [c, s]) <= half[0]) & (np.abs(d @ [-s, c]) <= half[1])
+    return dataclasses.replace(block, pixels=pixels[inside])

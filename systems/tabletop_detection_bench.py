@@ -10,7 +10,8 @@ The experiment of the dissertation's Baxter (5.3.2), measured: each of
 ``placements`` scenes puts 1 to 4 tagged blocks (distinct ids drawn from the
 world's tag table) at random free spots and yaws in the reveal area, and
 with probability ``hidden_tag_rate`` one more block whose tag is hidden
-(no tile: only depth and its pixels can find it and tell its colour); a
+(no tile, or a grey plate over it: only depth and its pixels can find it
+and tell its colour; a wrong colour is a failure, an unknown one is not); a
 camera fixed at ``X_WC`` (by default :func:`scan_pose`: 0.40 m above the
 reveal area's centre, looking straight down) takes one image-mode scan of
 :class:`~groundplan.systems.wrist_perception.WristPerception`. Each placed
@@ -27,6 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.geometry import Box, GeometryInstance, IllustrationProperties, PerceptionProperties, Rgba
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.framework import DiagramBuilder
@@ -34,7 +36,15 @@ from rich import box
 from rich.table import Table
 
 from .block_clusters import wrap_quarter_turn
-from .tabletop_scene import add_tabletop, add_tagged_block, add_world_blocks, block_pose, park_block, place_block
+from .tabletop_scene import (
+    TaggedBlock,
+    add_tabletop,
+    add_tagged_block,
+    add_world_blocks,
+    block_pose,
+    park_block,
+    place_block,
+)
 from .tabletop_world import TabletopWorld, sample_free_spot
 from .wrist_perception import WristPerception
 
@@ -91,6 +101,7 @@ class DetectionAccuracy:
     hidden_placed: int
     hidden_found: int
     hidden_colour_correct: int
+    hidden_colour_wrong: int
     found_without_tag: int
     false_blocks: int
     scan_ms: tuple[float, ...]
@@ -101,6 +112,7 @@ class DetectionAccuracy:
         return {"placements": self.placements, "seed": self.seed, "tags_alone": self.tags.as_json(),
                 "fused": self.fused.as_json(), "hidden_tag_blocks": self.hidden_placed,
                 "hidden_tag_found": self.hidden_found, "hidden_tag_colour_correct": self.hidden_colour_correct,
+                "hidden_tag_colour_wrong": self.hidden_colour_wrong,
                 "found_without_tag": self.found_without_tag, "false_blocks": self.false_blocks,
                 "scan_ms_median": float(np.median(self.scan_ms)), "scan_ms_max": float(np.max(self.scan_ms)),
                 "stage_ms_median": self.stage_ms, "first_scan_ms": self.first_scan_ms}
@@ -137,6 +149,19 @@ def _match(reports, p_W: np.ndarray, radius: float):
     return best if best is not None and np.hypot(*(best.p_W[:2] - p_W[:2])) <= radius else None
 
 
+def _covered_block(plant, world: TabletopWorld, colour: str) -> TaggedBlock:
+    """A block with a grey 2 mm plate over its top, where the tag would be (no colour there; its sides have one)."""
+    block = add_tagged_block(plant, f"covered_{colour}", world.block_size, world.rgb(colour), None)
+    plate = GeometryInstance(RigidTransform([0.0, 0.0, world.block_size / 2 + 0.001]),
+                             Box(world.block_size, world.block_size, 0.002), f"covered_{colour}_plate")
+    plate.set_illustration_properties(IllustrationProperties())
+    perception = PerceptionProperties()
+    perception.AddProperty("phong", "diffuse", Rgba(0.6, 0.6, 0.6, 1.0))
+    plate.set_perception_properties(perception)
+    plant.RegisterVisualGeometry(plant.get_body(block.body), plate)
+    return block
+
+
 def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed: int = 0,
                                X_WC: RigidTransform | None = None, hidden_tag_rate: float = 0.25,
                                on_placement: Callable[[int], None] | None = None) -> DetectionAccuracy:
@@ -147,8 +172,9 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
                                            builder)
     add_tabletop(plant, world)
     tagged = add_world_blocks(plant, world)
-    hidden = [add_tagged_block(plant, f"hidden_{colour}", world.block_size, world.rgb(colour), None)
+    hidden = [add_tagged_block(plant, f"untagged_{colour}", world.block_size, world.rgb(colour), None)
               for colour in world.colours]
+    hidden += [_covered_block(plant, world, colour) for colour in world.colours]
     plant.Finalize()
     perception = builder.AddSystem(WristPerception(plant, scene_graph, "world", X_WC, world, seed=seed))
     builder.Connect(scene_graph.get_query_output_port(), perception.GetInputPort("geometry_query"))
@@ -159,9 +185,9 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
                               0.0)  # VTK builds its pipeline on the first render: timed apart, not scored
     rng = np.random.default_rng(seed)
     tags, fused = _Scores(), _Scores()
-    hidden_placed = hidden_found = hidden_colour = without_tag = false_blocks = 0
+    hidden_placed = hidden_found = hidden_colour = hidden_wrong = without_tag = false_blocks = 0
     scan_ms, stages = [], []
-    colour_of_hidden = dict(zip((block.name for block in hidden), world.colours))
+    colour_of_hidden = {block.name: block.name.split("_")[1] for block in hidden}
     for index in range(placements):
         for slot, block in enumerate(tagged + hidden):
             park_block(plant, plant_context, block, world, slot)
@@ -188,6 +214,7 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
                 if found is not None and found.tag_id is None:
                     hidden_found += 1
                     hidden_colour += found.colour == colour_of_hidden[block.name]
+                    hidden_wrong += found.colour not in (None, colour_of_hidden[block.name])
                 continue
             sighting = _match(result.tags, X_WB.translation(), world.block_size / 2)
             tags.add(block.tag_id, X_WB, None if sighting is None else (sighting.tag_id, sighting.p_W, sighting.yaw))
@@ -198,7 +225,7 @@ def measure_detection_accuracy(world: TabletopWorld, placements: int = 100, seed
             on_placement(index)
     stage_ms = {key: float(np.median([s[key] for s in stages])) for key in stages[0]} if stages else {}
     return DetectionAccuracy(placements, seed, tags.result(), fused.result(), hidden_placed, hidden_found,
-                             hidden_colour, without_tag, false_blocks, tuple(scan_ms), stage_ms,
+                             hidden_colour, hidden_wrong, without_tag, false_blocks, tuple(scan_ms), stage_ms,
                              sum(warm_up.timing_ms.values()))
 
 
@@ -215,7 +242,8 @@ def accuracy_table(result: DetectionAccuracy) -> Table:
                       f"{y_med:.2f} / {y_max:.2f}")
     stages = ", ".join(f"{key} {value:.1f}" for key, value in result.stage_ms.items())
     table.caption = (f"hidden-tag blocks: {result.hidden_found}/{result.hidden_placed} found by depth, "
-                     f"{result.hidden_colour_correct} with the right colour; tagged blocks reported without a tag: "
+                     f"{result.hidden_colour_correct} with the right colour, {result.hidden_colour_wrong} with a "
+                     f"wrong one (the rest unknown); tagged blocks reported without a tag: "
                      f"{result.found_without_tag}; reports matching no block: {result.false_blocks}; "
                      f"ms per scan: median {np.median(result.scan_ms):.1f}, max {np.max(result.scan_ms):.1f} "
                      f"({stages}); the first scan (VTK's warm-up, not scored) {result.first_scan_ms:.0f}")

@@ -19,22 +19,23 @@ down), so it works on a moving wrist. No tick renders without a request.
 
 Mode ``"image"`` (the default) renders the colour and depth images with
 SceneGraph's VTK renderer (``renderer_name``, added unless the scene graph
-has one of that name), adds seeded white noise (Drake renders exact
-images: ``depth_noise_std`` m along each ray of the cloud, ``pixel_noise_std``
-grey levels on the grey image the tags are read in, from
-``numpy.random.default_rng([seed, scan])``), detects tag36h11
-tags with ``pupil-apriltags`` (Olson 2011; Wang & Olson 2016) and finds the
-blocks in the depth cloud (:mod:`groundplan.systems.block_clusters`). A tag
-alone gives a block by the pose of its corners' homography
-(:func:`square_pose`; source ``"tag"``); a tag on a depth cluster is fused:
-its four corners' rays are cut with the plane of the block's top face
-measured in depth, which fixes the tag's scale and removes the planar pose
-ambiguity of a small tag seen face-on (source ``"fused"``); a cluster with
-no tag is still a block, its colour read from its pixels (source
-``"depth"``, ``tag_id`` None). Mode ``"geometric"`` reports every block of
-``blocks`` whose centre is in view and at a resting height on the table
-(or in the bin: not held in the gripper), at its true pose plus
-noise from the same generator (no occlusion, no rendering; for speed).
+has one of that name), adds seeded white noise (Drake renders exact images:
+``depth_noise_std`` m along each ray of the cloud, ``pixel_noise_std`` grey
+levels on the grey image the tags are read in, from
+``numpy.random.default_rng([seed, scan])``), detects tag36h11 tags with
+``pupil-apriltags`` (Olson 2011; Wang & Olson 2016) and finds the blocks in
+the depth cloud (:mod:`groundplan.systems.block_clusters`). A tag alone
+gives a block by the pose of its corners' homography (:func:`square_pose`;
+source ``"tag"``); a tag on a depth cluster is fused: its four corners' rays
+are cut with the plane of the block's top face measured in depth, which
+fixes the tag's scale and removes the planar pose ambiguity of a small tag
+seen face-on (source ``"fused"``); a cluster with no tag is still a block,
+its colour read from its pixels, top and sides (source ``"depth"``,
+``tag_id`` None; ``colour`` None if unreadable). Mode ``"geometric"``
+reports every block of ``blocks`` whose centre is in view and at a resting
+height on the table (or in the bin: not held in the gripper), at its true
+pose plus noise from the same generator (no occlusion, no rendering; for
+speed).
 Images stay out of the Context: only the detection tuple and two counters
 are state; :attr:`last_scan` keeps the last scan's images, camera pose and
 timings for debugging and tests.
@@ -55,6 +56,7 @@ from pydrake.geometry import (
     ColorRenderCamera,
     DepthRange,
     DepthRenderCamera,
+    LightParameter,
     MakeRenderEngineVtk,
     QueryObject,
     RenderCameraCore,
@@ -88,12 +90,15 @@ class BlockObservation:
     """One block seen in one scan: its centre p_W (3,), yaw about z (rad, in (-pi/4, pi/4]), colour, tag id.
 
     ``source``: "tag" (a tag alone), "depth" (a cluster without a tag;
-    colour from its pixels), "fused" (a tag on a cluster). ``scan`` is the
-    scan's number (1 for the first), ``time`` the instant it was taken.
+    colour from its pixels), "fused" (a tag on a cluster). ``colour`` is
+    None when a block without a readable tag shows no readable colour either
+    (its top covered, seen from straight above): a task that spares a colour
+    must not move it on this scan's word. ``scan`` is the scan's number (1
+    for the first), ``time`` the instant it was taken.
     """
 
     tag_id: int | None
-    colour: str
+    colour: str | None
     p_W: np.ndarray
     yaw: float
     source: str
@@ -177,6 +182,19 @@ def square_pose(corners_px: np.ndarray, intrinsics: Intrinsics, edge: float) -> 
     return U @ Vt, p_CA
 
 
+def room_lights() -> list[LightParameter]:
+    """A dim headlight and three lights from 45 degrees up around the table (W): every face a camera sees is lit.
+
+    Drake's default is the headlight alone, which leaves the sides of a block
+    seen from above black, and its colour unreadable when its top is covered.
+    """
+    lights = [LightParameter(frame="camera", intensity=0.4)]
+    for azimuth in (0.0, 2 * math.pi / 3, 4 * math.pi / 3):
+        direction = np.array([math.cos(azimuth), math.sin(azimuth), -1.0]) / math.sqrt(2)
+        lights.append(LightParameter(frame="world", direction=direction, intensity=0.35))
+    return lights
+
+
 class WristPerception(LeafSystem):
     """Blocks seen by a camera mounted on a body, one scan per change of ``scan_request``.
 
@@ -214,7 +232,7 @@ class WristPerception(LeafSystem):
                                      info.center_y())
         if mode == "image":
             if not scene_graph.HasRenderer(renderer_name):
-                scene_graph.AddRenderer(renderer_name, MakeRenderEngineVtk(RenderEngineVtkParams()))
+                scene_graph.AddRenderer(renderer_name, MakeRenderEngineVtk(RenderEngineVtkParams(lights=room_lights())))
             core = RenderCameraCore(renderer_name, info, ClippingRange(0.5 * cam.depth_min, cam.depth_max + 1.0),
                                     RigidTransform())
             self._color_camera = ColorRenderCamera(core, False)

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
+from pydrake.geometry import Box
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import FixedOffsetFrame, PrismaticJoint, SpatialInertia
@@ -46,6 +47,10 @@ def _build(mode: str):
                                            builder)
     add_tabletop(plant, WORLD)
     blocks = add_world_blocks(plant, WORLD) + [add_tagged_block(plant, "untagged", 0.04, WORLD.rgb("red"), None)]
+    covered = add_tagged_block(plant, "covered", 0.04, WORLD.rgb("red"), 3)  # a grey plate 2 mm over its tag
+    plant.RegisterVisualGeometry(plant.get_body(covered.body), RigidTransform([0.0, 0.0, 0.021]),
+                                 Box(0.04, 0.04, 0.002), "plate", np.array([0.6, 0.6, 0.6, 1.0]))
+    blocks.append(covered)
     arm = plant.AddModelInstance("arm")
     wrist = plant.AddRigidBody("wrist", arm, SpatialInertia.SolidBoxWithMass(0.5, 0.05, 0.05, 0.05))
     mount = plant.AddFrame(FixedOffsetFrame("mount", plant.world_frame(), X_WF))
@@ -64,14 +69,14 @@ def image_station():
     return _build("image")
 
 
-def _scene(station):
+def _scene(station, placed=PLACED):
     diagram, plant, perception, blocks = station
     simulator = Simulator(diagram)
     root = simulator.get_mutable_context()
     context = plant.GetMyMutableContextFromRoot(root)
     for slot, block in enumerate(blocks.values()):
         park_block(plant, context, block, WORLD, slot)
-    for name, (x, y, yaw) in PLACED.items():
+    for name, (x, y, yaw) in placed.items():
         place_block(plant, context, blocks[name], WORLD, x, y, yaw, drop=0.0)
     diagram.GetInputPort("scan_request").FixValue(root, [0.0])
     return simulator, root, context
@@ -164,6 +169,30 @@ def test_a_block_cut_by_the_image_border_is_not_reported_off_its_place(image_sta
     for detection in detections:
         assert min(np.linalg.norm(detection.p_W - p) for p in truths) < 0.003, detection
     assert not [d for d in perception.last_scan.scene.blocks if abs(d.p_W[0] - truths[-1][0]) < 0.03]
+
+
+def test_a_block_whose_tag_is_covered_is_found_by_depth_with_its_colour_from_its_sides(image_station):
+    diagram, plant, perception, blocks = image_station
+    simulator, root, context = _scene(image_station)
+    place_block(plant, context, blocks["covered"], WORLD, R.x + 0.07, R.y, 0.3, drop=0.0)
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.05)
+    detections, _ = _outputs(image_station, root)
+    truth = block_pose(plant, context, blocks["covered"]).translation()
+    (found,) = [d for d in detections if np.linalg.norm(d.p_W[:2] - truth[:2]) < 0.02]
+    assert found.tag_id is None and found.source == "depth" and found.colour == "red"
+    assert np.linalg.norm(found.p_W[:2] - truth[:2]) < 0.003
+    assert 3 not in {d.tag_id for d in detections}
+
+
+def test_a_covered_tag_seen_from_straight_above_leaves_the_colour_unknown(image_station):
+    diagram, plant, perception, blocks = image_station
+    simulator, root, context = _scene(image_station, {"covered": (R.x, R.y, 0.3), "block5": PLACED["block5"]})
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.05)
+    covered, green = sorted(_outputs(image_station, root)[0], key=lambda d: d.tag_id is not None)
+    assert covered.tag_id is None and covered.colour is None and np.linalg.norm(covered.p_W[:2] - [R.x, R.y]) < 0.003
+    assert green.tag_id == 5 and green.colour == "green"
 
 
 def test_geometric_mode_reports_blocks_in_view_with_seeded_noise_and_never_renders():
