@@ -9,6 +9,7 @@ How the lead uses it (after ``plant.Finalize()``, before ``builder.Build()``)::
     builder.Connect(scan_counter, perception.GetInputPort("scan_request"))   # 1-vector; or FixValue
     perception.GetOutputPort("detections")   # tuple[BlockObservation, ...] of the last scan
     perception.GetOutputPort("scan_count")   # 1-vector: scans completed
+    perception.GetOutputPort("scan_camera")  # RigidTransform X_WC of the last scan (None before the first)
 
 A scan skill raises ``scan_request`` (any change of its value asks for one
 scan) and waits until ``scan_count`` grows; the scan is taken at the next

@@ -115,8 +115,10 @@ def test_the_ports_and_their_types(image_station):
     assert count.get_data_type() == PortDataType.kVectorValued and count.size() == 1
     assert isinstance(detections.Allocate(), AbstractValue)
     assert isinstance(count.Allocate().get_value(), BasicVector)
+    assert perception.GetOutputPort("scan_camera").get_data_type() == PortDataType.kAbstractValued
     context = perception.CreateDefaultContext()
     assert detections.Eval(context) == () and count.Eval(context)[0] == 0
+    assert perception.GetOutputPort("scan_camera").Eval(context) is None
 
 
 def test_one_render_per_scan_request_finds_every_block_and_reads_an_untagged_ones_colour(image_station):
@@ -152,8 +154,9 @@ def test_the_camera_is_where_the_wrist_is_at_the_scan(image_station):
         detections, count = _outputs(image_station, root)
         assert count == int(request)
         _check_against_truth(image_station, context, detections)
-        poses.append(perception.last_scan.X_WC)
+        poses.append(perception.GetOutputPort("scan_camera").Eval(perception.GetMyContextFromRoot(root)))
     assert np.allclose(poses[1].translation() - poses[0].translation(), [0.0, 0.03, 0.0], atol=1e-6)
+    assert np.allclose(poses[0].GetAsMatrix4(), (X_WF @ X_BC).GetAsMatrix4(), atol=1e-9)
 
 
 def test_a_block_cut_by_the_image_border_is_not_reported_off_its_place(image_station):
