@@ -5,6 +5,7 @@ How the lead uses it (before ``plant.Finalize()``)::
     tabletop = add_tabletop(plant, world)               # table, bin (real walls), floor, area markings
     blocks = add_world_blocks(plant, world)             # one free block per tag id of world.tags
     plant.Finalize()
+    blocks = world_blocks(plant, world)                 # the same records, found again by name
     ...
     park_block(plant, plant_context, block, world, slot)  # out of sight under the table, locked
     place_block(plant, plant_context, block, world, x, y, yaw)  # a person puts it down (unlocked)

@@ -20,6 +20,7 @@ from groundplan.systems.tabletop_scene import (
     park_block,
     place_block,
     set_block_pose,
+    world_blocks,
 )
 from groundplan.systems.tabletop_world import load_tabletop_world
 
@@ -91,3 +92,8 @@ def test_the_area_markings_are_for_meshcat_only():
     assert inspector.GetPerceptionProperties(mark) is None and inspector.GetProximityProperties(mark) is None
     bin_walls = [name for name, g in named if "bin_wall" in name and inspector.GetProximityProperties(g)]
     assert len(bin_walls) == 4
+
+
+def test_the_world_blocks_are_found_again_in_a_finalized_plant():
+    _, plant, _, blocks = _simulator()
+    assert world_blocks(plant, WORLD) == blocks
