@@ -106,9 +106,12 @@ class WristCamera:
     with a 50 degree vertical field of view sees a 0.34 m x 0.54 m patch of
     the table from 0.36 m above the blocks' tops, a 36 mm tag about 40
     pixels wide (4 pixels per tag cell). ``depth_min``/``depth_max`` (m)
-    bound the depth image; nearer or farther reads as no return.
+    bound the depth image; nearer or farther reads as no return. ``mode``:
+    "image" (rendered, tags and depth) or "geometric" (true poses plus noise,
+    for speed), as :class:`~groundplan.systems.wrist_perception.WristPerception` takes it.
     """
 
+    mode: str = "image"
     width: int = 640
     height: int = 400
     fov_y_deg: float = 50.0
@@ -197,6 +200,8 @@ def validate_tabletop_world(world: TabletopWorld, where: str) -> None:
     if world.block_contact not in BLOCK_CONTACTS:
         raise ScenarioError(f"{where}: block_contact must be one of {', '.join(BLOCK_CONTACTS)}, "
                             f"got {world.block_contact!r}")
+    if c.mode not in ("image", "geometric"):
+        raise ScenarioError(f"{where}: camera: mode must be 'image' or 'geometric', got {c.mode!r}")
     if not c.fov_y_deg < 180 or c.depth_min >= c.depth_max:
         raise ScenarioError(f"{where}: camera: needs fov_y_deg < 180 and depth_min < depth_max")
     if min(b.length, b.width) <= world.block_size:

@@ -44,6 +44,7 @@ def _replace_line(key: str, line: str) -> str:
     ("block_size:", "block_size: -0.04", r"table.yaml: block_size must be a positive number"),
     ("red: [0.", "  red: [0.85, 0.15]", r"table.yaml: colours: red: needs three values"),
     ("camera:", "camera: {lens: wide, width: 640}", r"table.yaml: .*lens"),
+    ("camera:", "camera: {mode: rendered}", r"table.yaml: camera: mode must be 'image' or 'geometric'"),
     ("block_contact:", "block_contact: soft", r"table.yaml: block_contact must be one of hydroelastic, corners"),
 ])
 def test_bad_world_files_name_the_file_and_the_key(tmp_path, key, line, message):
