@@ -24,3 +24,11 @@ def test_the_scan_pose_looks_down_on_the_reveal_area_from_the_given_height():
     X_WC = scan_pose(WORLD, 0.35)
     assert X_WC.translation() == pytest.approx([WORLD.reveal.x, WORLD.reveal.y, WORLD.table.z + 0.35])
     assert X_WC.rotation().matrix()[:, 2] == pytest.approx([0.0, 0.0, -1.0])
+
+
+@pytest.mark.slow
+def test_the_issue_targets_over_100_seeded_placements():
+    result = measure_detection_accuracy(WORLD, placements=100, seed=0)
+    assert result.fused.id_accuracy >= 0.99
+    assert result.fused.position_error_mm[0] <= 3.0 and result.fused.yaw_error_deg[0] <= 5.0
+    assert result.hidden_colour_wrong == 0 and result.false_blocks == 0
