@@ -118,10 +118,6 @@ class WristCamera:
     depth_min: float = 0.1
     depth_max: float = 2.0
 
-    @property
-    def focal_px(self) -> float:
-        return self.height / 2 / math.tan(math.radians(self.fov_y_deg) / 2)
-
 
 @immutable
 @dataclass
@@ -156,11 +152,6 @@ class TabletopWorld:
 
     def rgb(self, colour: str) -> np.ndarray:
         return np.asarray(self.colours[colour], dtype=float)
-
-    @property
-    def block_top_z(self) -> float:
-        """Height in W of the top face of a block resting on the table."""
-        return self.table.z + self.block_size
 
 
 def load_tabletop_world(name_or_path: str | Path) -> TabletopWorld:

@@ -229,8 +229,7 @@ class WristPerception(LeafSystem):
         self._blocks = tuple((block, plant.GetBodyFrameIdOrThrow(block.body)) for block in blocks)
         cam = world.camera
         info = CameraInfo(cam.width, cam.height, math.radians(cam.fov_y_deg))
-        self.intrinsics = Intrinsics(cam.width, cam.height, info.focal_x(), info.focal_y(), info.center_x(),
-                                     info.center_y())
+        self.intrinsics = Intrinsics.from_fov(cam.width, cam.height, cam.fov_y_deg)
         if mode == "image":
             if not scene_graph.HasRenderer(renderer_name):
                 scene_graph.AddRenderer(renderer_name, MakeRenderEngineVtk(RenderEngineVtkParams(lights=room_lights())))
@@ -252,10 +251,6 @@ class WristPerception(LeafSystem):
         self.DeclareStateOutputPort("detections", self._detections)
         self.DeclareStateOutputPort("scan_count", self._count)
         self.DeclareStateOutputPort("scan_camera", self._scan_camera)
-
-    @property
-    def mode(self) -> str:
-        return self._mode
 
     def camera_pose(self, query_object: QueryObject) -> RigidTransform:
         """X_WC: the camera's pose in W now."""

@@ -24,7 +24,7 @@ def test_embedded_world_has_four_colours_and_a_tag_per_block():
     world = WORLD
     assert set(world.colours) == {"red", "green", "blue", "yellow"}
     assert world.tag_ids == tuple(range(16)) and world.tag_colours[0] == "red" and world.tag_colours[15] == "yellow"
-    assert world.block_top_z == pytest.approx(0.79) and world.camera.width == 640
+    assert world.camera.width == 640 and world.camera.mode == "image"
 
 
 def _replace_line(key: str, line: str) -> str:

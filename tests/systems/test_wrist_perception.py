@@ -12,6 +12,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import FixedOffsetFrame, PrismaticJoint, SpatialInertia
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import BasicVector, DiagramBuilder, PortDataType
+from pydrake.systems.sensors import CameraInfo
 
 from groundplan.systems.block_clusters import fit_table_plane, min_area_rectangle, wrap_quarter_turn
 from groundplan.systems.tabletop_scene import (
@@ -116,6 +117,9 @@ def test_the_ports_and_their_types(image_station):
     assert isinstance(detections.Allocate(), AbstractValue)
     assert isinstance(count.Allocate().get_value(), BasicVector)
     assert perception.GetOutputPort("scan_camera").get_data_type() == PortDataType.kAbstractValued
+    info = CameraInfo(WORLD.camera.width, WORLD.camera.height, math.radians(WORLD.camera.fov_y_deg))
+    k = perception.intrinsics
+    assert (k.fx, k.fy, k.cx, k.cy) == pytest.approx((info.focal_x(), info.focal_y(), info.center_x(), info.center_y()))
     context = perception.CreateDefaultContext()
     assert detections.Eval(context) == () and count.Eval(context)[0] == 0
     assert perception.GetOutputPort("scan_camera").Eval(context) is None
