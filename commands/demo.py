@@ -79,7 +79,11 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
         fail(f"{'--goal' if goal else '--ltl'}: {err}", 2)
     if commands:
         return ground_commands(scenario, commands, grounder, model)
-    return [scenario.task_spec()]
+    spec = scenario.task_spec()
+    if spec is None:
+        fail(f"scenario {scenario.name} has no task of its own: give --command (a corridor world: with "
+             "--grounder symbols --model MODEL)", 2)
+    return [spec]
 
 
 def demo(
