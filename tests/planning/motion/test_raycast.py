@@ -47,3 +47,26 @@ def test_touching_boxes_open_into_each_other():
     blocked = scan.scan(ell.segments, np.array([[1.0, 0.5, 0.0]]))[0][2]
     assert math.isclose(blocked, 0.5)
     assert not ell.is_free(2.0, 2.0) and ell.is_free(3.5, 3.0)
+
+
+def test_the_drake_lidar_sees_what_the_ray_caster_casts():
+    """The station's LIDAR (ray casting against the Drake wall slabs) and the numpy caster (against the wall
+    segments the slabs are built from) agree to within the sensor's noise at the same pose."""
+    from pydrake.systems.analysis import Simulator
+
+    from groundplan.systems.scenario import Start, load_scenario
+    from groundplan.systems.station import build_station
+
+    scenario = load_scenario("corridor-unseen-2")
+    scenario = scenario.replace(start=Start(0.3, 2.1, 75.0))
+    station = build_station(scenario)
+    context = station.create_context(None)
+    Simulator(station.diagram, context).AdvanceTo(0.02)
+    drake = station.diagram.GetOutputPort("ranges").Eval(context)
+    model = ScanModel()
+    numpy_ranges = model.true_ranges(scenario.world_data.corridor_map.segments,
+                                     np.array([[0.3, 2.1, math.radians(75.0)]]))[0]
+    seen = np.isfinite(drake) & np.isfinite(numpy_ranges)
+    assert seen.mean() > 0.9
+    assert np.array_equal(np.isfinite(drake), np.isfinite(numpy_ranges))
+    assert np.abs(drake[seen] - numpy_ranges[seen]).max() < 0.06
