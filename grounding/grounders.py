@@ -12,6 +12,9 @@ the planner consumes (design card, Key interfaces):
 - :class:`Seq2SeqGrounder`: the GRU encoder-decoder (Gopalan et al., RSS
   2018; dissertation ch. 5) gives a :class:`FormulaSpec`; its propositions
   name regions of the scenario, so ``world`` is not used.
+- :class:`.parser.grounder.ParserGrounder`: the weakly supervised CCG
+  parser (Williams et al., ICRA 2018; dissertation ch. 6) gives a
+  :class:`LogicalGoalSpec`, its references resolved in ``world`` for display.
 - :class:`SymbolsGrounder`: learned symbols (dissertation ch. 7) give a
   :class:`SymbolSequenceSpec` carrying its symbol model.
 
@@ -30,16 +33,20 @@ from ..planning.oomdp import OOState
 from . import model_file
 from .grounder import ground_command
 from .model_file import Classifier, ModelFileError, check_labels, classifier_from_payload, read_model_file
+from .parser import grounder as parser_grounder
+from .parser import model_file as parser_model_file
+from .parser.grounder import ParserGrounder
 from .result import DEFAULT_THRESHOLD, FormulaGrounding, GoalGrounding, Grounding
 from .seq2seq import translator as seq2seq_translator
 from .seq2seq.end_to_end import ground_formula
 from .seq2seq.translator import LtlTranslator
 from ..symbols import model as symbol_model
 
-CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", "parser", "symbols"
+CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", parser_grounder.KIND, "symbols"
 GROUNDER_KINDS = (CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS)
-"""Every ``--grounder`` kind of the CLI; the semantic parser is not built yet."""
-FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ, symbol_model.KIND: SYMBOLS}
+"""Every ``--grounder`` kind of the CLI."""
+FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ, symbol_model.KIND: SYMBOLS,
+              parser_model_file.KIND: PARSER}
 """A model file's ``kind`` field -> the grounder kind that reads it."""
 
 
@@ -98,6 +105,8 @@ def grounder_from_payload(payload: dict, path: str | Path = "<model>",
         return Seq2SeqGrounder(LtlTranslator.from_payload(payload, path), threshold)
     if kind == SYMBOLS:
         return SymbolsGrounder(symbol_model.SymbolModel.from_payload(payload, path), threshold)
+    if kind == PARSER:
+        return ParserGrounder(parser_model_file.parser_from_payload(payload, path), threshold)
     raise ModelFileError(f"{path} holds a {payload['kind']!r} model; groundplan grounds with model files of kind "
                          f"{', '.join(map(repr, FILE_KINDS))}")
 

@@ -1,0 +1,261 @@
+"""A weighted CKY chart parser for CCG with a beam, word skipping and the parser's features.
+
+The linear model of Zettlemoyer and Collins (2005) and Artzi and Zettlemoyer
+(2013): a derivation's score is ``w . phi`` with ``phi`` counting
+
+- its lexical entries (``lex|words|constants|template``), their lexemes
+  (``lexeme|words|constants``) and templates (``template|name``): the
+  factored lexicon's features (Kwiatkowski et al. 2011);
+- skipped words (``skip`` and ``skip|word``): crowd-sourced commands carry
+  words no entry should explain ("please", "yourself");
+- co-occurring constant pairs of its logical form (``co|near|chair``),
+  scored on the complete parse, so "go to" learns to mean ``near`` before a
+  chair and ``in`` before a room.
+
+Each span keeps its ``beam`` best (category, semantics) items (duplicates
+merged, the best derivation kept), combined by the CCG rules of
+:mod:`.categories`. Parses are the items of category ``S`` over the whole
+command, best first; when there is none, the best items over the longest
+spans are the closest partial parses.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from collections import Counter
+from dataclasses import dataclass
+from typing import Mapping
+
+from ...planning.logical_form import Term, constants
+from .categories import BACKWARD, COMBINATORS, FORWARD, N, NP, S, Category
+from .lexicon import Entry, Lexeme, entries_of
+
+SKIP, SHIFT = "skip", "shift|N->NP"
+_WORD = re.compile(r"[a-z0-9]+")
+
+
+def tokenize(text: str) -> tuple[str, ...]:
+    """Lower-case words (letters and digits); punctuation separates them."""
+    return tuple(_WORD.findall(text.lower()))
+
+
+def entry_features(entry: Entry) -> tuple[str, ...]:
+    lx = entry.lexeme
+    words, consts = " ".join(lx.words), ",".join(lx.constants)
+    return (f"lex|{words}|{consts}|{entry.template}", f"lexeme|{words}|{consts}", f"template|{entry.template}")
+
+
+def skip_features(word: str) -> tuple[str, ...]:
+    return (SKIP, f"skip|{word}")
+
+
+def root_features(semantics: Term) -> tuple[str, ...]:
+    names = sorted(set(constants(semantics)) - {"and"})
+    return tuple(f"co|{a}|{b}" for a, b in itertools.combinations(names, 2))
+
+
+class Item:
+    """A chart item: a category with semantics (an interned term id) over a span, its best score and how it
+    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child)`` or ``(rule, left, right)``)."""
+
+    __slots__ = ("category", "sem", "score", "back")
+
+    def __init__(self, category: Category, sem: int, score: float, back: tuple):
+        self.category, self.sem, self.score, self.back = category, sem, score, back
+
+    @property
+    def semantics(self) -> Term:
+        return _TERMS[self.sem]
+
+    def features(self) -> Counter:
+        """The feature counts of this item's derivation."""
+        counts: Counter = Counter()
+        stack = [self]
+        while stack:
+            item = stack.pop()
+            kind = item.back[0]
+            if kind == "lex":
+                counts.update(entry_features(item.back[1]))
+            elif kind == "skip":
+                counts.update(skip_features(item.back[1]))
+                stack.append(item.back[2])
+            elif kind == "shift":
+                counts[SHIFT] += 1
+                stack.append(item.back[1])
+            else:
+                stack.extend(item.back[1:])
+        return counts
+
+    def entries(self) -> list[Entry]:
+        """The lexical entries of this item's derivation, left to right."""
+        if self.back[0] == "lex":
+            return [self.back[1]]
+        if self.back[0] == "skip":
+            return self.back[2].entries()
+        if self.back[0] == "shift":
+            return self.back[1].entries()
+        return self.back[1].entries() + self.back[2].entries()
+
+
+_THE = ("c", "the")
+_IDS: dict[Term, int] = {}
+_TERMS: list[Term] = []
+_COMBINED: dict[tuple, tuple | None] = {}
+"""Interned terms (a term's id is its index; hashing a nested tuple once, not at every chart lookup) and the
+results of combinations already made, keyed by rule and the ids and categories combined; emptied by a new
+parse once more than :data:`TABLE_LIMIT` terms are held (items of earlier parses then lose their terms)."""
+TABLE_LIMIT = 400_000
+
+
+def intern(term: Term) -> int:
+    found = _IDS.get(term)
+    if found is None:
+        found = _IDS[term] = len(_TERMS)
+        _TERMS.append(term)
+    return found
+
+
+def _combined(rule: str, lt: Item, rt: Item):
+    key = (rule, lt.category, lt.sem, rt.category, rt.sem)
+    if key in _COMBINED:
+        return _COMBINED[key]
+    out = COMBINATORS[rule](lt.category, _TERMS[lt.sem], rt.category, _TERMS[rt.sem])
+    _COMBINED[key] = out = None if out is None else (out[0], intern(out[1]))
+    return out
+
+
+@dataclass
+class Parse:
+    """A complete derivation: its logical form, total score (with the root features) and chart item."""
+
+    semantics: Term
+    score: float
+    item: Item
+
+    def features(self) -> Counter:
+        counts = self.item.features()
+        counts.update(root_features(self.semantics))
+        return counts
+
+
+@dataclass
+class ChartResult:
+    words: tuple[str, ...]
+    parses: list[Parse]
+    partial: list[tuple[tuple[int, int], Item]]
+    """When there is no parse: the best items over the longest spans that have any, best first."""
+    cells: dict[tuple[int, int], list[Item]]
+
+
+def _weigh(weights: Mapping[str, float], features) -> float:
+    return sum(weights.get(f, 0.0) for f in features)
+
+
+def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]], weights: Mapping[str, float],
+          beam: int, extra: Mapping[tuple[int, int], list[Lexeme]] | None = None,
+          base: ChartResult | None = None) -> ChartResult:
+    """CKY over ``words`` with the lexemes of each span (and ``extra`` candidates, GENLEX's), beam ``beam``.
+
+    A skipped word attaches to the constituent on its right (at the end of
+    the command, on its left), so each skip pattern has one derivation.
+    ``base`` is a parse of the same words with the same lexemes, weights and
+    beam but no ``extra``: its cells over spans that hold no ``extra`` span
+    are reused as they are."""
+    n = len(words)
+    if base is None and len(_TERMS) > TABLE_LIMIT:
+        _IDS.clear()
+        _TERMS.clear()
+        _COMBINED.clear()
+    cells: dict[tuple[int, int], list[Item]] = {}
+    extra = extra or {}
+    for length in range(1, n + 1):
+        for i in range(0, n - length + 1):
+            j = i + length
+            if base is not None and not any(i <= a and b <= j for a, b in extra):
+                if (i, j) in base.cells:
+                    cells[(i, j)] = base.cells[(i, j)]
+                continue
+            found: dict[tuple, Item] = {}
+
+            def offer(cat, sem, score, back):
+                key = (cat, sem)
+                old = found.get(key)
+                if old is None or score > old.score:
+                    found[key] = Item(cat, sem, score, back)
+
+            for source in (lexemes, extra):
+                for lexeme in source.get((i, j), ()):
+                    for entry in entries_of(lexeme):
+                        offer(entry.category, intern(entry.semantics), _weigh(weights, entry_features(entry)),
+                              ("lex", entry))
+            if length > 1:
+                skips = [((i + 1, j), words[i])] + ([((i, j - 1), words[j - 1])] if j == n else [])
+                for child_span, word in skips:
+                    penalty = _weigh(weights, skip_features(word))
+                    for child in cells.get(child_span, ()):
+                        offer(child.category, child.sem, child.score + penalty, ("skip", word, child))
+                for k in range(i + 1, j):
+                    _combine(cells.get((i, k), ()), cells.get((k, j), ()), offer)
+            if found:
+                _shift_nouns(found, offer, weights.get(SHIFT, 0.0))
+                items = sorted(found.values(), key=lambda it: -it.score)
+                cells[(i, j)] = items[:beam]
+    parses = []
+    for item in cells.get((0, n), ()):
+        if item.category == S:
+            semantics = item.semantics
+            parses.append(Parse(semantics, item.score + _weigh(weights, root_features(semantics)), item))
+    parses.sort(key=lambda p: -p.score)
+    partial = []
+    if not parses:
+        for length in range(n, 0, -1):
+            spans = [(s, cells[s]) for s in cells if s[1] - s[0] == length]
+            if spans:
+                partial = sorted(((s, it) for s, items in spans for it in items[:3]), key=lambda p: -p[1].score)[:5]
+                break
+    return ChartResult(words, parses, partial, cells)
+
+
+def _shift_nouns(found: dict, offer, weight: float) -> None:
+    """The bare-noun type shift ``N => NP : the f`` ("move to blue room"), feature ``shift|N->NP``."""
+    for item in [it for it in found.values() if it.category == N]:
+        offer(NP, intern(("a", _THE, item.semantics)), item.score + weight, ("shift", item))
+
+
+def _combine(left: list[Item], right: list[Item], offer) -> None:
+    """Every rule over an item of ``left`` and an adjacent item of ``right``; composition only into a goal
+    (``S/PP  PP/NP => S/NP``: composing modifiers only repeats what application derives)."""
+    if not left or not right:
+        return
+    right_by_cat: dict = {}
+    right_back_by_arg: dict = {}
+    right_fwd_by_res: dict = {}
+    for r in right:
+        right_by_cat.setdefault(r.category, []).append(r)
+        cat = r.category
+        if isinstance(cat, tuple):
+            if cat[1] == BACKWARD:
+                right_back_by_arg.setdefault(cat[2], []).append(r)
+            else:
+                right_fwd_by_res.setdefault(cat[0], []).append(r)
+    for lt in left:
+        cat = lt.category
+        for r in right_back_by_arg.get(cat, ()):
+            out = _combined("<", lt, r)
+            offer(out[0], out[1], lt.score + r.score, ("<", lt, r))
+        if not isinstance(cat, tuple):
+            continue
+        if cat[1] == FORWARD:
+            for r in right_by_cat.get(cat[2], ()):
+                out = _combined(">", lt, r)
+                offer(out[0], out[1], lt.score + r.score, (">", lt, r))
+            if cat[0] == S:
+                for r in right_fwd_by_res.get(cat[2], ()):
+                    out = _combined(">B", lt, r)
+                    offer(out[0], out[1], lt.score + r.score, (">B", lt, r))
+        elif cat[0] == S:
+            for r in right_back_by_arg.get(cat[0], ()):
+                out = _combined("<B", lt, r)
+                if out is not None:
+                    offer(out[0], out[1], lt.score + r.score, ("<B", lt, r))
