@@ -129,6 +129,36 @@ def eval_symbols(
         raise typer.Exit(1)
 
 
+def region_share(model, scenarios) -> float:
+    """Mean share of a map's free poses where a symbol's classifier fires, over symbols and maps."""
+    from ..symbols.planning import symbol_regions
+
+    shares = []
+    for scenario in scenarios:
+        poses, fires = symbol_regions(model, scenario.world_data.corridor_map, spacing=0.2, headings=18)
+        shares += [float(mask.mean()) for mask in fires.values()]
+    return float(np.mean(shares))
+
+
+def compare_kernels(folder: Path, pairs, scenarios, seed: int) -> dict:
+    """The published sigmoid kernel against the RBF default on the same demonstrations: how much of each unseen
+    map the symbols cover, and success planned on the map."""
+    from ..symbols.classifiers import SymbolConfig
+    from ..symbols.demos import load_demos
+    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+
+    demos = load_demos(folder)
+    out = {}
+    for kernel in ("rbf", "sigmoid"):
+        with console.status(f"training with the {kernel} kernel"):
+            model, _ = train_symbol_model(demos, PipelineConfig(symbols=SymbolConfig(kernel=kernel)))
+        console.rule(f"one-class SVM kernel {kernel}")
+        result = evaluate_on_maps(model, pairs, scenarios, 0, seed)
+        out[kernel] = {"map_success_rate": result["map_success_rate"], "region_share": region_share(model, scenarios)}
+        console.print(f"{kernel}: symbols fire on {out[kernel]['region_share']:.1%} of a map's free poses on average")
+    return out
+
+
 def bench_symbols(
     out: Path = typer.Option(Path("out/symbols"), "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
     sizes: str = typer.Option("26,150", "--sizes", metavar="N1,N2", help="Demonstration set sizes."),
@@ -187,6 +217,7 @@ def bench_symbols(
             plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
                          start_of(scenario))
         results[str(n)] = entry
+    results["kernels"] = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed)
     table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
                   "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
     for n, e in results.items():
