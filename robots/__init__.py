@@ -14,7 +14,13 @@ def _turtlebot() -> "RobotModule":
     return TurtlebotModule()
 
 
-ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot}
+def _baxter() -> "RobotModule":
+    from .baxter_module import BaxterModule
+
+    return BaxterModule()
+
+
+ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot, "baxter": _baxter}
 
 
 def robot_module(name: str) -> "RobotModule":

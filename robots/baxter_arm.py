@@ -2,8 +2,9 @@
 Drake collision checker, timed by ruckig (dissertation 5.3.2's pick-and-place, on the real kinematics).
 
 The planner owns a model of its own (Drake's ``RobotDiagramBuilder``): Baxter
-(:mod:`.baxter_model`), the table and bin of the world, and the world's
-blocks as free bodies placed where the robot last saw them, so a path is
+(:mod:`.baxter_model`), the table and bin of the world
+(:mod:`groundplan.systems.tabletop_scene`), and the world's blocks as free
+bodies placed where the robot last saw them, so a path is
 checked against the table, the bin, the blocks and the robot's own torso,
 head and tucked right arm (Drake's ``SceneGraphCollisionChecker``; the
 arm's neighbouring links, overlapping at every pose in the URDF's collision
@@ -38,6 +39,8 @@ SPEED_SCALE = 0.6
 ARM_LIMITS = JointLimits(velocity=tuple(SPEED_SCALE * v for v in (1.5, 1.5, 1.5, 1.5, 4.0, 4.0, 4.0)),
                          acceleration=(1.5, 1.5, 1.5, 1.5, 3.0, 3.0, 3.0),
                          jerk=(10.0, 10.0, 10.0, 10.0, 20.0, 20.0, 20.0))
+X_WBASE = RigidTransform([0.0, 0.0, 0.93])
+"""Baxter's base frame on its pedestal: torso height 0.93 m, facing +x."""
 HOME = np.array([-0.55, -0.75, 0.0, 1.30, 0.0, 1.0, 0.0])
 """A pose above the table with the hand looking down (also the scan pose's IK seed)."""
 SELF_OVERLAP = 0.005
@@ -61,15 +64,18 @@ def top_down(yaw: float) -> RotationMatrix:
 class ArmPlanner:
     """IK and collision-free timed joint paths for Baxter's left arm in a table-top world."""
 
-    def __init__(self, world, add_scene, X_WBase: RigidTransform, block_names: tuple[str, ...], block_size: float):
+    def __init__(self, world, X_WBase: RigidTransform = X_WBASE):
+        from ..systems.tabletop_scene import add_tabletop, add_world_blocks
+
         builder = RobotDiagramBuilder(time_step=0.0)
         plant = builder.plant()
         self.model = add_baxter(plant, X_WBase)
-        add_scene(plant, world)
+        add_tabletop(plant, world)
+        block_names = tuple(block.name for block in add_world_blocks(plant, world))
         plant.Finalize()
         self._diagram = builder.Build()
         self.plant = plant
-        self.block_size = block_size
+        self.block_size = world.block_size
         self._block_starts = {n: plant.GetJointByName(n).position_start() for n in block_names}
         """Each block's free joint (named after it, :mod:`groundplan.systems.tabletop_scene`): [qw qx qy qz x y z]."""
         self._arm_index = [plant.GetJointByName(j).position_start() for j in ARM_JOINTS]
@@ -86,6 +92,10 @@ class ArmPlanner:
         self._hand = plant.GetBodyByName(HAND_FRAME)
         self.checker.SetPaddingAllRobotRobotPairs(-SELF_OVERLAP)
         self._filter_self_overlaps()
+
+    def __deepcopy__(self, memo) -> "ArmPlanner":
+        """Shared, never copied: a skill's copy in a cloned Context plans with the same model and checker."""
+        return self
 
     def _filter_self_overlaps(self) -> None:
         """Filter the robot's body pairs already in contact at :data:`HOME` (overlapping URDF shapes)."""
@@ -159,6 +169,11 @@ class ArmPlanner:
     def plan(self, start: np.ndarray, goal: np.ndarray, blocks: Mapping[str, BlockObstacle],
              holding: bool = False, seed: int = 0, time_limit: float = 2.0) -> JointTrajectory:
         """A timed collision-free path for the arm; ``holding`` adds a block between the fingers."""
+        return time_joint_path(self.path(start, goal, blocks, holding, seed, time_limit), ARM_LIMITS)
+
+    def path(self, start: np.ndarray, goal: np.ndarray, blocks: Mapping[str, BlockObstacle],
+             holding: bool = False, seed: int = 0, time_limit: float = 2.0) -> np.ndarray:
+        """The vertices of a collision-free path for the arm (see :meth:`plan`)."""
         group = "held"
         finger = (self.block_size - PAD_GAP_CLOSED) / 2 if holding else FINGER_OPEN
         if holding:
@@ -168,13 +183,32 @@ class ArmPlanner:
             def valid(arm_q: np.ndarray) -> bool:
                 return bool(self.checker.CheckConfigCollisionFree(self.full(arm_q, blocks, finger)))
 
-            vertices = plan_joint_path(start, goal, valid, self.lower, self.upper, time_limit=time_limit, seed=seed)
+            return plan_joint_path(start, goal, valid, self.lower, self.upper, time_limit=time_limit, seed=seed)
         finally:
             if holding:
                 self.checker.RemoveAllAddedCollisionShapes(group)
-        return time_joint_path(vertices, ARM_LIMITS)
 
-    def straight(self, start: np.ndarray, goal: np.ndarray) -> JointTrajectory:
-        """A timed straight joint move (approach and retreat along a checked few centimetres)."""
-        return time_joint_path(np.array([start, goal]), ARM_LIMITS)
+
+
+def straight(start: np.ndarray, goal: np.ndarray) -> JointTrajectory:
+    """A timed straight joint move (an approach or retreat of a few centimetres)."""
+    return time_joint_path(np.array([start, goal]), ARM_LIMITS)
+
+
+_PLANNERS: dict[str, ArmPlanner] = {}
+
+
+def arm_planner_for(world) -> ArmPlanner:
+    """This process's arm planner for ``world`` (built on first use: the planner process keeps one per world,
+    since the Drake model cannot travel over its pipe)."""
+    key = repr(world)
+    if key not in _PLANNERS:
+        _PLANNERS[key] = ArmPlanner(world)
+    return _PLANNERS[key]
+
+
+def plan_arm_path(world, start: np.ndarray, goal: np.ndarray, blocks: Mapping[str, BlockObstacle],
+                  holding: bool, seed: int) -> np.ndarray:
+    """:meth:`ArmPlanner.path` with the planner of ``world``: a pure function for the planner process."""
+    return arm_planner_for(world).path(start, goal, blocks, holding, seed)
 

@@ -6,7 +6,8 @@ gripper) with COLLADA meshes, which Drake does not read. On first use
 :func:`baxter_urdf` copies the description into the cache
 (:func:`groundplan.cache.cache_root` ``/robots``), converts its meshes to OBJ
 with the MIT manipulation course's ``MakeDrakeCompatibleModel`` (trimesh and
-pycollada; about 3 s) and rewrites the URDF for the work here:
+pycollada; about 3 s), gives the meshes vertex normals (Drake's VTK renderer
+needs them) and rewrites the URDF for the work here:
 
 - the right arm, its gripper and the head pan are welded still, the arm at
   Rethink's ``tuck_arms`` pose (baxter_tools ``tuck_arms.py``), so only the
@@ -30,7 +31,9 @@ gravity for the arm, so gravity is disabled on the robot's model instance
 
 from __future__ import annotations
 
+import contextlib
 import importlib.metadata
+import io
 import math
 import shutil
 import xml.etree.ElementTree as ET
@@ -48,7 +51,7 @@ from ..cache import cache_root
 
 PACKAGE = "example-robot-data"
 DESCRIPTION = Path("robots") / "baxter_description"
-MODEL_VERSION = 1
+MODEL_VERSION = 2
 """Bump when the rewriting below changes, so a cached model is rebuilt."""
 
 ARM_JOINTS = tuple(f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
@@ -107,12 +110,23 @@ def baxter_urdf() -> Path:
     converted = staging / PACKAGE / DESCRIPTION / "urdf" / "baxter_drake.urdf"
     parser = Parser(MultibodyPlant(0.0))
     parser.package_map().Add(PACKAGE, str(staging / PACKAGE))
-    MakeDrakeCompatibleModel(str(converted.with_name("baxter.urdf")), str(converted), parser.package_map())
+    with contextlib.redirect_stdout(io.StringIO()):  # it prints a line per converted mesh
+        MakeDrakeCompatibleModel(str(converted.with_name("baxter.urdf")), str(converted), parser.package_map())
+    for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_DAE.obj"):
+        _add_normals(mesh)
     rewritten = _rewrite(ET.parse(converted))
     rewritten.write(converted.with_name(urdf.name))
     shutil.rmtree(model_dir(), ignore_errors=True)
     staging.rename(model_dir())
     return urdf
+
+
+def _add_normals(path: Path) -> None:
+    """Rewrite an OBJ with vertex normals: Drake's VTK renderer (the wrist camera) refuses meshes without."""
+    import trimesh
+
+    mesh = trimesh.load(path, force="mesh", process=False)
+    path.write_text(trimesh.exchange.obj.export_obj(mesh, include_normals=True, include_texture=False))
 
 
 def _rewrite(tree: ET.ElementTree) -> ET.ElementTree:

@@ -20,11 +20,15 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
 from pydrake.multibody.plant import MultibodyPlantConfig
 
+from ..planning.domains import pick_place
 from ..planning.domains.corridor import BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
-from .world import MODELS, ScenarioError, World, immutable, load_world, positive, read_yaml, resolve_embedded
+from .tabletop_world import TabletopWorld, load_tabletop_world
+from .world import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
+                    resolve_embedded)
 
 SCENARIOS = MODELS / "scenarios"
 DEFAULT_SCENARIO = "cleanup-3room"
@@ -143,7 +147,7 @@ class Scenario:
 
 def task_spec_of(task: Task, world: World, where: str) -> TaskSpec | None:
     """The task's spec; None for a corridor world's scenario without one (its commands come from the CLI)."""
-    if not task.goal and not task.ltl and world.corridor_map is not None:
+    if not task.goal and not task.ltl and getattr(world, "corridor_map", None) is not None:
         return None
     if bool(task.goal) == bool(task.ltl):
         raise ScenarioError(f"{where}: give exactly one of goal or ltl")
@@ -151,10 +155,30 @@ def task_spec_of(task: Task, world: World, where: str) -> TaskSpec | None:
         if task.goal:
             return parse_goal(task.goal)
         semantics = "gltl" if task.gltl_mu is not None else "exact"
-        return parse_formula_spec(task.ltl, tuple(world.labels) or None, semantics,
+        return parse_formula_spec(task.ltl, formula_propositions(world), semantics,
                                   task.gltl_mu if task.gltl_mu is not None else 0.99)
     except (TaskSpecError, ValueError) as err:
         raise ScenarioError(f"{where}: {err}") from None
+
+
+def formula_propositions(world) -> tuple[str, ...] | None:
+    """The propositions formulas over ``world`` may use (declared, they win over operator letters): the
+    Cleanup World's room letters, the pick-and-place domain's propositions at a table."""
+    if isinstance(world, TabletopWorld):
+        return tuple(pick_place.propositions())
+    return tuple(world.labels) or None
+
+
+def load_any_world(name_or_path: str | Path):
+    """A Cleanup (or corridor) world, or a table-top world (a world file with a ``table`` section)."""
+    path = resolve_embedded(name_or_path, WORLDS, "world")
+    try:
+        top = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ScenarioError(f"cannot read world {path}: {err}") from None
+    if isinstance(top, dict) and "table" in top:
+        return load_tabletop_world(path)
+    return load_world(path)
 
 
 def embedded_scenarios() -> list[str]:
@@ -171,7 +195,7 @@ def load_scenario(name_or_path: str | Path | None = None, robot: str | None = No
     world_ref = scenario.world
     if not Path(world_ref).is_absolute() and (path.parent / world_ref).exists():
         world_ref = str(path.parent / world_ref)
-    scenario.world_data = load_world(world_ref)
+    scenario.world_data = load_any_world(world_ref)
     if robot is not None:
         scenario.robot = robot
     validate(scenario)

@@ -177,4 +177,4 @@ class SkillExecutor(LeafSystem):
         if robot is None:
             return None
         objects = {n: p for n, p in projected.poses.items() if n != self._robot}
-        return Observation(now, robot, objects)
+        return Observation(now, robot, objects, projected.joints)

@@ -48,16 +48,18 @@ class TrackedTag:
 
 @dataclass(frozen=True)
 class ProjectedState:
-    """Latest planar poses by entity name (W frame) and the grid state, None until all are seen."""
+    """Latest planar poses by entity name (W frame) and the symbolic state the planner reads (the grid
+    state here; the pick-and-place state at a table), None until all are seen; ``joints``: the robot's arm
+    joint positions, for a robot with an arm."""
 
     def __deepcopy__(self, memo) -> "ProjectedState":
         """A projected state is a value: share it."""
         return self
 
-
     poses: Mapping[str, np.ndarray]
     seen_at: Mapping[str, float]
     state: OOState | None
+    joints: np.ndarray | None = None
 
 
 def cleanup_ground_state(world: "World", agent: str, poses: Mapping[str, np.ndarray],

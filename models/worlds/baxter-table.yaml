@@ -6,7 +6,7 @@
 name: baxter-table
 table: {x: 0.75, y: 0.2, z: 0.75, length: 0.6, width: 1.2, thickness: 0.04}
 bin: {x: 0.57, y: 0.6, length: 0.2, width: 0.2, wall_height: 0.08, wall_thickness: 0.01, floor_thickness: 0.01}
-aside: {x: 0.56, y: 0.02, length: 0.14, width: 0.14}
+aside: {x: 0.54, y: 0.06, length: 0.16, width: 0.16}
 reveal: {x: 0.68, y: 0.3, length: 0.2, width: 0.24}
 block_size: 0.04
 tag_edge: 0.036          # the printed square including its white border

@@ -7,7 +7,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from groundplan.robots.baxter_arm import HOME, ArmPlanner, BlockObstacle, top_down
+from groundplan.robots.baxter_arm import HOME, ArmPlanner, BlockObstacle, straight, top_down
 from groundplan.robots.baxter_model import (ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, actuated_joint_order,
                                             add_baxter, filter_self_collisions)
 from groundplan.systems.tabletop_scene import add_tabletop, add_world_blocks, block_pose, place_block
@@ -28,7 +28,7 @@ def world():
 
 @pytest.fixture(scope="module")
 def planner(world):
-    return ArmPlanner(world, scene, X_WBASE, tuple(f"block{i}" for i in world.tag_ids), world.block_size)
+    return ArmPlanner(world)
 
 
 def test_only_the_left_arm_and_its_fingers_move_and_every_one_is_servoed(world):
@@ -103,10 +103,10 @@ def test_the_fingers_hold_a_block_by_friction_when_the_arm_lifts_it(planner, wor
             port.FixValue(context, np.concatenate([[targets[n] for n in order], np.zeros(len(order))]))
             simulator.AdvanceTo(start + (k + 1) / 10)
 
-    move(planner.straight(pre, pre), FINGER_OPEN)
-    move(planner.straight(pre, grasp), FINGER_OPEN)
-    move(planner.straight(grasp, grasp), 0.0)
-    move(planner.straight(grasp, pre), 0.0)
+    move(straight(pre, pre), FINGER_OPEN)
+    move(straight(pre, grasp), FINGER_OPEN)
+    move(straight(grasp, grasp), 0.0)
+    move(straight(grasp, pre), 0.0)
     lifted = block_pose(plant, context, block).translation()
     hand = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName(HAND_FRAME)).translation()
     assert lifted[2] > top + 0.08

@@ -1,0 +1,186 @@
+"""``groundplan bench baxter``: standing instructions at Baxter's table, tag detection, a paced 10 Hz test."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+from rich import box
+from rich.progress import Progress
+from rich.table import Table
+
+from ..console import console, fail
+from ..provenance import provenance
+from . import Apps
+from .robot_bench import _check_json_path, _write_json
+
+CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
+"""``all``: ``G F & S A``; ``all_but_red``: the domain's all-but-red formula, exact; ``gltl_all_but_red``: the
+same under GLTL (the published failure)."""
+
+
+def condition_spec(condition: str, mu: float):
+    from ..planning.domains import pick_place
+    from ..planning.task_spec import parse_formula_spec
+
+    props = tuple(pick_place.propositions())
+    if condition == "all":
+        return parse_formula_spec("G F & S A", props)
+    if condition == "all_but_red":
+        return parse_formula_spec(pick_place.ALL_BUT_RED, props)
+    return parse_formula_spec(pick_place.ALL_BUT_RED, props, "gltl", mu)
+
+
+def summarise(condition: str, episodes: list) -> dict:
+    revealed = sum(e.count() for e in episodes)
+    nonred = sum(e.count(exclude="red") for e in episodes)
+    attempts = sum(e.grasp_attempts for e in episodes)
+    return {
+        "condition": condition, "episodes": len(episodes), "finished": sum(e.finished for e in episodes),
+        "revealed": revealed, "red_revealed": sum(e.count("red") for e in episodes),
+        "red_binned": sum(e.binned("red") for e in episodes),
+        "nonred_binned_rate": sum(e.binned(exclude="red") for e in episodes) / nonred if nonred else None,
+        "all_binned_rate": sum(e.binned() for e in episodes) / revealed if revealed else None,
+        "grasp_attempts": attempts,
+        "grasp_success_rate": sum(e.grasp_successes for e in episodes) / attempts if attempts else None,
+        "first_red_binned_after": [e.first_red_binned_after for e in episodes],
+        "sim_s_median": float(np.median([e.sim_s for e in episodes])),
+        "realtime_factor_median": float(np.median([e.realtime_factor for e in episodes])),
+    }
+
+
+def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
+    """The Baxter station paced at real-time rate 1.0 for ``seconds`` under "all but red", blocks put down
+    by the scripted person, every 10 Hz arm command timed."""
+    from ..systems.rate_harness import run_paced, with_command_logger
+    from ..systems.station import build_station
+    from ..systems.table_episode import Person
+
+    station = build_station(scenario, seed=seed)
+    paced, logger = with_command_logger(station.diagram, "command", 1.0 / station.robot.control_rate_hz)
+    context = paced.CreateDefaultContext()
+    station.parts.init_context(station.plant, station.plant.GetMyMutableContextFromRoot(context))
+    paced.GetInputPort("task").FixValue(context, condition_spec("all_but_red", 0.99))
+    station.set_blocking(context, False)
+    person = Person(station, seed, blocks=8, gap_s=(6.0, 12.0))
+    _warm_up(station, context)
+    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person.step)
+    return {"sim_seconds": seconds, "commands": report.publications, "jitter_ms": report.jitter_ms(),
+            "deadline_misses": report.deadline_misses, "achieved_realtime_rate": report.measured_realtime_factor,
+            "blocks_put_down": len(person.revealed)}
+
+
+def _warm_up(station, context) -> None:
+    """What a real robot does before its control loop starts: the planner process running, the renderer's
+    pipeline built (its first render costs a few hundred ms, once)."""
+    from ..planning.deferred import plan_worker
+
+    plan_worker().submit_to_process(sorted, [2, 1]).result()
+    camera = station.detector
+    camera.render(station.scene_graph.get_query_output_port().Eval(
+        station.scene_graph.GetMyContextFromRoot(context)))
+
+
+def bench_baxter(
+    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded episodes per condition."),
+    blocks: int = typer.Option(8, "--blocks", min=1, max=16, help="Blocks the person puts down per episode."),
+    conditions: str = typer.Option(",".join(CONDITIONS), "--conditions", metavar="LIST",
+                                   help=f"Comma-separated, of {', '.join(CONDITIONS)}."),
+    mu: float = typer.Option(0.99, "--gltl-mu", help="GLTL's expiry parameter for gltl_all_but_red."),
+    placements: int = typer.Option(100, "--tag-placements", min=0, help="Seeded scenes for the tag test (0: skip)."),
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, help="Paced 10 Hz test length (0: skip)."),
+    quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
+                                                       "scenes, a 5 s paced test."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the results as JSON."),
+) -> None:
+    """Baxter bins blocks a person puts down, under "all blocks", "all but red" and GLTL "all but red".
+
+    Each episode (seed i) draws BLOCKS of the 16 tagged blocks and puts them
+    down one at a time at random spots and times; it ends when the last one
+    is off the table. Counts come from the blocks' true poses. The tag test
+    scans seeded scenes from the scan pose; the paced test runs the station
+    at wall-clock rate with 10 Hz arm commands.
+    """
+    from ..systems.scenario import load_scenario
+    from ..systems.station import build_station
+    from ..systems.table_episode import run_table_episode
+    from ..systems.tabletop_detection_bench import measure_detection_accuracy
+
+    chosen = [c.strip() for c in conditions.split(",") if c.strip()]
+    unknown = [c for c in chosen if c not in CONDITIONS]
+    if unknown:
+        fail(f"--conditions: {', '.join(unknown)} unknown (choose from {', '.join(CONDITIONS)})", 2)
+    if not 0.0 < mu < 1.0:
+        fail(f"--gltl-mu must lie in (0, 1), got {mu}", 2)
+    if quick:
+        episodes, blocks, chosen, placements, rate_seconds = 1, 2, ["all_but_red"], 10, 5.0
+    _check_json_path(json_path)
+    origin = provenance({"episodes": list(range(episodes))})
+    scenario = load_scenario("baxter-table")
+    rows, result = [], {"scenario": scenario.name, "blocks_per_episode": blocks}
+    with Progress(console=console, transient=True) as progress:
+        for condition in chosen:
+            task = progress.add_task(condition, total=episodes)
+            spec, runs = condition_spec(condition, mu), []
+            for seed in range(episodes):
+                episode = run_table_episode(build_station(scenario, seed=seed), spec, seed=seed, blocks=blocks)
+                runs.append(episode)
+                binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
+                progress.console.print(
+                    f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
+                    f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
+                    f"{ {c: episode.count(c) for c in binned} }")
+                progress.advance(task)
+            rows.append(summarise(condition, runs))
+        if placements:
+            tags = progress.add_task("tag detection", total=placements)
+            accuracy = measure_detection_accuracy(scenario.world_data, placements, seed=0,
+                                                  on_placement=lambda _: progress.advance(tags))
+            fused = accuracy.fused  # what the robot uses: tags fused with the depth clusters
+            result["tags"] = {"id_accuracy": fused.id_accuracy, "position_error_mm_median": fused.position_error_mm[0],
+                              "yaw_error_deg_median": fused.yaw_error_deg[0], "tags_alone": accuracy.tags.as_json(),
+                              "detail": accuracy.as_json()}
+    _print_conditions(rows, blocks)
+    result["conditions"] = rows
+    if "tags" in result:
+        t = result["tags"]
+        alone = t["tags_alone"]
+        console.print(f"tags ({placements} scenes), fused with depth: id accuracy {100 * t['id_accuracy']:.1f}%, "
+                      f"position error median {t['position_error_mm_median']:.2f} mm, yaw error median "
+                      f"{t['yaw_error_deg_median']:.2f} deg; tags alone: id {100 * alone['id_accuracy']:.1f}%, "
+                      f"{alone['position_error_mm_median']:.2f} mm, {alone['yaw_error_deg_median']:.2f} deg")
+    if rate_seconds > 0:
+        rate = paced_table_test(scenario, rate_seconds)
+        jitter = rate["jitter_ms"]
+        console.print(f"paced test: {rate['commands']} arm commands in {rate_seconds:.0f} s at real-time rate 1.0, "
+                      f"jitter median {jitter['median']:.2f} / p99 {jitter['p99']:.2f} ms, "
+                      f"{rate['deadline_misses']} deadline misses, achieved rate {rate['achieved_realtime_rate']:.3f}")
+        result["rate_test"] = rate
+    _write_json(json_path, result, origin)
+
+
+def _print_conditions(rows: list[dict], blocks: int) -> None:
+    table = Table(title=f"bench baxter: {blocks} blocks put down per episode", box=box.SIMPLE_HEAVY,
+                  caption="from the blocks' true poses; grasps: lifts that reached their place / grasp attempts; "
+                          "first red binned after: blocks revealed by then (- : never)")
+    for column in ("condition", "finished", "red binned", "non-red binned", "all binned", "grasps",
+                   "first red binned after", "sim s", "RTF"):
+        table.add_column(column, justify="left" if column == "condition" else "right")
+
+    def pct(value):
+        return "-" if value is None else f"{100 * value:.0f}%"
+
+    for row in rows:
+        firsts = [f for f in row["first_red_binned_after"] if f is not None]
+        table.add_row(row["condition"], f"{row['finished']}/{row['episodes']}",
+                      f"{row['red_binned']}/{row['red_revealed']}", pct(row["nonred_binned_rate"]),
+                      pct(row["all_binned_rate"]), pct(row["grasp_success_rate"]),
+                      ", ".join(map(str, firsts)) or "-", f"{row['sim_s_median']:.0f}",
+                      f"{row['realtime_factor_median']:.2f}")
+    console.print(table)
+
+
+def register(apps: Apps) -> None:
+    apps.bench.command("baxter")(bench_baxter)
