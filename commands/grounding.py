@@ -44,13 +44,15 @@ MODEL_FILE_OPTION = typer.Option(None, "--model", metavar="FILE",
 
 
 def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 0.5,
-                 expected_labels=None):
-    """The grounder ``--grounder`` / ``--model`` name, or a one-line error with exit code 2."""
+                 expected_labels=None, recipe=None):
+    """The grounder ``--grounder`` / ``--model`` name (``recipe``: which default of the kind), or a one-line
+    error with exit code 2."""
     from ..grounding.default_models import GrounderError, grounder_for
     from ..grounding.model_file import ModelFileError
 
     try:
-        return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels)
+        return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels,
+                            recipe=recipe)
     except (GrounderError, ModelFileError) as err:
         _fail(str(err), code=2)
 
@@ -93,7 +95,8 @@ def register(apps: Apps) -> None:
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan ground \"take the chair to the blue room\"[/cyan]\n\n"
         "  [cyan]groundplan ground --grounder seq2seq --plan \"go to the blue room but avoid the red room\"[/cyan]\n\n"
-        "  [cyan]groundplan ground --model out/grounding/single-rnn.pt --plan \"go to the green room\"[/cyan]"))(ground)
+        "  [cyan]groundplan ground --model out/grounding/single-rnn.pt --plan \"go to the green room\"[/cyan]\n\n"
+        "  [cyan]groundplan ground --model out/parser/model.pt --state state.json --plan \"move to the largest room\"[/cyan]"))(ground)
     apps.evaluate.command("grounding", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan eval grounding --folds 10 --runs 3 --json out/grounding/eval.json[/cyan]\n\n"
@@ -191,14 +194,24 @@ def ground(
                                     help="Below this probability the grounding is flagged unsure."),
     corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR",
                                           help="Check a classifier file was trained for this corpus's labels."),
+    state: Optional[Path] = typer.Option(None, "--state", metavar="STATE.json",
+                                         help="Parser: one Cleanup state in the ICRA 2018 schema to resolve the goal "
+                                              "and plan in."),
 ) -> None:
-    """Ground a command to a task spec: level, lifted and grounded goal (classifier) or formula (seq2seq), and its
-    probability; with --plan, the plan."""
-    from ..grounding.grounders import SEQ2SEQ
+    """Ground a command to a task spec: level, lifted and grounded goal (classifier), formula (seq2seq) or the k
+    best parses and logical goal (parser), and its probability; with --plan, the plan."""
+    from ..grounding.grounders import PARSER, SEQ2SEQ
 
     expected = _corpus(corpus)[2].labels if corpus is not None else None
     chosen = cli_grounder(grounder, model, threshold, expected)
     _threads(1)
+    if chosen.kind == PARSER:
+        from .parser import ground_with_parser
+
+        ground_with_parser(chosen, text, state, plan)
+        return
+    if state is not None:
+        _fail("--state is for a parser model (--model FILE of kind ccg-parser)", code=2)
     result = chosen.ground(text)
     print_grounding(result)
     if plan and chosen.kind == SEQ2SEQ:

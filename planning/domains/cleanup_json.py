@@ -82,3 +82,18 @@ def state_from_json(data: Any) -> OOState:
 def layout_from_json(data: Any, move_noise: float = 0.0) -> CleanupLayout:
     """The validated grid layout of a state in the corpus schema (for planning on it)."""
     return CleanupLayout(config_from_json(data, move_noise))
+
+
+def layout_from_state(state: OOState, move_noise: float = 0.0) -> CleanupLayout:
+    """The grid layout of a Cleanup OO-MDP state (:func:`state_from_json`'s form: doors at their cell)."""
+    rooms, doors, blocks, agent = [], [], [], None
+    for o in state.objects():
+        if o.cls == ROOM:
+            rooms.append(RoomSpec(o.name, o[COLOUR], o[LEFT], o[BOTTOM], o[RIGHT], o[TOP]))
+        elif o.cls == DOOR:
+            doors.append(DoorSpec(o.name, o[X], o[Y], bool(o.get("locked", False))))
+        elif o.cls == BLOCK:
+            blocks.append(ObjectSpec(o.name, o[X], o[Y], o[SHAPE], o[COLOUR]))
+        elif o.cls == AGENT:
+            agent = AgentSpec(o[X], o[Y], o[DIRECTION], o.name)
+    return CleanupLayout(CleanupConfig(tuple(rooms), tuple(doors), tuple(blocks), agent, move_noise))

@@ -1,0 +1,261 @@
+"""``groundplan train parser``, ``eval parser``, ``bench parser``, ``parser lexicon``; ``ground`` with a parser.
+
+The weakly supervised CCG semantic parser (Williams et al., ICRA 2018;
+dissertation ch. 6), learned from commands with (start, end) state pairs:
+the corpus shipped in ``groundplan.datasets`` (``cleanup-icra2018``) by
+default. :func:`ground_with_parser` is what ``groundplan ground`` runs for a
+parser model file: the k best parses, the goal in ``--state`` and, with
+``--plan``, the plan.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich import box
+from rich.markup import escape
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from ..console import console, fail
+from ..datasets import ICRA2018_CORPUS
+from ..provenance import write_json
+from . import Apps
+
+DEFAULT_MODEL = Path("out/parser/model.pt")
+CORPUS_HELP = "Commands with state pairs, JSON lines (default: the shipped cleanup-icra2018/train.jsonl)."
+parser_app = typer.Typer(help="Inspect a trained semantic parser.", no_args_is_help=True)
+
+
+def _examples(corpus: Optional[Path]):
+    from ..grounding.parser.corpus import CorpusError, load_corpus
+
+    try:
+        return load_corpus(corpus or ICRA2018_CORPUS)
+    except CorpusError as err:
+        fail(str(err), 2)
+
+
+def _settings(epochs: int, seed: int):
+    from ..grounding.parser.model import ParserSettings
+
+    return ParserSettings(epochs=epochs, seed=seed)
+
+
+def _load(model: Path):
+    from ..grounding.model_file import ModelFileError, read_model_file
+    from ..grounding.parser.model_file import parser_from_payload
+
+    try:
+        return parser_from_payload(read_model_file(model), model)
+    except ModelFileError as err:
+        fail(str(err), 2)
+
+
+def _bar() -> Progress:
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    console=console, transient=True)
+
+
+def register(apps: Apps) -> None:
+    apps.train.command("parser", epilog=(
+        "[bold]Examples[/bold]\n\n  [cyan]groundplan train parser --out out/parser/model.pt[/cyan]\n\n"
+        "  [cyan]groundplan train parser --corpus my.jsonl --epochs 5 --out out/parser/small.pt[/cyan]"))(train_parser)
+    apps.evaluate.command("parser", epilog=(
+        "[bold]Examples[/bold]\n\n  [cyan]groundplan eval parser --folds 5 --pairs 3 --json out/parser/cv.json[/cyan]\n\n"
+        "  [cyan]groundplan eval parser --model out/parser/model.pt --corpus held-out.jsonl[/cyan]"))(eval_parser)
+    apps.bench.command("parser", epilog=(
+        "[bold]Examples[/bold]\n\n  [cyan]groundplan bench parser --json out/bench/parser.json[/cyan]\n\n"
+        "  [cyan]groundplan bench parser --horizons 1,10 --cap 60[/cyan]"))(bench_parser)
+    parser_app.command("lexicon", epilog=(
+        "[bold]Examples[/bold]\n\n  [cyan]groundplan parser lexicon --model out/parser/model.pt[/cyan]"))(lexicon)
+    apps.root.add_typer(parser_app, name="parser")
+
+
+def train_parser(
+    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
+    out: Path = typer.Option(DEFAULT_MODEL, "--out", "-o", metavar="MODEL", help="Model file to write."),
+    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
+    pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N", help="State pairs per command to learn from."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the order commands are visited in."),
+) -> None:
+    """Learn a CCG parser from commands and state pairs alone (GENLEX and the validation-driven perceptron)."""
+    from ..grounding.parser.learning import train
+    from ..grounding.parser.model_file import save_parser
+
+    examples = [e.with_pairs(pairs) for e in _examples(corpus)]
+    with _bar() as bar:
+        task = bar.add_task("training", total=epochs * len(examples))
+        model, log = train(examples, _settings(epochs, seed), progress=lambda done, total: bar.update(task, completed=done))
+    for row in log.epochs:
+        console.print(f"epoch {row['epoch']:2d}: {row['lexemes_added']} lexemes added, {row['updates']} updates, "
+                      f"top parse valid on {row['top_parse_valid']}/{len(examples)}, lexicon {row['lexicon']}")
+    path = save_parser(model, out, corpus=str(corpus or f"groundplan.datasets/{ICRA2018_CORPUS.parent.name}"))
+    console.print(f"trained on {len(examples)} commands in {log.wall_s:.1f} s; {len(model.lexicon)} lexemes; "
+                  f"saved {path}")
+
+
+def _fold_table(folds: list[dict]) -> Table:
+    table = Table(box=box.SIMPLE_HEAD, title="per fold", title_justify="left")
+    for name in ("fold", "train", "test", "precision", "recall", "F1", "train time", "lexicon"):
+        table.add_column(name, justify="right")
+    for f in folds:
+        table.add_row(str(f["fold"]), str(f["train"]), str(f["test"]), f"{f['precision']:.3f}", f"{f['recall']:.3f}",
+                      f"{f['f1']:.3f}", f"{f['train_s']:.1f} s", str(f["lexicon"]))
+    return table
+
+
+def eval_parser(
+    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
+    model: Optional[Path] = typer.Option(None, "--model", "-m", metavar="MODEL", help="Score this model on the corpus."),
+    folds: Optional[int] = typer.Option(None, "--folds", "-k", min=2, metavar="K",
+                                        help="Cross-validate instead: K folds grouped by set of state pairs."),
+    pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N",
+                              help="State pairs per command to train on (testing always uses all)."),
+    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs (with --folds)."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the folds and of training."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the scores here."),
+) -> None:
+    """Precision, recall and F1 (a command is right when its top parse validates on all its pairs)."""
+    from ..grounding.parser.corpus import CorpusError
+    from ..grounding.parser.evaluation import cross_validate, score
+
+    if (model is None) == (folds is None):
+        fail("give exactly one of --model MODEL and --folds K", 2)
+    examples = _examples(corpus)
+    start = time.perf_counter()
+    if model is not None:
+        overall, fold_rows = score(_load(model), examples), []
+    else:
+        try:
+            result = cross_validate(examples, folds, _settings(epochs, seed), pairs, seed,
+                                    progress=lambda msg: console.print(escape(msg)))
+        except CorpusError as err:
+            fail(str(err), 2)
+        overall, fold_rows = result.overall, result.folds
+        console.print(_fold_table(fold_rows))
+    wall = time.perf_counter() - start
+    s = overall.to_dict()
+    console.print(f"[bold]precision {s['precision']:.3f}  recall {s['recall']:.3f}  F1 {s['f1']:.3f}[/bold]  "
+                  f"({s['correct']} of {s['total']} commands right, {s['parsed']} parsed; pairs = {pairs}); "
+                  f"failures: {s['failures']}; median parse {1e3 * (s['parse_median_s'] or 0):.1f} ms; "
+                  f"wall {wall:.1f} s")
+    if json_path is not None:
+        payload = {"precision": s["precision"], "recall": s["recall"], "f1": s["f1"], "folds": fold_rows,
+                   "wall_s": wall, "failures": s["failures"], "pairs": pairs, "epochs": epochs,
+                   "commands": s["total"], "parse_median_s": s["parse_median_s"],
+                   "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None}
+        write_json(json_path, payload, seeds={"seed": seed})
+        console.print(f"json: {json_path}")
+
+
+def bench_parser(
+    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
+    train_size: int = typer.Option(50, "--train", min=1, metavar="N", help="Training commands."),
+    test_size: int = typer.Option(20, "--test", min=1, metavar="N", help="Test commands."),
+    horizons: str = typer.Option("1,10,20", "--horizons", metavar="H,H,..", help="Planning horizons of the baseline."),
+    cap: float = typer.Option(180.0, "--cap", min=1.0, metavar="S", help="Wall-time cap per learner run, seconds."),
+    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
+    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the split and of training."),
+    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the rows here."),
+) -> None:
+    """Validation on the forms vs planning-based validation (horizons 1, 10, 20) on one 50/20 split."""
+    from ..grounding.parser.bench import FORMS, run_bench
+
+    try:
+        hs = tuple(int(h) for h in horizons.split(","))
+    except ValueError:
+        fail(f"--horizons {horizons!r}: give whole numbers separated by commas (1,10,20)", 2)
+    if any(h < 1 for h in hs):
+        fail(f"--horizons {horizons!r}: a horizon is at least 1", 2)
+    examples = _examples(corpus)
+    if train_size + test_size > len(examples):
+        fail(f"--train {train_size} + --test {test_size} exceed the corpus's {len(examples)} commands", 2)
+    rows = run_bench(examples, train_size, test_size, hs, cap, _settings(epochs, seed), seed,
+                     progress=lambda msg: console.print(escape(msg)))
+    forms = next(r for r in rows if r.learner == FORMS)
+    table = Table(box=box.SIMPLE_HEAD, title=f"learning from {train_size} commands, F1 on {test_size} "
+                  f"(cap {cap:.0f} s per run; ≥: cut by the cap)", title_justify="left")
+    for name in ("validation", "time to learn", "vs forms", "precision", "recall", "F1"):
+        table.add_column(name, justify="left" if name == "validation" else "right")
+    for r in rows:
+        mark = "≥ " if r.capped else ""
+        name = "on the forms" if r.horizon is None else f"planning, h = {r.horizon}"
+        table.add_row(name, f"{mark}{r.learn_s:.1f} s", f"{mark}{r.learn_s / forms.learn_s:.0f}x",
+                      f"{r.precision:.3f}", f"{r.recall:.3f}", f"{r.f1:.3f}")
+    console.print(table)
+    if json_path is not None:
+        write_json(json_path, {"rows": [r.to_dict() for r in rows], "train": train_size, "test": test_size,
+                               "cap_s": cap, "epochs": epochs}, seeds={"seed": seed})
+        console.print(f"json: {json_path}")
+
+
+def lexicon(model: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A parser model file.")) -> None:
+    """Every learned lexeme with its weight, and the templates' and other features' weights."""
+    parser = _load(model)
+    table = Table(box=box.SIMPLE_HEAD, title=f"{len(parser.lexicon)} lexemes", title_justify="left")
+    for name, justify in (("words", "left"), ("constants", "left"), ("weight", "right")):
+        table.add_column(name, justify=justify)
+    for lx in parser.lexicon.lexemes():
+        w = parser.weights.get(f"lexeme|{' '.join(lx.words)}|{','.join(lx.constants)}", 0.0)
+        table.add_row(escape(" ".join(lx.words)), ", ".join(lx.constants) or "—", f"{w:+.2f}")
+    console.print(table)
+    other = Table(box=box.SIMPLE_HEAD, title="templates, skipping and co-occurrence features", title_justify="left")
+    other.add_column("feature")
+    other.add_column("weight", justify="right")
+    for name in sorted(f for f in parser.weights if not f.startswith(("lexeme|", "lex|", "skip|"))):
+        other.add_row(escape(name), f"{parser.weights[name]:+.2f}")
+    console.print(other)
+
+
+def ground_with_parser(grounder, text: str, state: Optional[Path], plan: bool) -> None:
+    """``groundplan ground`` for a parser: k best parses, the goal resolved in ``--state``, and the A* plan."""
+    from ..grounding.parser.corpus import CorpusError, state_line
+    from ..grounding.parser.grounder import NoParseError
+    from ..planning.domains.cleanup_json import layout_from_state
+    from ..planning.logical_planning import LogicalGoalError, amdp_propositions, plan_on_grid, resolved_goal
+    from .grounding import print_grounding
+
+    world = None
+    if state is not None:
+        try:
+            lines = [ln for ln in state.read_text(encoding="utf-8").splitlines() if ln.strip()]
+        except OSError as err:
+            fail(f"--state {state}: {err.strerror}", 2)
+        if len(lines) != 1:
+            fail(f"--state {state}: one state on one line expected, found {len(lines)} lines", 2)
+        try:
+            world = state_line(json.loads(lines[0]), f"{state} line 1")
+        except json.JSONDecodeError as err:
+            fail(f"{state} line 1: not JSON ({err.msg} at column {err.colno})", 2)
+        except CorpusError as err:
+            fail(str(err), 2)
+    elif plan:
+        fail("--plan with a parser needs --state STATE.json (the world to plan in)", 2)
+    try:
+        grounding = grounder.ground(text, world)
+    except NoParseError as err:
+        console.print(f"[bold red]no parse[/bold red] of {escape(repr(text))}")
+        for words, category, form in err.partial:
+            console.print(f"  partial: {escape(repr(words))}  {escape(category)} : {escape(form)}")
+        raise typer.Exit(1)
+    print_grounding(grounding)
+    if plan:
+        try:
+            goal = resolved_goal(grounding.spec.form, world)
+            result = plan_on_grid(layout_from_state(world), world, grounding.spec.form)
+        except (LogicalGoalError, ValueError) as err:
+            fail(f"nothing to plan: {err}", 1)
+        props = amdp_propositions(goal, world)
+        if props is not None:
+            console.print("AMDP goal: " + " & ".join(f"{p.function.name} {' '.join(p.arguments)}" for p in props))
+        console.print(f"[bold]plan[/bold] (A* on the grid, {result.backups} expansions): "
+                      + (" ".join(result.actions) or "(already holds)"))
+        verdict = "[green]goal reached[/green]" if result.success else f"[red]failed[/red]: {escape(result.reason)}"
+        console.print(f"{verdict} in {len(result.actions)} steps")
+        if not result.success:
+            raise typer.Exit(1)
