@@ -25,6 +25,10 @@ def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "
     from ..systems.world import ScenarioError
 
     try:
+        if name is not None and Path(name).suffix in (".json", ".jsonl"):
+            from ..systems.state_world import scenario_from_state
+
+            return scenario_from_state(name, robot)
         return load_scenario(name, robot=robot)
     except ScenarioError as err:
         fail(str(err), 2)
@@ -34,6 +38,7 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
                     model: Optional[Path]) -> list["TaskSpec"]:
     """Each command's task spec from the chosen grounder, printed; unsure or unbindable: exit 1."""
     from ..grounding.lifting import BindingError, bind_goal
+    from ..grounding.parser.grounder import NoParseError
     from ..planning.task_spec import GoalSpec
     from ..systems.state_projection import state_template
     from .grounding import cli_grounder, print_grounding
@@ -42,8 +47,13 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
     world_state = state_template(scenario.world_data)
     specs = []
     for text in commands:
-        grounding = grounder.ground(text, world_state)
+        try:
+            grounding = grounder.ground(text, world_state)
+        except NoParseError as err:
+            fail(f"{err}; the robot does not move", 1)
         print_grounding(grounding)
+        if getattr(grounding, "resolve_error", None):
+            fail(f"{text!r}: {grounding.resolve_error}; the robot does not move", 1)
         if grounding.unsure:
             fail(f"the {grounder.kind} grounder is unsure of {text!r} ({grounding.unsure_reason}); "
                  "the robot does not move. Say it another way.", 1)
