@@ -34,6 +34,7 @@ from .cleanup_world import add_world
 from .fiducials import CameraSpec, FiducialDetector, FiducialTag
 from .formula_planner import formula_planner
 from .goal_planner import AmdpGoalPlanner
+from .logical_planner import LogicalGoalPlanner
 from .pick_place_planner import PickPlaceFormulaPlanner
 from .scenario import Scenario
 from .state_projection import StateProjection, TrackedTag
@@ -102,12 +103,14 @@ class CleanupParts:
         return projection
 
     def spec_planners(self) -> dict[str, SpecPlanner]:
-        """Goals to the AMDP and formulas to the region product; a corridor world: symbol sequences."""
+        """Goals to the AMDP, formulas to the region product, logical goals to the AMDP or A*; a corridor
+        world: symbol sequences."""
         corridor = self.world.corridor_map
         if corridor is not None:
             footprint = robot_module(self.scenario.robot).footprint
             return {SymbolPlanner.kind: SymbolPlanner(corridor, footprint, AGENT)}
-        planners: dict[str, SpecPlanner] = {"goal": AmdpGoalPlanner(self.world.layout)}
+        planners: dict[str, SpecPlanner] = {"goal": AmdpGoalPlanner(self.world.layout),
+                                             LogicalGoalPlanner.kind: LogicalGoalPlanner(self.world.layout)}
         formula = formula_planner(self.world, AGENT)
         if formula is not None:
             planners[formula.kind] = formula
