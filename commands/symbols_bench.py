@@ -83,8 +83,8 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -
     show = Table("", *table["per_world"], "all", box=box.SIMPLE_HEAD, title="success on unseen maps")
     show.add_row("map", *(f"{v:.0%}" for v in table["per_world"].values()), f"{table['success_rate']:.0%}")
     if limit:
-        show.add_row(f"Drake ({limit} runs)", *(f"{drake_table['per_world'].get(w, float('nan')):.0%}"
-                                                for w in table["per_world"]), f"{drake_table['success_rate']:.0%}")
+        show.add_row(f"Drake ({limit} runs)", *(f"{drake_table['per_world'][w]:.0%}" if w in drake_table["per_world"]
+                                                else "-" for w in table["per_world"]), f"{drake_table['success_rate']:.0%}")
     console.print(show)
     console.print(f"translation accuracy on these commands: {accuracy:.1%}")
     for r in (drake_runs or runs):
