@@ -28,7 +28,7 @@ def plot_segments(demo, segments, path: Path) -> Path:
     handles, labels = axes[0].get_legend_handles_labels()
     unique = dict(zip(labels, handles))
     axes[0].legend(unique.values(), unique.keys(), loc="upper right", fontsize=8)
-    axes[0].set_title(f"{demo.name}: {demo.instruction!r} (dashed: labelled phase ends)")
+    axes[0].set_title(f"{demo.name}: {demo.instruction!r} (dashed: labelled phase ends)", fontsize=9)
     axes[1].set_xlabel("t (s)")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -39,21 +39,21 @@ def plot_segments(demo, segments, path: Path) -> Path:
 
 def plot_regions(corridor: CorridorMap, poses: np.ndarray, fires: Mapping[str, np.ndarray], path: Path,
                  start=None) -> Path:
-    """Each symbol's region on the map: an arrow per sampled pose where its classifier fires."""
-    fig, ax = plt.subplots(figsize=(7, 7))
-    for x0, y0, x1, y1 in corridor.segments:
-        ax.plot([x0, x1], [y0, y1], "k-", linewidth=1.5)
+    """Each symbol's region on the map, one panel per symbol: an arrow per sampled pose where its classifier fires."""
+    fig, axes = plt.subplots(1, len(fires), figsize=(4 * len(fires), 4.5), squeeze=False)
     colours = plt.get_cmap("tab10")
-    for i, (symbol, mask) in enumerate(fires.items()):
+    for i, (ax, (symbol, mask)) in enumerate(zip(axes[0], fires.items())):
+        for x0, y0, x1, y1 in corridor.segments:
+            ax.plot([x0, x1], [y0, y1], "k-", linewidth=1.2)
         p = poses[mask]
-        ax.quiver(p[:, 0], p[:, 1], np.cos(p[:, 2]), np.sin(p[:, 2]), color=colours(i % 10), scale=30, width=0.004,
-                  label=f"{symbol} ({mask.sum()} poses)")
-    if start is not None:
-        ax.plot(start[0], start[1], "k*", markersize=12, label="start")
-    ax.set_aspect("equal")
-    ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(f"symbol regions on {corridor.name}")
+        ax.quiver(p[:, 0], p[:, 1], np.cos(p[:, 2]), np.sin(p[:, 2]), color=colours(i % 10), scale=25, width=0.006)
+        if start is not None:
+            ax.plot(start[0], start[1], "k*", markersize=10)
+        ax.set_aspect("equal")
+        ax.set_title(f"{symbol}: {mask.sum()} of {len(poses)} poses", fontsize=9)
+    fig.suptitle(f"symbol regions on {corridor.name} (star: the start)")
+    fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
