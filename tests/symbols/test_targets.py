@@ -25,8 +25,9 @@ def test_150_demonstrations_translate_unseen_phrasings_and_succeed_on_unseen_map
     assert report.symbol_count == 4 and report.adjusted_rand() >= 0.9
     generator, rng = InstructionGenerator(seed=0), np.random.default_rng(1)
     pairs = [(c, b) for b in BEHAVIOURS for c in generator.draw_distinct(b, "test", 6, rng)]
-    train_phrasings = {p for b in BEHAVIOURS for p in generator.split[b]["train"]}
-    assert not any(c in train_phrasings for c, _ in pairs)
+    for behaviour in BEHAVIOURS:
+        split = generator.split[behaviour]
+        assert len(split["train"]) >= 20 and not set(split["train"]) & set(split["test"])
     accuracy, _ = unseen_phrasing_accuracy(model.translator.translate, pairs, model.references)
     assert accuracy >= 0.9
     unseen = corridor_scenarios(UNSEEN_WORLDS)
