@@ -18,7 +18,8 @@ order):
    scores within ``margin`` of the best valid one, the weights move by the
    best valid parse's features minus the best such invalid parse's.
 
-Everything is deterministic given ``settings.seed``.
+Commands longer than ``settings.max_words`` are left out. Everything is
+deterministic given ``settings.seed``.
 """
 
 from __future__ import annotations
@@ -60,8 +61,12 @@ def form_validator(examples: list[Example]) -> Validator:
 class TrainingLog:
     epochs: list[dict] = field(default_factory=list)
     wall_s: float = 0.0
+    cpu_s: float = 0.0
+    """CPU time of this process (one thread: the learner is single-threaded)."""
     cut_short: bool = False
     """True when a wall-time cap stopped training before its last epoch."""
+    skipped: int = 0
+    """Commands left out of training for their length (``settings.max_words``)."""
 
 
 def _genlex(model: ParserModel, ex: Example, index: int, valid: Validator) -> int:
@@ -103,25 +108,30 @@ def _update(model: ParserModel, parses: list[Parse], index: int, valid: Validato
 
 def train(examples: list[Example], settings: ParserSettings = ParserSettings(), validator: Validator | None = None,
           progress: Callable[[int, int], None] | None = None, wall_cap_s: float | None = None,
-          ) -> tuple[ParserModel, TrainingLog]:
+          on_epoch: Callable[[dict], None] | None = None) -> tuple[ParserModel, TrainingLog]:
     """Learn a parser from ``examples`` (validated by ``validator``, the form check by default).
 
-    ``progress(done, total)`` is called after each command; ``wall_cap_s``
-    stops after the command that crosses it (the log says so)."""
+    ``progress(done, total)`` is called after each command and
+    ``on_epoch(row)`` after each epoch (the row of :attr:`TrainingLog.epochs`);
+    ``wall_cap_s`` stops after the command that crosses it (the log says so)."""
     valid = validator or form_validator(examples)
     model = ParserModel.initial(settings)
     rng = np.random.default_rng(settings.seed)
-    log = TrainingLog()
-    start = time.perf_counter()
+    log = TrainingLog(skipped=sum(len(e.words) > settings.max_words for e in examples))
+    start, cpu_start = time.perf_counter(), time.process_time()
     total = settings.epochs * len(examples)
     tried: dict[int, frozenset] = {}  # command -> its spans' lexemes when GENLEX last found nothing for it
     for epoch in range(settings.epochs):
         added = updates = parsed_valid = 0
         for step, index in enumerate(rng.permutation(len(examples))):
             ex = examples[int(index)]
+            if len(ex.words) > settings.max_words:
+                if progress is not None:
+                    progress(epoch * len(examples) + step + 1, total)
+                continue
             parses = model.parse_words(ex.words, settings.genlex_beam).parses
             known = frozenset(x for v in model.lexicon.spans(ex.words).values() for x in v)
-            if (len(ex.words) <= settings.max_words and tried.get(int(index)) != known
+            if (tried.get(int(index)) != known
                     and not any(valid(p.semantics, int(index)) for p in parses)):
                 new = _genlex(model, ex, int(index), valid)
                 added += new
@@ -138,7 +148,10 @@ def train(examples: list[Example], settings: ParserSettings = ParserSettings(), 
                 break
         log.epochs.append({"epoch": epoch + 1, "lexemes_added": added, "updates": updates,
                            "top_parse_valid": parsed_valid, "lexicon": len(model.lexicon)})
+        if on_epoch is not None:
+            on_epoch(log.epochs[-1])
         if log.cut_short:
             break
     log.wall_s = time.perf_counter() - start
+    log.cpu_s = time.process_time() - cpu_start
     return model, log

@@ -22,8 +22,9 @@ class ParserSettings:
     beam: int = 150
     genlex_beam: int = 75
     max_ngram: int = 2
-    max_words: int = 10
-    """Commands longer than this are parsed but not used to generate lexical entries (CKY is cubic)."""
+    max_words: int = 12
+    """Longer commands are left out of training (CKY is cubic in the length; 20 of the 407 are longer); they are
+    still parsed at test time."""
     margin: float = 1.0
     skip_weight: float = -1.0
     seed_weight: float = 0.5
