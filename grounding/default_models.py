@@ -4,6 +4,9 @@
   on the whole shipped RSS 2017 Cleanup corpus (``groundplan.datasets``,
   all three levels, labels lifted in the corpus's world), the published
   optimiser settings and 20 epochs.
+- ``parser``: the weakly supervised CCG parser (Williams et al., ICRA 2018;
+  dissertation ch. 6) learned from the shipped ICRA 2018 corpus of commands
+  with state pairs (``groundplan.datasets``), the published 15 epochs.
 - ``seq2seq``: the GRU encoder-decoder (Gopalan et al., RSS 2018;
   dissertation ch. 5) on a seeded synthetic ``cleanup-4room`` corpus from
   :mod:`.ltl_corpus_gen` (rooms R, C, B, Y and the chair), so that "go to the
@@ -34,10 +37,10 @@ from typing import Callable, Iterator, Sequence, Union
 import torch
 
 from ..cache import cache_root
-from ..datasets import RSS2017_CORPUS
+from ..datasets import ICRA2018_CORPUS, RSS2017_CORPUS
 from ..planning.domains import cleanup_4room
 from .dataset import label_space_of, lifted_examples
-from .grounders import CLASSIFIER, FILE_KINDS, GROUNDER_KINDS, SEQ2SEQ, Grounder, load_grounder
+from .grounders import CLASSIFIER, FILE_KINDS, GROUNDER_KINDS, PARSER, SEQ2SEQ, Grounder, load_grounder
 from .ltl_corpus_gen import GENERATORS
 from .model_file import FORMAT_VERSION, ModelFileError, classifier_payload
 from .prediction import LiftedExample
@@ -92,8 +95,22 @@ class Seq2SeqRecipe:
         return self.epochs
 
 
-Recipe = Union[ClassifierRecipe, Seq2SeqRecipe]
-DEFAULT_RECIPES: dict[str, Recipe] = {CLASSIFIER: ClassifierRecipe(), SEQ2SEQ: Seq2SeqRecipe()}
+@dataclass(frozen=True)
+class ParserRecipe:
+    """How the default semantic parser is learned (on the shipped ICRA 2018 corpus)."""
+
+    epochs: int = 15
+    seed: int = 0
+
+    def data(self) -> str:
+        return ICRA2018_CORPUS.read_text(encoding="utf-8")
+
+    def steps(self) -> int:
+        return self.epochs
+
+
+Recipe = Union[ClassifierRecipe, Seq2SeqRecipe, ParserRecipe]
+DEFAULT_RECIPES: dict[str, Recipe] = {CLASSIFIER: ClassifierRecipe(), SEQ2SEQ: Seq2SeqRecipe(), PARSER: ParserRecipe()}
 """The grounder kinds that have a default model, and how each is trained."""
 
 
@@ -114,6 +131,8 @@ def _recipe(kind: str, recipe: Recipe | None) -> Recipe:
 
 def _training_text(recipe: Recipe) -> str:
     """Exactly what training sees, as text: the hashed part of the cache key."""
+    if isinstance(recipe, ParserRecipe):
+        return recipe.data()
     if isinstance(recipe, ClassifierRecipe):
         examples, labels = recipe.data()
         return "\n".join([*(f"{e.level}\t{e.lifted}\t{e.text}" for e in examples),
@@ -144,6 +163,8 @@ def _one_thread() -> Iterator[None]:
 def _train(recipe: Recipe, on_step: Callable[[float], None]) -> dict:
     """Train ``recipe`` and return its model-file payload; ``on_step(loss)`` after every epoch."""
     with _one_thread():
+        if isinstance(recipe, ParserRecipe):
+            return _train_parser(recipe, on_step)
         if isinstance(recipe, ClassifierRecipe):
             examples, labels = recipe.data()
             model = train_classifier(recipe.model, examples, labels, seed=recipe.seed, epochs=recipe.epochs,
@@ -156,6 +177,19 @@ def _train(recipe: Recipe, on_step: Callable[[float], None]) -> dict:
             on_epoch=lambda report: on_step(report.loss))
         return translator.to_payload(corpus=f"ltl_corpus_gen {recipe.domain} x{recipe.commands} "
                                             f"seed {recipe.corpus_seed}")
+
+
+def _train_parser(recipe: ParserRecipe, on_step: Callable[[float], None]) -> dict:
+    """The parser's payload; ``on_step`` after every epoch with the share of commands whose top parse fails."""
+    from .parser.corpus import load_corpus
+    from .parser.learning import train
+    from .parser.model import ParserSettings
+    from .parser.model_file import parser_payload
+
+    examples = load_corpus(ICRA2018_CORPUS)
+    model, _ = train(examples, ParserSettings(epochs=recipe.epochs, seed=recipe.seed),
+                     on_epoch=lambda row: on_step(1.0 - row["top_parse_valid"] / len(examples)))
+    return parser_payload(model, corpus=f"groundplan.datasets/{ICRA2018_CORPUS.parent.name}")
 
 
 def _save_atomically(payload: dict, path: Path) -> None:
