@@ -15,8 +15,14 @@ if TYPE_CHECKING:
     from ..planning.task_spec import TaskSpec
     from ..systems.scenario import Scenario
 
-SCENARIO_HELP = "An embedded scenario by name (cleanup-3room, cleanup-4room) or a scenario YAML file."
-ROBOT_HELP = "Swap the scenario's robot (turtlebot); a robot that does not fit the world is refused."
+SCENARIO_HELP = ("An embedded scenario by name (cleanup-3room, cleanup-4room, baxter-table, corridor-...) or a "
+                 "scenario YAML file.")
+ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter); a robot that does not fit the world is refused. "
+              "Without --scenario, the robot's own scenario (baxter: baxter-table).")
+ROBOT_SCENARIOS = {"baxter": "baxter-table"}
+"""The scenario ``--robot NAME`` runs in when no ``--scenario`` is given (else the default Cleanup World)."""
+TABLE_COMMAND = "put all the blocks except the red ones in the bin"
+"""Baxter's default command (dissertation 5.3.2), grounded by the pick-and-place seq2seq translator."""
 
 
 def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
@@ -41,10 +47,12 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
     from ..grounding.parser.grounder import NoParseError
     from ..planning.task_spec import GoalSpec
     from ..systems.state_projection import state_template
+    from ..systems.tabletop_world import TabletopWorld
     from .grounding import cli_grounder, print_grounding
 
-    grounder = cli_grounder(grounder_kind, model)
-    world_state = state_template(scenario.world_data)
+    table = isinstance(scenario.world_data, TabletopWorld)
+    grounder = cli_grounder(grounder_kind, model, recipe=_table_translator() if table and model is None else None)
+    world_state = None if table else state_template(scenario.world_data)
     specs = []
     for text in commands:
         try:
@@ -66,6 +74,14 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
     return specs
 
 
+def _table_translator():
+    """The default seq2seq translator of the pick-and-place domain (trained once on its synthetic corpus)."""
+    from ..grounding.default_models import Seq2SeqRecipe
+    from ..planning.domains import pick_place
+
+    return Seq2SeqRecipe(domain=pick_place.NAME)
+
+
 def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gltl: Optional[float],
                commands: List[str], grounder: Optional[str], model: Optional[Path]) -> list["TaskSpec"]:
     """The specs the demo runs, from exactly one of --goal, --ltl, --command (default: the scenario's task)."""
@@ -83,8 +99,10 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
             bind_goal(spec, state_template(scenario.world_data))
             return [spec]
         if ltl:
-            labels = tuple(scenario.world_data.labels) or None
-            return [parse_formula_spec(ltl, labels, "gltl" if gltl else "exact", gltl or 0.99)]
+            from ..systems.scenario import formula_propositions
+
+            propositions = formula_propositions(scenario.world_data)
+            return [parse_formula_spec(ltl, propositions, "gltl" if gltl else "exact", gltl or 0.99)]
     except (TaskSpecError, ValueError) as err:
         fail(f"{'--goal' if goal else '--ltl'}: {err}", 2)
     if commands:
@@ -117,6 +135,8 @@ def demo(
     meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", metavar="HOST",
                                      help="Interface Meshcat listens on ('*' for every interface)."),
     out: Path = typer.Option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
+    blocks: int = typer.Option(8, "--blocks", min=1, max=16, metavar="N",
+                               help="At a table: blocks the scripted person puts down, one at a time."),
 ) -> None:
     """A robot carries out a task in Drake: grounding, AMDP or LTL planning, OMPL and ruckig, live in Meshcat.
 
@@ -128,11 +148,20 @@ def demo(
     success, 1 when the task failed or a command was not understood, 2 on bad input.
     """
     from ..systems.episode import random_starts, run_episode
+    from ..systems.tabletop_world import TabletopWorld
     from ..systems.trajectory_plot import draw_episode
 
+    if scenario_name is None and robot in ROBOT_SCENARIOS:
+        scenario_name = ROBOT_SCENARIOS[robot]
     scenario = load_scenario_or_exit(scenario_name, robot)
     if out.exists() and not out.is_dir():
         fail(f"--out {out} is a file, not a folder", 2)
+    if isinstance(scenario.world_data, TabletopWorld):
+        if not (goal or ltl or command):
+            command, grounder = [TABLE_COMMAND], grounder or "seq2seq"
+        specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
+        run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out)
+        return
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
     if seed is not None and scenario.world_data.corridor_map is not None:
         fail("--seed draws random starts in Cleanup Worlds; a corridor scenario starts where its behaviours "
@@ -187,6 +216,54 @@ def demo(
         raise typer.Exit(1)
 
 
+def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realtime, meshcat_host: str,
+                   out: Path) -> None:
+    """Run ``spec`` at the table (:func:`groundplan.systems.table_episode.run_table_episode`), print what
+    happens, write OUT/replay.html; exit 1 unless every block ended off the table, none red in the bin
+    where the formula keeps red out of it."""
+    from ..planning.domains.pick_place import from_corpus_letters
+    from ..planning.ltl.formula import atoms
+    from ..systems.station import build_station
+    from ..systems.table_episode import run_table_episode
+
+    meshcat = None
+    if not headless:
+        from pydrake.geometry import Meshcat, MeshcatParams
+
+        meshcat = Meshcat(MeshcatParams(host=meshcat_host))
+        table = scenario.world_data.table
+        meshcat.SetCameraPose([1.9, table.y - 1.1, 1.8], [table.x, table.y, table.z])
+        console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
+    realtime = (not headless) if realtime is None else realtime
+    out.mkdir(parents=True, exist_ok=True)
+    console.print(f"scenario {scenario.name}: {scenario.robot} at {scenario.world_data.name}; task: "
+                  f"[bold]{spec.kind} {spec}[/bold] ({spec.semantics}); {blocks} blocks put down one at a time")
+    try:
+        station = build_station(scenario, meshcat=meshcat, seed=seed)
+    except ValueError as err:
+        fail(str(err), 2)
+    episode = run_table_episode(
+        station, spec, seed=seed, blocks=blocks, realtime=realtime,
+        record_html=str(out / "replay.html") if meshcat is not None else None,
+        on_place=lambda t, name, colour: console.print(f"  {t:6.1f} s  a person puts down {name} ({colour})"),
+        on_stack=lambda t, stack: console.print(f"  {t:6.1f} s  " + ("  >  ".join(stack) or "(idle)")))
+    for failure in sorted(set(episode.failures)):
+        console.print(f"  skill failure: {failure}")
+    where = {b: episode.final_area.get(b) or "off the table" for b in episode.revealed}
+    for block in episode.revealed:
+        console.print(f"  {block} ({episode.colours[block]}): {where[block]}")
+    console.print(f"{episode.sim_s:.1f} s of sim time in {episode.wall_s:.1f} s wall (real-time factor "
+                  f"{episode.realtime_factor:.2f}); grasps {episode.grasp_successes}/{episode.grasp_attempts}")
+    if meshcat is not None:
+        console.print(f"saved {out / 'replay.html'}")
+    red_kept_out = bool({"N_red", "binned_red"} & atoms(from_corpus_letters(spec.formula)))
+    if not episode.finished or (red_kept_out and episode.binned("red")):
+        console.print("[red]failure[/red]: " + ("a red block is in the bin" if episode.finished else
+                                                 "blocks are still on the table at the time limit"))
+        raise typer.Exit(1)
+    console.print("[green]success[/green]: every block put down was dealt with")
+
+
 def register(apps: Apps) -> None:
     apps.root.command("demo", epilog=(
         "[bold]Examples[/bold]\n\n"
@@ -195,4 +272,6 @@ def register(apps: Apps) -> None:
         "  [cyan]groundplan demo --perturb --seed 3[/cyan]\n\n"
         "  [cyan]groundplan demo --scenario cleanup-4room --ltl \"& F B G ! R\"[/cyan]\n\n"
         "  [cyan]groundplan demo --scenario cleanup-4room --grounder seq2seq "
-        "--command \"go to the blue room but avoid the red room\"[/cyan]"))(demo)
+        "--command \"go to the blue room but avoid the red room\"[/cyan]\n\n"
+        "  [cyan]groundplan demo --robot baxter[/cyan]   (\"put all the blocks except the red ones in the bin\")\n\n"
+        "  [cyan]groundplan demo --robot baxter --ltl \"G F & S A\" --gltl 0.99[/cyan]"))(demo)

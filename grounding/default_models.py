@@ -249,13 +249,14 @@ def default_grounder(kind: str, progress: bool = True, *, recipe: Recipe | None 
 
 def grounder_for(kind: str | None = None, model: str | Path | None = None, progress: bool = True, *,
                  threshold: float = DEFAULT_THRESHOLD, cache: Path | None = None,
-                 expected_labels: Sequence[tuple[int, str]] | None = None) -> Grounder:
+                 expected_labels: Sequence[tuple[int, str]] | None = None, recipe: Recipe | None = None) -> Grounder:
     """The grounder the CLI's ``--grounder KIND`` / ``--model FILE`` name.
 
     A model file's kind is read from the file (``kind`` then only has to
     agree); without a file, ``kind`` (``classifier`` when None) picks its
-    default grounder; ``expected_labels`` refuses a classifier file trained
-    for other labels. Raises :class:`GrounderError` for an unknown kind, a
+    default grounder (``recipe`` another default of that kind, e.g. the
+    seq2seq translator of the pick-and-place domain); ``expected_labels``
+    refuses a classifier file trained for other labels. Raises :class:`GrounderError` for an unknown kind, a
     kind that disagrees with the file or has no default, and
     :class:`.model_file.ModelFileError` for a missing or bad file.
     """
@@ -268,4 +269,4 @@ def grounder_for(kind: str | None = None, model: str | Path | None = None, progr
         if kind is not None and kind != grounder.kind:
             raise GrounderError(f"--grounder {kind} but {model} holds a {grounder.kind} model")
         return grounder
-    return default_grounder(kind or CLASSIFIER, progress, cache=cache, threshold=threshold)
+    return default_grounder(kind or CLASSIFIER, progress, recipe=recipe, cache=cache, threshold=threshold)

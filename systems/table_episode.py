@@ -110,8 +110,11 @@ class Person:
 
 def run_table_episode(station: Station, spec: TaskSpec, seed: int = 0, blocks: int = 8,
                       gap_s: tuple[float, float] = (6.0, 16.0), max_sim_s: float | None = None,
-                      realtime: bool = False, record_html: str | None = None, on_place=None) -> TableEpisode:
-    """Run ``spec`` at the table while ``blocks`` blocks are put down (seeded); see the module docstring."""
+                      realtime: bool = False, record_html: str | None = None, on_place=None,
+                      on_stack=None) -> TableEpisode:
+    """Run ``spec`` at the table while ``blocks`` blocks are put down (seeded); see the module docstring.
+    ``on_place(t, block, colour)`` is told of every block put down, ``on_stack(t, stack)`` of every change of
+    the planner's task stack."""
     world, plant = station.world, station.plant
     person = Person(station, seed, blocks, gap_s, on_place)
     context = station.create_context(spec, blocking=not realtime)
@@ -125,10 +128,15 @@ def run_table_episode(station: Station, spec: TaskSpec, seed: int = 0, blocks: i
                            colours={b.name: world.tag_colours[b.tag_id] for b in person.chosen})
     limit = max_sim_s if max_sim_s is not None else station.scenario.max_sim_s
     period = 1.0 / station.robot.control_rate_hz
-    wall0 = time.perf_counter()
+    wall0, shown = time.perf_counter(), 0
     while context.get_time() < limit:
         person.step(context)
         simulator.AdvanceTo(context.get_time() + period)
+        history = station.planner.memory(context).history
+        if on_stack is not None and shown < len(history):
+            for entry in list(history)[shown:]:
+                on_stack(*entry)
+            shown = len(history)
         areas = {b: _area(station, plant_context, b) for b in episode.revealed}
         if episode.first_red_binned_after is None and any(
                 areas[b] == BIN_AREA and episode.colours[b] == "red" for b in areas):
