@@ -44,13 +44,15 @@ MODEL_FILE_OPTION = typer.Option(None, "--model", metavar="FILE",
 
 
 def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 0.5,
-                 expected_labels=None):
-    """The grounder ``--grounder`` / ``--model`` name, or a one-line error with exit code 2."""
+                 expected_labels=None, recipe=None):
+    """The grounder ``--grounder`` / ``--model`` name (``recipe``: which default of the kind), or a one-line
+    error with exit code 2."""
     from ..grounding.default_models import GrounderError, grounder_for
     from ..grounding.model_file import ModelFileError
 
     try:
-        return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels)
+        return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels,
+                            recipe=recipe)
     except (GrounderError, ModelFileError) as err:
         _fail(str(err), code=2)
 
