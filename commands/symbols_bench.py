@@ -217,7 +217,7 @@ def bench_symbols(
             plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
                          start_of(scenario))
         results[str(n)] = entry
-    results["kernels"] = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed)
+    kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed)
     table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
                   "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
     for n, e in results.items():
@@ -229,7 +229,7 @@ def bench_symbols(
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
     if json_path is not None:
-        write_json(json_path, results, {"seed": seed})
+        write_json(json_path, {"sizes": results, "kernels": kernels}, {"seed": seed})
         console.print(f"wrote {json_path}")
 
 
