@@ -7,7 +7,7 @@ gripper) with COLLADA meshes, which Drake does not read. On first use
 (:func:`groundplan.cache.cache_root` ``/robots``), converts its meshes to OBJ
 with the MIT manipulation course's ``MakeDrakeCompatibleModel`` (trimesh and
 pycollada; about 3 s), gives the meshes vertex normals (Drake's VTK renderer
-needs them) and rewrites the URDF for the work here:
+needs them), decimates the heaviest and rewrites the URDF for the work here:
 
 - the right arm, its gripper and the head pan are welded still, the arm at
   Rethink's ``tuck_arms`` pose (baxter_tools ``tuck_arms.py``), so only the
@@ -51,8 +51,9 @@ from ..cache import cache_root
 
 PACKAGE = "example-robot-data"
 DESCRIPTION = Path("robots") / "baxter_description"
-MODEL_VERSION = 2
+MODEL_VERSION = 4
 """Bump when the rewriting below changes, so a cached model is rebuilt."""
+MAX_FACES = 8000
 
 ARM_JOINTS = tuple(f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
 FINGER_JOINTS = ("l_gripper_l_finger_joint", "l_gripper_r_finger_joint")
@@ -113,7 +114,7 @@ def baxter_urdf() -> Path:
     with contextlib.redirect_stdout(io.StringIO()):  # it prints a line per converted mesh
         MakeDrakeCompatibleModel(str(converted.with_name("baxter.urdf")), str(converted), parser.package_map())
     for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_DAE.obj"):
-        _add_normals(mesh)
+        _lighten(mesh)
     rewritten = _rewrite(ET.parse(converted))
     rewritten.write(converted.with_name(urdf.name))
     shutil.rmtree(model_dir(), ignore_errors=True)
@@ -121,12 +122,29 @@ def baxter_urdf() -> Path:
     return urdf
 
 
-def _add_normals(path: Path) -> None:
-    """Rewrite an OBJ with vertex normals: Drake's VTK renderer (the wrist camera) refuses meshes without."""
+def _lighten(path: Path) -> None:
+    """Rewrite a converted OBJ with vertex normals (Drake's VTK renderer, the wrist camera's, refuses meshes
+    without) and its material; a single-material mesh over :data:`MAX_FACES` triangles is decimated first
+    (quadric decimation, open3d), so Meshcat and its replays stay light (the pedestal alone has 75k)."""
+    import open3d as o3d
     import trimesh
 
     mesh = trimesh.load(path, force="mesh", process=False)
-    path.write_text(trimesh.exchange.obj.export_obj(mesh, include_normals=True, include_texture=False))
+    single = not isinstance(trimesh.load(path, process=False), trimesh.Scene)
+    if single and len(mesh.faces) > MAX_FACES:
+        material = getattr(mesh.visual, "material", None)
+        o3d_mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(mesh.vertices),
+                                             o3d.utility.Vector3iVector(mesh.faces))
+        o3d_mesh = o3d_mesh.merge_close_vertices(1e-7).simplify_quadric_decimation(MAX_FACES)
+        o3d_mesh = o3d_mesh.remove_unreferenced_vertices()
+        mesh = trimesh.Trimesh(np.asarray(o3d_mesh.vertices), np.asarray(o3d_mesh.triangles), process=False)
+        if material is not None:
+            mesh.visual = trimesh.visual.TextureVisuals(material=material)
+    text, files = trimesh.exchange.obj.export_obj(mesh, include_normals=True, include_texture=True,
+                                                  return_texture=True, mtl_name=f"{path.stem}.mtl")
+    path.write_text(text)
+    for name, data in files.items():
+        (path.parent / name).write_bytes(data)
 
 
 def _rewrite(tree: ET.ElementTree) -> ET.ElementTree:
