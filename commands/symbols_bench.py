@@ -1,7 +1,8 @@
 """``groundplan eval symbols`` (commands on unseen maps) and ``bench symbols`` (the symbol pipeline end to end).
 
 Records the published-size set (26 demonstrations) and a larger one (150),
-trains a model on each, and reports segmentation F1, ARI and symbol count,
+trains a model on each, and reports segmentation F1 (and the ``ruptures``
+change-point baseline's), ARI and symbol count,
 translation accuracy (5 runs x 5-fold, as published, and on test phrasings
 never seen in training), success on the three unseen maps (3 maps x 5
 behaviours x 6 phrasings: planned on the map for both models, run in the
@@ -180,6 +181,7 @@ def bench_symbols(
     from ..symbols.pipeline import PipelineConfig, train_symbol_model
     from ..symbols.planning import symbol_regions
     from ..symbols.plots import plot_regions, plot_segments
+    from ..symbols.segmentation import ruptures_f1
 
     torch.set_num_threads(1)
     training, unseen = corridor_scenarios(TRAINING_WORLDS), corridor_scenarios(UNSEEN_WORLDS)
@@ -201,7 +203,8 @@ def bench_symbols(
         save_symbol_model(model, out / f"model{n}.pt", str(folder))
         console.rule(f"{n} demonstrations")
         entry = describe_training(demos, model, report)
-        entry.update({"record_s": record_s, "pipeline_s": train_s})
+        entry.update({"record_s": record_s, "pipeline_s": train_s, "ruptures_f1": ruptures_f1(demos)})
+        console.print(f"change-point baseline (ruptures, binary segmentation, L2): boundary F1 {entry['ruptures_f1']:.3f}")
         t0 = time.perf_counter()
         with progress_bar(f"translation {runs} x {folds}-fold", runs * folds) as advance:
             cv = cross_validate_translation([d.instruction for d in demos], report.sequences, folds, runs, seed=seed,

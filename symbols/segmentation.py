@@ -121,3 +121,23 @@ def segmentation_f1(demos: Sequence[Demonstration], segmentation: Segmentation, 
         found = [s.start for s in segmentation.of_demo(i)][1:]
         scores.append(boundary_f1(found, true_change_points(demo), tolerance))
     return float(np.mean(scores)) if scores else float("nan")
+
+
+def ruptures_f1(demos: Sequence[Demonstration], min_skill_s: float = 1.0, tolerance: int = 3) -> float:
+    """The change-point baseline: binary segmentation with an L2 cost (``ruptures``, Truong et al. 2020) on each scaled twist
+    stream, a BIC penalty from the noise variance (estimated from first differences), scored like the HMM."""
+    import ruptures
+
+    scale = np.concatenate([d.actions for d in demos]).std(axis=0)
+    scale[scale < 1e-9] = 1.0
+    scores = []
+    for demo in demos:
+        if demo.label is None:
+            continue
+        x = demo.actions / scale
+        noise = (np.median(np.abs(np.diff(x, axis=0)), axis=0) / 0.6745) ** 2 / 2
+        penalty = 2 * x.shape[1] * float(noise.mean()) * np.log(len(x))
+        min_size = max(2, int(round(min_skill_s * demo.action_rate_hz)))
+        found = ruptures.Binseg(model="l2", min_size=min_size, jump=1).fit(x).predict(pen=penalty)[:-1]
+        scores.append(boundary_f1(found, true_change_points(demo), tolerance))
+    return float(np.mean(scores)) if scores else float("nan")

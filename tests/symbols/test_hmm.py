@@ -52,3 +52,11 @@ def test_boundary_f1_counts_each_true_change_once():
     assert boundary_f1([10, 11], [10], 3) == 2 * 0.5 * 1.0 / 1.5
     assert boundary_f1([20], [10], 3) == 0.0
     assert boundary_f1([], [], 3) == 1.0
+
+
+def test_the_change_point_baseline_scores_the_recorded_demonstrations(tiny_demos):
+    from groundplan.symbols.demos import load_demos
+    from groundplan.symbols.segmentation import ruptures_f1
+
+    score = ruptures_f1(load_demos(tiny_demos))
+    assert 0.3 < score < 1.0  # it also cuts where the expert speeds up and slows down: no notion of a skill
