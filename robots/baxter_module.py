@@ -46,8 +46,9 @@ class BaxterDriver(LeafSystem):
         self._left = actuator_joints.index(FINGER_JOINTS[0])
         self._right = actuator_joints.index(FINGER_JOINTS[1])
         self._rate = rate_hz
-        self.DeclareVectorInputPort("command", COMMAND_SIZE)
-        # state: arm targets (7), arm feed-forward velocities (7), finger opening, scan request
+        self._command = self.DeclareVectorInputPort("command", COMMAND_SIZE)
+        # state: arm targets (7), arm feed-forward velocities (7), finger opening, scan request; the arm
+        # starts held at HOME, where the module's set_start puts it
         self._state = self.DeclareDiscreteState(np.concatenate([HOME, np.zeros(7), [FINGER_OPEN, 0.0]]))
         self.DeclarePeriodicDiscreteUpdateEvent(1.0 / rate_hz, offset_s, self._latch)
         n = len(actuator_joints)
@@ -56,13 +57,8 @@ class BaxterDriver(LeafSystem):
         self.DeclareVectorOutputPort("scan_request", 1, lambda c, out: out.SetAtIndex(
             0, c.get_discrete_state(self._state).GetAtIndex(15)), prerequisites_of_calc=latched)
 
-    def hold_at(self, root_context, arm_q: np.ndarray, finger: float = FINGER_OPEN) -> None:
-        """Targets = ``arm_q`` at rest (a start pose)."""
-        state = self.GetMyMutableContextFromRoot(root_context).get_mutable_discrete_state(self._state)
-        state.set_value(np.concatenate([arm_q, np.zeros(7), [finger, state.GetAtIndex(15)]]))
-
     def _latch(self, context, discrete_state) -> None:
-        cmd = self.get_input_port(0).Eval(context)
+        cmd = self._command.Eval(context)
         x = np.array(context.get_discrete_state(self._state).value())
         if cmd[0] > 0.5:
             x[7:14] = (cmd[1:8] - x[:7]) * self._rate
@@ -150,10 +146,6 @@ class BaxterModule(RobotModule):
         self._driver = builder.AddNamedSystem("baxter_driver", BaxterDriver(order))
         builder.Connect(self._driver.GetOutputPort("desired_state"), plant.get_desired_state_input_port(model.instance))
         return self._driver.GetInputPort("command")
-
-    @property
-    def driver(self) -> BaxterDriver:
-        return self._driver
 
     def add_sensors(self, builder, plant, scene_graph, model: RobotModel, scenario, seed: int):
         from ..systems.tabletop_scene import world_blocks

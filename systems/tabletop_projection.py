@@ -100,10 +100,10 @@ class TabletopProjection(LeafSystem):
         super().__init__()
         self._world, self._agent, self._arm = world, agent, arm_joints
         self._rescan, self._view = rescan_s, view_half_extent
-        self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
-        self.DeclareVectorInputPort("scan_count", 1)
-        self.DeclareAbstractInputPort("scan_camera", AbstractValue.Make(None))
-        self.DeclareVectorInputPort("joints", arm_joints + 2)
+        self._detections = self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
+        self._scans = self.DeclareVectorInputPort("scan_count", 1)
+        self._camera = self.DeclareAbstractInputPort("scan_camera", AbstractValue.Make(None))
+        self._joints = self.DeclareVectorInputPort("joints", arm_joints + 2)
         self._memory = self.DeclareAbstractState(AbstractValue.Make(ProjectionMemory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, offset_s, self._update)
         self.DeclareAbstractOutputPort("projected", lambda: AbstractValue.Make(ProjectedState({}, {}, None)),
@@ -118,14 +118,14 @@ class TabletopProjection(LeafSystem):
     def _update(self, context, state) -> None:
         memory: ProjectionMemory = state.get_mutable_abstract_state(self._memory).get_value()
         now = context.get_time()
-        joints = np.array(self.get_input_port(3).Eval(context))
+        joints = np.array(self._joints.Eval(context))
         fingers = joints[self._arm:]
         if np.max(np.abs(fingers)) < GRIPPER_CLOSED:
             memory.closed_since_scan = True
-        scans = int(self.get_input_port(1).Eval(context)[0])
+        scans = int(self._scans.Eval(context)[0])
         if scans != memory.scans:
             memory.scans, memory.last_scan_at, memory.closed_since_scan = scans, now, False
-            self._absorb(memory, self.get_input_port(0).Eval(context), self.get_input_port(2).Eval(context), now)
+            self._absorb(memory, self._detections.Eval(context), self._camera.Eval(context), now)
         memory.projected = self._project(memory, joints, now)
 
     def _absorb(self, memory: ProjectionMemory, observations, X_WC: RigidTransform | None, now: float) -> None:
