@@ -200,7 +200,7 @@ def ground(
 ) -> None:
     """Ground a command to a task spec: level, lifted and grounded goal (classifier), formula (seq2seq) or the k
     best parses and logical goal (parser), and its probability; with --plan, the plan."""
-    from ..grounding.grounders import PARSER, SEQ2SEQ
+    from ..grounding.grounders import PARSER, SEQ2SEQ, SYMBOLS
 
     expected = _corpus(corpus)[2].labels if corpus is not None else None
     chosen = cli_grounder(grounder, model, threshold, expected)
@@ -214,6 +214,9 @@ def ground(
         _fail("--state is for a parser model (--model FILE of kind ccg-parser)", code=2)
     result = chosen.ground(text)
     print_grounding(result)
+    if plan and chosen.kind == SYMBOLS:
+        _fail("--plan: symbols are planned on a corridor map; run the sequence with groundplan demo --scenario "
+              "corridor-unseen-1 --grounder symbols --model MODEL --command TEXT", code=2)
     if plan and chosen.kind == SEQ2SEQ:
         from .seq2seq import print_ltl_plan
 
