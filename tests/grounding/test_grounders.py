@@ -81,8 +81,8 @@ def test_bad_files_and_kinds_are_refused(tmp_path, seq2seq_file):
     assert grounder_for(None, seq2seq_file).kind == "seq2seq"
     with pytest.raises(GrounderError, match="unknown grounder 'gpt'; choose one of classifier, seq2seq, parser, symbols"):
         grounder_for("gpt")
-    with pytest.raises(GrounderError, match="the parser grounder is not built yet"):
-        grounder_for("parser")
+    with pytest.raises(GrounderError, match=r"--grounder parser but .*seq2seq.pt holds a seq2seq model"):
+        grounder_for("parser", seq2seq_file)
 
 
 def test_default_model_is_trained_once_then_read_from_the_cache(tmp_path, monkeypatch):
