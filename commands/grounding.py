@@ -208,7 +208,7 @@ def ground(
     if chosen.kind == PARSER:
         from .parser import ground_with_parser
 
-        ground_with_parser(chosen, text, state, plan)
+        ground_with_parser(chosen, text, state, plan, print_grounding)
         return
     if state is not None:
         _fail("--state is for a parser model (--model FILE of kind ccg-parser)", code=2)

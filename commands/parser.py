@@ -212,13 +212,13 @@ def lexicon(model: Path = typer.Option(..., "--model", "-m", metavar="MODEL", he
     console.print(other)
 
 
-def ground_with_parser(grounder, text: str, state: Optional[Path], plan: bool) -> None:
-    """``groundplan ground`` for a parser: k best parses, the goal resolved in ``--state``, and the A* plan."""
+def ground_with_parser(grounder, text: str, state: Optional[Path], plan: bool, show) -> None:
+    """``groundplan ground`` for a parser: k best parses (printed by ``show``, the verb's grounding printer), the
+    goal resolved in ``--state``, and the A* plan."""
     from ..grounding.parser.corpus import CorpusError, state_line
     from ..grounding.parser.grounder import NoParseError
     from ..planning.domains.cleanup_json import layout_from_state
     from ..planning.logical_planning import LogicalGoalError, amdp_propositions, plan_on_grid, resolved_goal
-    from .grounding import print_grounding
 
     world = None
     if state is not None:
@@ -243,7 +243,7 @@ def ground_with_parser(grounder, text: str, state: Optional[Path], plan: bool) -
         for words, category, form in err.partial:
             console.print(f"  partial: {escape(repr(words))}  {escape(category)} : {escape(form)}")
         raise typer.Exit(1)
-    print_grounding(grounding)
+    show(grounding)
     if plan:
         try:
             goal = resolved_goal(grounding.spec.form, world)
