@@ -83,7 +83,7 @@ class SymbolModel:
             "weights": translator["weights"],
             "references": {b: list(seq) for b, seq in self.references.items()},
             "skills": [{"id": s.id, "count": s.count, "mean_action": list(s.mean_action),
-                        "mean_duration_s": s.mean_duration_s} for s in self.skills],
+                        "mean_duration_s": s.mean_duration_s, "max_duration_s": s.max_duration_s} for s in self.skills],
             "symbols": [{"id": s.id, "skill": s.skill, "kernel": s.kernel, "gamma": s.gamma, "coef0": s.coef0,
                          "intercept": s.intercept, "mean": arrays(s.mean), "support_vectors": arrays(s.support_vectors),
                          "dual_coef": arrays(s.dual_coef), "members": arrays(s.members)} for s in self.symbols],
@@ -96,7 +96,7 @@ class SymbolModel:
         try:
             hp = payload["hyperparameters"]
             skills = [Skill(int(s["id"]), int(s["count"]), tuple(float(v) for v in s["mean_action"]),
-                            float(s["mean_duration_s"])) for s in payload["skills"]]
+                            float(s["mean_duration_s"]), float(s["max_duration_s"])) for s in payload["skills"]]
             symbols = [Symbol(str(s["id"]), int(s["skill"]), str(s["kernel"]), float(s["gamma"]), float(s["coef0"]),
                               s["mean"].numpy(), s["support_vectors"].numpy(), s["dual_coef"].numpy(),
                               float(s["intercept"]), s["members"].numpy()) for s in payload["symbols"]]

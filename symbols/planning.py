@@ -37,6 +37,8 @@ class RolloutConfig:
     straight_deadband: float = 0.05
     clearance: float = 0.02
     heading_fan_deg: tuple[float, ...] = (0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0)
+    position_fan_m: float = 0.05
+    duration_factor: float = 1.25
 
 
 class NoSymbolTarget(ValueError):
@@ -44,12 +46,12 @@ class NoSymbolTarget(ValueError):
 
 
 def rollout(corridor: CorridorMap, footprint: Footprint, start: Sequence[float], action: Sequence[float],
-            config: RolloutConfig) -> np.ndarray:
+            config: RolloutConfig, horizon_s: float | None = None) -> np.ndarray:
     """(N, 3) poses of the skill's nominal motion from ``start`` until a wall or the horizon."""
     v, omega = float(action[0]), float(action[1])
     if abs(omega) < config.straight_deadband:
         omega = 0.0
-    steps = int(config.horizon_s / config.dt)
+    steps = int(min(config.horizon_s, horizon_s or config.horizon_s) / config.dt)
     if abs(v) < 1e-3:
         v = 0.0
     if v == 0.0 and omega != 0.0:
@@ -71,12 +73,17 @@ def symbol_target(model, symbol_id: str, corridor: CorridorMap, footprint: Footp
                   config: RolloutConfig = RolloutConfig()) -> tuple[float, float, float]:
     """Where running ``symbol_id``'s skill from ``pose`` first enters its region (x, y, yaw in W).
 
-    The rollout starts at the robot's heading and, if that one never enters
-    the region, at headings off by up to the demonstrator's heading noise
-    (``heading_fan_deg``): the demonstrated skill steers itself along the
-    corridor, its nominal motion does not."""
-    for offset in config.heading_fan_deg:
-        start = (pose[0], pose[1], pose[2] + math.radians(offset))
+    A rollout lasts at most ``duration_factor`` times the skill's longest
+    demonstrated segment (a quarter turn is not a half turn). It starts at
+    the robot's pose and, if that one never enters the region, at headings
+    off by up to the demonstrator's heading noise (``heading_fan_deg``: the
+    demonstrated skill steers itself along the corridor, its nominal motion
+    does not), then from points ``position_fan_m`` around the robot (where it
+    stands is known to the planner's reach tolerance)."""
+    d = config.position_fan_m
+    starts = [(pose[0], pose[1], pose[2] + math.radians(offset)) for offset in config.heading_fan_deg]
+    starts += [(pose[0] + dx, pose[1] + dy, pose[2]) for dx in (-d, 0.0, d) for dy in (-d, 0.0, d) if dx or dy]
+    for start in starts:
         target = _first_entry(model, symbol_id, corridor, footprint, start, pose, config)
         if target is not None:
             return target
@@ -88,7 +95,8 @@ def _first_entry(model, symbol_id: str, corridor: CorridorMap, footprint: Footpr
                  config: RolloutConfig) -> tuple[float, float, float] | None:
     symbol = model.symbol(symbol_id)
     skill = model.skills[symbol.skill]
-    path = rollout(corridor, footprint, start, skill.mean_action, config)
+    path = rollout(corridor, footprint, start, skill.mean_action, config,
+                   config.duration_factor * skill.max_duration_s)
     if len(path) == 0:
         return None
     scores = symbol.decision(symbol_features(model.scanner.true_ranges(corridor.segments, path), model.config))

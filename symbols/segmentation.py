@@ -36,12 +36,14 @@ class Segment:
 
 @dataclass(frozen=True)
 class Skill:
-    """A learned skill: its id, how many segments it has, its mean twist (v m/s, omega rad/s) and mean duration."""
+    """A learned skill: its id, how many segments it has, its mean twist (v m/s, omega rad/s), its mean and
+    longest duration."""
 
     id: int
     count: int
     mean_action: tuple[float, ...]
     mean_duration_s: float
+    max_duration_s: float
 
 
 @dataclass
@@ -100,8 +102,9 @@ def segment_demos(demos: Sequence[Demonstration], config: StickyHmmConfig = Stic
     for skill in range(len(order)):
         mine = [s for s in segments if s.skill == skill]
         actions = np.concatenate([demos[s.demo].actions[s.start:s.end] for s in mine])
+        durations = [s.t_end - s.t_start for s in mine]
         skills.append(Skill(skill, len(mine), tuple(float(v) for v in actions.mean(axis=0)),
-                            float(np.mean([s.t_end - s.t_start for s in mine]))))
+                            float(np.mean(durations)), float(np.max(durations))))
     return Segmentation(segments, skills, fit)
 
 

@@ -56,7 +56,7 @@ class GoalRegion:
 
     def holds(self, x: float, y: float, yaw: float) -> bool:
         inside = bool(self.box.contains(np.asarray(x), np.asarray(y)))
-        return inside and abs(wrap_angle(yaw - math.radians(self.yaw_deg))) <= math.radians(self.yaw_tol_deg)
+        return inside and bool(abs(wrap_angle(yaw - math.radians(self.yaw_deg))) <= math.radians(self.yaw_tol_deg))
 
     @property
     def centre(self) -> tuple[float, float]:
