@@ -5,11 +5,12 @@ Per skill, the scans at its segments' ends are clustered by DBSCAN
 ranges in metres, misses and everything beyond ``feature_range`` at that
 limit, so a place is told by its local geometry); each cluster gets a
 one-class SVM (gamma ``1 / (D var(X))`` from the variance of the skill's
-end scans, on scans centred on the cluster's mean; the published sigmoid kernel is an option,
-but on our scans it fires on 37-96% of an unseen map's free poses, so the
-default is the RBF kernel, whose regions are the places), and two
-classifiers of one skill merge when each labels more than ``merge_inlier``
-(85%) of the other's points as inliers. A symbol is (skill, classifier):
+end scans, on scans centred on the cluster's mean). The published sigmoid
+kernel is an option, but on our scans its symbols fire on 77% of an unseen
+map's free poses on average (RBF: 0.1%; ``bench symbols``), so the default
+is the RBF kernel, whose regions are the places. Two classifiers of one
+skill merge when each labels more than ``merge_inlier`` (85%) of the other's
+points as inliers. A symbol is (skill, classifier):
 the set of poses where that skill ends in that kind of place.
 
 A fitted SVM is kept as plain arrays (support vectors, dual coefficients,
