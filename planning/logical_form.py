@@ -43,21 +43,6 @@ def const(name: str) -> Term:
     return ("c", name)
 
 
-def var(i: int) -> Term:
-    return ("v", i)
-
-
-def lam(i: int, typ: Type, body: Term) -> Term:
-    return ("l", i, typ, body)
-
-
-def app(f: Term, *args: Term) -> Term:
-    """``f`` applied to ``args`` in turn (curried), not reduced."""
-    for x in args:
-        f = ("a", f, x)
-    return f
-
-
 def fresh_var() -> int:
     """A variable index no template or canonical term uses (canonical terms number from 0)."""
     return next(_fresh)

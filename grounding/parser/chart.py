@@ -8,6 +8,7 @@ The linear model of Zettlemoyer and Collins (2005) and Artzi and Zettlemoyer
   factored lexicon's features (Kwiatkowski et al. 2011);
 - skipped words (``skip`` and ``skip|word``): crowd-sourced commands carry
   words no entry should explain ("please", "yourself");
+- bare-noun type shifts ``N => NP : the f`` (``shift|N->NP``: "move to blue room");
 - co-occurring constant pairs of its logical form (``co|near|chair``),
   scored on the complete parse, so "go to" learns to mean ``near`` before a
   chair and ``in`` before a room.

@@ -70,7 +70,6 @@ TEMPLATES = (
        "(lambda $0 e (lambda $1 <e,t> (lambda $2 e (and ($1 $2) (#0 $0 $2)))))", "relation"),
     _t("conjunction", "(S\\S)/S", "(lambda $0 t (lambda $1 t (and $1 $0)))"),
 )
-TEMPLATE_BY_NAME = {t.name: t for t in TEMPLATES}
 """The templates of Cleanup commands: nouns and adjectives over the unary predicates, ``the`` and the
 superlatives, a relation as a preposition ("next to"), as a verb phrase ("go to") or as a modifier of a noun
 ("the room with the chair" = ``in`` with its arguments swapped), a verb over a prepositional phrase, a
@@ -161,9 +160,6 @@ class Lexicon:
             return False
         known.add(lexeme)
         return True
-
-    def __contains__(self, lexeme: Lexeme) -> bool:
-        return lexeme in self.by_words.get(lexeme.words, ())
 
     def __len__(self) -> int:
         return sum(len(v) for v in self.by_words.values())
