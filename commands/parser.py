@@ -185,7 +185,7 @@ def bench_parser(
     for r in rows:
         mark = "≥ " if r.capped else ""
         name = "on the forms" if r.horizon is None else f"planning, h = {r.horizon}"
-        table.add_row(name, f"{mark}{r.learn_s:.1f} s", f"{mark}{r.learn_s / forms.learn_s:.0f}x",
+        table.add_row(name, f"{mark}{r.learn_s:.1f} s", f"{mark}{r.learn_s / forms.learn_s:.1f}x",
                       f"{r.precision:.3f}", f"{r.recall:.3f}", f"{r.f1:.3f}")
     console.print(table)
     if json_path is not None:
