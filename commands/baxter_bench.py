@@ -21,6 +21,10 @@ CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
 same under GLTL (the published failure)."""
 
 
+SIM_S_PER_BLOCK = 40.0
+"""An episode's sim-time limit per block put down (episodes take 11-13 s per block when nothing goes wrong)."""
+
+
 def condition_spec(condition: str, mu: float):
     from ..planning.domains import pick_place
     from ..planning.task_spec import parse_formula_spec
@@ -125,7 +129,8 @@ def bench_baxter(
             task = progress.add_task(condition, total=episodes)
             spec, runs = condition_spec(condition, mu), []
             for seed in range(episodes):
-                episode = run_table_episode(build_station(scenario, seed=seed), spec, seed=seed, blocks=blocks)
+                episode = run_table_episode(build_station(scenario, seed=seed), spec, seed=seed, blocks=blocks,
+                                            max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
                 runs.append(episode)
                 binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
                 progress.console.print(
