@@ -159,7 +159,7 @@ def train_grounding(
 def train_default_models(
     grounder: Optional[List[str]] = typer.Option(None, "--grounder", "-g", metavar="KIND",
                                                  help="Build only this kind's default (repeat for several). "
-                                                      "Default: classifier and seq2seq."),
+                                                      "Default: every kind with a default (classifier, seq2seq, parser)."),
     retrain: bool = typer.Option(False, "--retrain", help="Train again even when the cache holds the model."),
 ) -> None:
     """Train the default grounders into the cache (models/ under $GROUNDPLAN_CACHE or ~/.cache/groundplan), so that
