@@ -7,6 +7,7 @@ import torch
 from typer.testing import CliRunner
 
 from groundplan.cli import app
+from groundplan.cache import CACHE_ENV
 from groundplan.grounding import default_models
 from groundplan.grounding.dataset import label_space_of, lifted_examples
 from groundplan.grounding.default_models import (DEFAULT_RECIPES, ClassifierRecipe, GrounderError, Seq2SeqRecipe,
@@ -104,13 +105,13 @@ def test_default_model_is_trained_once_then_read_from_the_cache(tmp_path, monkey
 
 
 def test_same_recipe_same_model_and_the_cache_env(tmp_path, monkeypatch):
-    monkeypatch.setenv(default_models.CACHE_ENV, str(tmp_path / "env"))
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path / "env"))
     a = default_models.ensure_default_model("seq2seq", progress=False, recipe=TINY_SEQ2SEQ)
     b = default_models.ensure_default_model("seq2seq", progress=False, recipe=TINY_SEQ2SEQ, cache=tmp_path / "other")
-    assert a.parent == tmp_path / "env" and a.name == b.name
+    assert a.parent == tmp_path / "env" / "models" and a.name == b.name  # models/ under the cache root
     weights_a, weights_b = (torch.load(p, weights_only=True)["weights"] for p in (a, b))
     assert all(torch.equal(weights_a[k], weights_b[k]) for k in weights_a)
-    assert not list((tmp_path / "env").glob("*.part"))  # written atomically: no temporary left behind
+    assert not list((tmp_path / "env" / "models").glob("*.part"))  # written atomically: no temporary left behind
 
 
 def test_default_classifier_grounds_to_a_goal_spec(tmp_path):
@@ -123,7 +124,7 @@ def test_default_classifier_grounds_to_a_goal_spec(tmp_path):
 
 
 def test_cli_builds_the_defaults_and_grounds_with_them(tmp_path, monkeypatch):
-    monkeypatch.setenv(default_models.CACHE_ENV, str(tmp_path))
+    monkeypatch.setenv(CACHE_ENV, str(tmp_path))
     monkeypatch.setitem(DEFAULT_RECIPES, "seq2seq", TINY_SEQ2SEQ)
     runner = CliRunner()
     env = {"COLUMNS": "200", "NO_COLOR": "1"}
