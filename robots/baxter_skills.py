@@ -181,8 +181,8 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
     held = (g.block_size - PAD_GAP_CLOSED) / 2
     poses: dict[str, np.ndarray] = {}
 
-    def solve(key: str, p: Sequence[float], near: np.ndarray, finger: float) -> np.ndarray | None:
-        q = planner.solve_ik(np.asarray(p, float), top_down(grasp_yaw), near, others, finger)
+    def solve(key: str, p: Sequence[float], near: np.ndarray, finger: float, yaw: float = grasp_yaw) -> np.ndarray | None:
+        q = planner.solve_ik(np.asarray(p, float), top_down(yaw), near, others, finger)
         if q is not None:
             poses[key] = q
         return q
@@ -198,10 +198,12 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
         if solve("release", release, pre, held) is None:
             raise JointPathFailure(reached("release", release))
         return poses
-    for sx, sy in free_spots(g, obs, block):  # the freest spot the arm can set the block down on
-        above = solve("above", (sx, sy, top + PRE_GRASP), pre, held)
-        if above is not None and solve("set-down", (sx, sy, top + 0.008), above, held) is not None:
-            return poses
+    for sx, sy in free_spots(g, obs, block):  # the freest spot the arm can set the block down on, the
+        for turn in range(4):                 # cube turned by any quarter turn
+            yaw = grasp_yaw + turn * math.pi / 2
+            above = solve("above", (sx, sy, top + PRE_GRASP), pre, held, yaw)
+            if above is not None and solve("set-down", (sx, sy, top + 0.008), above, held, yaw) is not None:
+                return poses
     raise JointPathFailure("no spot of the aside area is free and reachable")
 
 
