@@ -124,6 +124,13 @@ class BaxterModule(RobotModule):
 
     def __init__(self) -> None:
         self._driver: BaxterDriver | None = None
+        self._geometry: TableGeometry | None = None
+
+    def _table(self, world) -> TableGeometry:
+        """The table's geometry and scan views (IK), solved once per module."""
+        if self._geometry is None:
+            self._geometry = table_geometry(world, arm_planner_for(world))
+        return self._geometry
 
     def fits(self, world) -> str | None:
         return None if hasattr(world, "table") and hasattr(world, "bin") else "it works at a table, and the world has none"
@@ -172,9 +179,7 @@ class BaxterModule(RobotModule):
 
     def recovery_skill(self, scenario):
         """After repeated failures, look again: a scan refreshes where every block is."""
-        return skill_factories(scenario.world_data, table_geometry(scenario.world_data,
-                                                                   arm_planner_for(scenario.world_data)))["scan"]
+        return skill_factories(scenario.world_data, self._table(scenario.world_data))["scan"]
 
     def skill_table(self, scenario) -> SkillTable:
-        world = scenario.world_data
-        return skill_factories(world, table_geometry(world, arm_planner_for(world)))
+        return skill_factories(scenario.world_data, self._table(scenario.world_data))

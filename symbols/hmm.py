@@ -21,6 +21,8 @@ data with known change points (tests/symbols/test_hmm.py).
 
 from __future__ import annotations
 
+import contextlib
+
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -56,10 +58,8 @@ class ArHmmFit:
         d = self.weights.shape[1]
         out = np.full((len(self.weights), d), np.nan)
         for k, w in enumerate(self.weights):
-            try:
+            with contextlib.suppress(np.linalg.LinAlgError):  # singular: the state has no fixed point, NaN
                 out[k] = np.linalg.solve(np.eye(d) - w[:, :d], w[:, d])
-            except np.linalg.LinAlgError:
-                pass
         return out
 
 
