@@ -25,7 +25,9 @@ class Apps:
 
 
 def register_all(apps: Apps) -> None:
-    """Import every module of this package and call its ``register(apps)``."""
+    """Import every module of this package and call its ``register(apps)`` (helpers such as
+    :mod:`.options` define none)."""
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         module = importlib.import_module(f"{__name__}.{info.name}")
-        module.register(apps)
+        if hasattr(module, "register"):
+            module.register(apps)

@@ -14,6 +14,7 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
+from .options import output_file_option
 from .robot_bench import _check_json_path, _write_json
 
 CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
@@ -97,7 +98,7 @@ def bench_baxter(
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, help="Paced 10 Hz test length (0: skip)."),
     quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
                                                        "scenes, a 5 s paced test."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the results as JSON."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
 ) -> None:
     """Baxter bins blocks a person puts down, under "all blocks", "all but red" and GLTL "all but red".
 

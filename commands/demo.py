@@ -10,6 +10,7 @@ import typer
 
 from ..console import console, fail
 from . import Apps
+from .options import output_dir_option, seed_option
 
 if TYPE_CHECKING:
     from ..planning.task_spec import TaskSpec
@@ -126,15 +127,14 @@ def demo(
                                        help="A goal, lifted or grounded (blockInRoom block0 roomIsBlue), or goNorth/..."),
     ltl: Optional[str] = typer.Option(None, "--ltl", metavar="FORMULA", help="An LTL formula over the world's room letters (& F B G ! R)."),
     gltl: Optional[float] = typer.Option(None, "--gltl", metavar="MU", help="Plan --ltl as GLTL with this mu."),
-    seed: Optional[int] = typer.Option(None, "--seed", "-s", metavar="SEED", min=0,
-                                       help="Random robot start (and block placement) instead of the scenario's."),
+    seed: Optional[int] = seed_option(None, help="Random robot start (and block placement) instead of the scenario's."),
     perturb: bool = typer.Option(False, "--perturb", help="Mid-push, lift the block out of the prongs and put it elsewhere."),
     headless: bool = typer.Option(False, "--headless", help="No Meshcat; just simulate and report."),
     realtime: Optional[bool] = typer.Option(None, "--realtime/--fast",
                                             help="Pace the simulation to wall clock (default: on with Meshcat, off headless)."),
     meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", metavar="HOST",
                                      help="Interface Meshcat listens on ('*' for every interface)."),
-    out: Path = typer.Option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
+    out: Path = output_dir_option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
     blocks: int = typer.Option(8, "--blocks", min=1, max=16, metavar="N",
                                help="At a table: blocks the scripted person puts down, one at a time."),
 ) -> None:
@@ -154,8 +154,6 @@ def demo(
     if scenario_name is None and robot in ROBOT_SCENARIOS:
         scenario_name = ROBOT_SCENARIOS[robot]
     scenario = load_scenario_or_exit(scenario_name, robot)
-    if out.exists() and not out.is_dir():
-        fail(f"--out {out} is a file, not a folder", 2)
     if isinstance(scenario.world_data, TabletopWorld):
         if not (goal or ltl or command):
             command, grounder = [TABLE_COMMAND], grounder or "seq2seq"

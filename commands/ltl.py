@@ -23,6 +23,7 @@ from rich.text import Text
 from ..console import console, err_console
 from ..provenance import write_json
 from . import Apps
+from .options import output_file_option, seed_option
 
 
 def _ms(seconds: float) -> str:
@@ -55,7 +56,7 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
     if not result.found:
         console.print(Text(result.message, style="bold red"))
         console.print(Text(f"planning {_ms(result.planning_s)} (environment compiled in {_ms(result.compile_s)})"))
-        raise typer.Exit(1 if result.satisfiable else 2)
+        raise typer.Exit(1)
     console.print(Text(f"plan ({len(result.actions)} steps): " + " ".join(map(str, result.actions)) or "(empty)"))
     console.print(Text("trace:", style="bold"))
     previous = None
@@ -68,6 +69,8 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
         else "[bold red]the trace does not satisfy the formula[/bold red]"
     console.print(f"{verdict}  ({result.message}; planning {_ms(result.planning_s)}, "
                   f"environment compiled in {_ms(result.compile_s)})", soft_wrap=True)
+    if not result.satisfied:
+        raise typer.Exit(1)
 
 
 def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: int):
@@ -91,8 +94,8 @@ def bench_ltl(
     gltl_repeats: int = typer.Option(1, "--gltl-repeats", min=1, metavar="N", help="Timed runs per formula under GLTL."),
     mu: float = typer.Option(0.99, "--mu", metavar="MU", help="GLTL: chance an operator stays active each step."),
     blocks: int = typer.Option(100, "--blocks", min=1, metavar="N", help="Pick-and-place: blocks revealed per run."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the pick-and-place runs."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the tables here."),
+    seed: int = seed_option(0, help="Seed of the pick-and-place runs."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the tables here."),
 ) -> None:
     """Planning time of temporal formulas, exact LTLf against GLTL, and the "all but red" observation.
 

@@ -25,6 +25,7 @@ from ..console import console, fail
 from ..datasets import ICRA2018_CORPUS
 from ..provenance import write_json
 from . import Apps
+from .options import output_file_option, seed_option
 
 DEFAULT_MODEL = Path("out/parser/model.pt")
 CORPUS_HELP = "Commands with state pairs, JSON lines (default: the shipped cleanup-icra2018/train.jsonl)."
@@ -78,10 +79,10 @@ def register(apps: Apps) -> None:
 
 def train_parser(
     corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
-    out: Path = typer.Option(DEFAULT_MODEL, "--out", "-o", metavar="MODEL", help="Model file to write."),
+    out: Path = output_file_option(DEFAULT_MODEL, "--out", "-o", metavar="MODEL", help="Model file to write."),
     epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
     pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N", help="State pairs per command to learn from."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the order commands are visited in."),
+    seed: int = seed_option(0, help="Seed of the order commands are visited in."),
 ) -> None:
     """Learn a CCG parser from commands and state pairs alone (GENLEX and the validation-driven perceptron)."""
     from ..grounding.parser.learning import train
@@ -117,8 +118,8 @@ def eval_parser(
     pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N",
                               help="State pairs per command to train on (testing always uses all)."),
     epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs (with --folds)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the folds and of training."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the scores here."),
+    seed: int = seed_option(0, help="Seed of the folds and of training."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the scores here."),
 ) -> None:
     """Precision, recall and F1 (a command is right when its top parse validates on all its pairs)."""
     from ..grounding.parser.corpus import CorpusError
@@ -160,8 +161,8 @@ def bench_parser(
     horizons: str = typer.Option("1,10,20", "--horizons", metavar="H,H,..", help="Planning horizons of the baseline."),
     cap: float = typer.Option(180.0, "--cap", min=1.0, metavar="S", help="Wall-time cap per learner run, seconds."),
     epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the split and of training."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the rows here."),
+    seed: int = seed_option(0, help="Seed of the split and of training."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the rows here."),
 ) -> None:
     """Validation on the forms vs planning-based validation (horizons 1, 10, 20) on one 50/20 split."""
     from ..grounding.parser.bench import FORMS, run_bench

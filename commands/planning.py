@@ -20,6 +20,7 @@ from rich.text import Text
 from ..console import console, fail, format_seconds
 from ..planning.benchmark import format_budget
 from . import Apps
+from .options import output_dir_option, output_file_option, seed_option
 
 if TYPE_CHECKING:
     from ..planning.benchmark import Record
@@ -162,9 +163,9 @@ class _StackPrinter:
 
 def watch(
     domain: str = typer.Option("cleanup-3rm", "--domain", "-d", metavar="NAME", help=DOMAIN_HELP),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed for the start state and the action noise."),
+    seed: int = seed_option(0, help="Seed for the start state and the action noise."),
     budget: Optional[str] = typer.Option(None, "--budget", "-b", help=BUDGET_HELP, metavar="N"),
-    out: Path = typer.Option(Path("out/watch"), "--out", "-o", metavar="DIR", help="Folder for trajectory.png."),
+    out: Path = output_dir_option(Path("out/watch"), "--out", "-o", metavar="DIR", help="Folder for trajectory.png."),
 ) -> None:
     """Watch the AMDP planner solve one episode, subtask by subtask.
 
@@ -185,13 +186,15 @@ def watch(
     console.print()
     _print_result(result, limit)
     _draw(scen, result.trajectory, out / "trajectory.png")
+    if not result.success:
+        raise typer.Exit(1)
 
 
 def plan(
     domain: str = typer.Option(..., "--domain", "-d", metavar="NAME", help=DOMAIN_HELP),
     method: str = typer.Option("amdp", "--method", "-m", metavar="METHOD", help="Planner: amdp, or a flat one (brtdp, vi, ...)."),
     budget: Optional[str] = typer.Option(None, "--budget", "-b", help=BUDGET_HELP, metavar="N"),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed for the start state and the action noise."),
+    seed: int = seed_option(0, help="Seed for the start state and the action noise."),
     picture: Optional[Path] = typer.Option(None, "--picture", "-p", metavar="PATH", help="Save a picture of the trajectory here."),
     ltl: Optional[str] = typer.Option(None, "--ltl", metavar="FORMULA",
                                       help="Plan this LTL formula (prefix 'F & B F C' or infix 'F(B & F C)') "
@@ -221,6 +224,8 @@ def plan(
     _print_result(result, limit)
     if picture is not None:
         _draw(scen, result.trajectory, picture)
+    if not result.success:
+        raise typer.Exit(1)
 
 
 # --------------------------------------------------------------------------- bench planning
@@ -240,8 +245,8 @@ def bench_planning(
                                                        "(default: --trials, capped where a scenario caps a slow "
                                                        "flat baseline); repeat for several."),
     workers: int = typer.Option(2, "--workers", "-w", min=1, metavar="N", help="Processes running episodes in parallel."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Trial i uses seed SEED + i, for every method and budget."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write every record and the summary here."),
+    seed: int = seed_option(0, help="Trial i uses seed SEED + i, for every method and budget."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every record and the summary here."),
     plots: Path = typer.Option(Path("out/bench"), "--plots", metavar="DIR", help="Folder for the completion and steps curves."),
     show_progress: bool = typer.Option(True, "--progress/--no-progress", metavar="", help="Show a progress bar."),
 ) -> None:

@@ -16,6 +16,7 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
+from .options import output_file_option, seed_option
 from .demo import SCENARIO_HELP, load_scenario_or_exit
 
 
@@ -85,7 +86,7 @@ def bench_turtlebot(
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0,
                                        help="Sim seconds of the paced rate test, with the perturbation (0: skip)."),
     scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the tables as JSON."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the tables as JSON."),
 ) -> None:
     """Success rate, sim time, real-time factor and planner tick times over seeded episodes; a paced rate test.
 
@@ -152,10 +153,10 @@ def bench_turtlebot(
 
 def bench_commands(
     count: int = typer.Option(20, "--count", "-n", min=1, help="Commands drawn from the corpus."),
-    seed: int = typer.Option(0, "--seed", "-s", min=0, help="Seed of the draw, the training and the episodes."),
+    seed: int = seed_option(0, help="Seed of the draw, the training and the episodes."),
     epochs: int = typer.Option(20, "--epochs", min=1, help="Training epochs of the Single-RNN classifier."),
     scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write the results as JSON."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
 ) -> None:
     """Real corpus commands end to end in Drake: grounding accuracy and execution success, apart and together.
 
@@ -207,7 +208,7 @@ def bench_formulas(
                                        help="A formula over the world's room letters; repeat for several."),
     episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded starts per formula."),
     scenario_name: str = typer.Option("cleanup-4room", "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Also write every episode as JSON."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every episode as JSON."),
 ) -> None:
     """LTL tasks in continuous space: success, satisfaction on the true trajectory, keep-out violations.
 

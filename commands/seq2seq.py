@@ -21,6 +21,7 @@ from rich.table import Table
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..provenance import write_json
 from . import Apps
+from .options import output_dir_option, output_file_option, seed_option
 
 ATTENTION_HELP = "Decoder attention: none, bahdanau, or agnostic (the dissertation's encoder-agnostic attention)."
 CORPUS_HELP = "Parallel corpus: a directory (X.en/X.ml or X_src.txt/X_tar.txt) or one pair's prefix; labels are prefix formulas."
@@ -99,9 +100,9 @@ ENCODER = typer.Option(False, "--sentence-encoder", help="Frozen all-MiniLM-L6-v
 def train_seq2seq(
     corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
     attention: str = typer.Option("agnostic", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
-    out: Path = typer.Option(Path("out/seq2seq/model.pt"), "--out", "-o", metavar="FILE", help="Model file to write."),
+    out: Path = output_file_option(Path("out/seq2seq/model.pt"), "--out", "-o", metavar="FILE", help="Model file to write."),
     epochs: int = EPOCHS, batch_size: int = BATCH,
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed for initialisation, dropout, batches and teacher forcing."),
+    seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
 ) -> None:
     """Train the GRU encoder-decoder on a whole corpus and save it (vocabularies, settings, weights)."""
@@ -137,9 +138,9 @@ def eval_seq2seq(
     decoding: str = typer.Option("constrained", "--decoding", "-d", metavar="HOW",
                                  help="Decoding --json reports first: constrained or greedy (both are measured)."),
     epochs: int = EPOCHS, batch_size: int = BATCH,
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Run r uses folds from SEED + r."),
+    seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write accuracies and the error report here."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
 ) -> None:
     """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report."""
     import numpy as np
@@ -221,10 +222,10 @@ def eval_seq2seq_unseen(
                                   help="Comma-separated fractions of the distinct formulas kept for training."),
     trials: int = typer.Option(10, "--trials", "-n", min=1, metavar="N", help="Random splits per fraction."),
     epochs: int = EPOCHS, batch_size: int = BATCH,
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the splits and the training."),
+    seed: int = seed_option(0, help="Seed of the splits and the training."),
     threads: int = THREADS,
     plot: Path = typer.Option(Path("out/seq2seq/unseen.png"), "--plot", metavar="PATH", help="Where to save the plot."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write every trial's accuracy here."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every trial's accuracy here."),
 ) -> None:
     """Accuracy on formulas never seen in training, against the fraction of formulas trained on (95% CI)."""
     from ..grounding.seq2seq.model import ATTENTIONS
@@ -268,7 +269,7 @@ def eval_seq2seq_unseen(
 
 
 def ltl_corpus(
-    out: Path = typer.Option(..., "--out", "-o", metavar="DIR", help="Folder for NAME.en / NAME.ml."),
+    out: Path = output_dir_option(..., "--out", "-o", metavar="DIR", help="Folder for NAME.en / NAME.ml."),
     domain: Optional[str] = typer.Option(None, "--domain", "-d", metavar="NAME",
                                          help="Generate a synthetic corpus: cleanup-4room or pick-place."),
     expand: Optional[Path] = typer.Option(None, "--expand", metavar="DIR", help="Colour-expand this corpus instead."),
@@ -276,7 +277,7 @@ def ltl_corpus(
                                                help="With --expand: a colour word and its propositions; repeat per "
                                                     "colour (default: the --domain's colours)."),
     count: int = typer.Option(3000, "--count", "-n", min=1, metavar="N", help="Commands to generate."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the generator."),
+    seed: int = seed_option(0, help="Seed of the generator."),
     expanded: bool = typer.Option(False, "--expanded/--original", help="Also colour-expand the generated corpus."),
     per_pair: Optional[int] = typer.Option(None, "--per-pair", min=1, metavar="K",
                                            help="Keep at most K colour variants per command."),

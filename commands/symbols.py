@@ -25,6 +25,7 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
+from .options import output_dir_option, output_file_option, seed_option
 
 TRAINING_WORLDS = ",".join(f"corridor-train-{i}" for i in range(1, 6))
 UNSEEN_WORLDS = ",".join(f"corridor-unseen-{i}" for i in range(1, 4))
@@ -100,13 +101,13 @@ def record_demos(
     per_behaviour: int = typer.Option(6, "--per-behaviour", "-n", min=1, metavar="N", help="Demonstrations per behaviour."),
     count: Optional[int] = typer.Option(None, "--count", min=1, metavar="N",
                                         help="Total demonstrations instead (round-robin over behaviours: 26 is the published set)."),
-    out: Optional[Path] = typer.Option(None, "--out", "-o", metavar="DIR", help="Folder to write the demonstrations to."),
+    out: Optional[Path] = output_dir_option(None, "--out", "-o", metavar="DIR", help="Folder to write the demonstrations to."),
     check: Optional[Path] = typer.Option(None, "--check", metavar="DIR",
                                          help="Only validate a folder of demonstrations (yours or recorded) and summarise it."),
-    commands_out: Optional[Path] = typer.Option(None, "--commands-out", metavar="FILE",
+    commands_out: Optional[Path] = output_file_option(None, "--commands-out", metavar="FILE",
                                                 help="Also write test-phrasing commands (command<TAB>behaviour) for eval symbols."),
     commands_per_behaviour: int = typer.Option(6, "--commands-per-behaviour", min=1, metavar="N"),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
+    seed: int = seed_option(0),
 ) -> None:
     """Record demonstrations: a scripted, noisy expert drives the five behaviours while LIDAR and twist are logged.
 
@@ -178,14 +179,14 @@ def read_commands(path: Path) -> list[tuple[str, str]]:
 
 def train_symbols(
     demos: Path = typer.Option(..., "--demos", "-d", metavar="DIR", help="Folder of demonstrations (record-demos)."),
-    out: Path = typer.Option(..., "--out", "-o", metavar="MODEL", help="Model file to write."),
+    out: Path = output_file_option(..., "--out", "-o", metavar="MODEL", help="Model file to write."),
     kernel: str = typer.Option("rbf", "--kernel", metavar="KIND", help="One-class SVM kernel: rbf, or sigmoid (published)."),
     eps: float = typer.Option(4.0, "--eps", min=0.0, metavar="M", help="DBSCAN eps on the end scans (metres, 270-D)."),
     min_skill_s: float = typer.Option(1.0, "--min-skill-s", min=0.0, metavar="S", help="Minimum skill length (0.5 on the Movo)."),
     epochs: int = typer.Option(40, "--epochs", min=1, metavar="N", help="Translator training epochs."),
     glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe vectors for the translator."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the report as JSON."),
+    seed: int = seed_option(0),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the report as JSON."),
 ) -> None:
     """Learn skills, symbols and the translator from demonstrations (unsupervised; labels only score)."""
     import torch

@@ -24,6 +24,7 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
+from .options import output_dir_option, output_file_option, seed_option
 from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training, progress_bar, record_set,
                       start_of, write_commands, read_commands)
 
@@ -100,8 +101,8 @@ def eval_symbols(
     worlds: str = typer.Option(UNSEEN_WORLDS, "--worlds", metavar="W1,W2,W3", help="Corridor scenarios to run in."),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the results as JSON."),
+    seed: int = seed_option(0),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
 ) -> None:
     """Each command in each world from its start; success when the behaviour's ground truth holds at the end.
 
@@ -161,14 +162,14 @@ def compare_kernels(folder: Path, pairs, scenarios, seed: int) -> dict:
 
 
 def bench_symbols(
-    out: Path = typer.Option(Path("out/symbols"), "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
+    out: Path = output_dir_option(Path("out/symbols"), "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
     sizes: str = typer.Option("26,150", "--sizes", metavar="N1,N2", help="Demonstration set sizes."),
     folds: int = typer.Option(5, "--folds", min=2, metavar="K"),
     runs: int = typer.Option(5, "--runs", min=1, metavar="R"),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Drake station runs for the largest set (default all 90; 0: map only)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED"),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the results as JSON."),
+    seed: int = seed_option(0),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
 ) -> None:
     """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots."""
     import shutil
