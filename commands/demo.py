@@ -132,8 +132,9 @@ def demo(
     headless: bool = typer.Option(False, "--headless", help="No Meshcat; just simulate and report."),
     realtime: Optional[bool] = typer.Option(None, "--realtime/--fast",
                                             help="Pace the simulation to wall clock (default: on with Meshcat, off headless)."),
-    meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", metavar="HOST",
-                                     help="Interface Meshcat listens on ('*' for every interface)."),
+    meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", "--host", metavar="HOST",
+                                     help="Interface Meshcat listens on (default: this machine only; '*' for every "
+                                          "interface)."),
     out: Path = output_dir_option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
     blocks: int = typer.Option(8, "--blocks", min=1, max=16, metavar="N",
                                help="At a table: blocks the scripted person puts down, one at a time."),
@@ -175,9 +176,9 @@ def demo(
             scenario = random_starts(scenario, seed)
     meshcat = None
     if not headless:
-        from pydrake.geometry import Meshcat, MeshcatParams
+        from ..systems.meshcat_server import start_meshcat
 
-        meshcat = Meshcat(MeshcatParams(host=meshcat_host))
+        meshcat = start_meshcat(meshcat_host)
         xmin, ymin, xmax, ymax = scenario.world_data.bounds
         cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
         meshcat.SetCameraPose([cx, cy - 1.6, 3.4], [cx, cy, 0.0])
@@ -226,9 +227,9 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
 
     meshcat = None
     if not headless:
-        from pydrake.geometry import Meshcat, MeshcatParams
+        from ..systems.meshcat_server import start_meshcat
 
-        meshcat = Meshcat(MeshcatParams(host=meshcat_host))
+        meshcat = start_meshcat(meshcat_host)
         table = scenario.world_data.table
         meshcat.SetCameraPose([1.9, table.y - 1.1, 1.8], [table.x, table.y, table.z])
         console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
