@@ -270,7 +270,8 @@ def eval_grounding(
     import time
 
     from ..grounding.embeddings import SentenceEncoder
-    from ..grounding.evaluation import cross_level, cross_validate
+    from ..grounding.error_analysis import ceiling, error_table
+    from ..grounding.evaluation import cross_level, cross_validate, label_text
     from ..grounding.training import MODEL_NAMES, check_model_name
 
     if tables not in ("both", "models", "levels"):
@@ -282,6 +283,7 @@ def eval_grounding(
         except ValueError as err:
             raise typer.BadParameter(str(err), param_hint="'--model'") from None
     path, examples, labels = _corpus(corpus)
+    bound = ceiling(examples)
     console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
                   f"{workers} workers")
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -295,7 +297,8 @@ def eval_grounding(
             scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
                                     on_done=lambda job: progress.advance(task))
         cv_wall = time.perf_counter() - t0
-        _print_scores(scores, folds, runs, cv_wall)
+        _print_scores(scores, folds, runs, cv_wall, bound)
+        _print_errors(scores)
     level_names = [n for n in ("ibm2", "single-rnn") if n in names]
     if tables != "models" and level_names:
         with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -306,13 +309,16 @@ def eval_grounding(
         _print_levels(level_table, labels.levels, folds)
     if scores:
         confusion.parent.mkdir(parents=True, exist_ok=True)
-        counts = {n: [{"gold": g, "predicted": p, "count": c} for (g, p), c in sorted(s.confusion.items())]
+        counts = {n: [{"gold": label_text(*g), "predicted": label_text(*p), "count": c}
+                      for (g, p), c in sorted(s.confusion.items())]
                   for n, s in scores.items()}
         confusion.write_text(json.dumps(counts, indent=1))
         console.print(f"confusion: {confusion}")
     if json_path is not None:
         data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, "workers": workers,
-                "cv_wall_s": cv_wall, "models": {n: s.to_dict() for n, s in scores.items()}}
+                "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
+                "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)]}
+                           for n, s in scores.items()}}
         if level_table is not None:
             data["train_on_one_level"] = {n: {f"L{i}->L{j}": c.to_dict() for (i, j), c in cells.items()}
                                           for n, cells in level_table.items()}
@@ -320,7 +326,7 @@ def eval_grounding(
         console.print(f"json: {json_path}")
 
 
-def _print_scores(scores, folds: int, runs: int, wall_s: float) -> None:
+def _print_scores(scores, folds: int, runs: int, wall_s: float, bound) -> None:
     from ..grounding.training import display_name
 
     table = Table(title=f"{folds}-fold cross validation, {runs} runs (mean ± std over runs)", title_justify="left",
@@ -332,8 +338,40 @@ def _print_scores(scores, folds: int, runs: int, wall_s: float) -> None:
         table.add_row(display_name(name), f"{100 * s.level_accuracy:.2f}% ± {100 * s.level_std:.2f}",
                       f"{100 * s.reward_accuracy:.2f}% ± {100 * s.reward_std:.2f}", _fmt_seconds(s.train_s),
                       _fmt_seconds(s.train_cpu_s))
+    table.add_section()
+    table.add_row("[italic]ceiling[/italic] (best any model of the text can do)", f"{100 * bound.level_accuracy:.2f}%",
+                  f"{100 * bound.accuracy:.2f}%", "", "")
     console.print(table)
+    console.print(f"ceiling: {bound.ambiguous_texts} texts have several gold labels; {bound.unreachable} of "
+                  f"{bound.commands} commands ({100 * (1 - bound.accuracy):.2f}%) cannot be right for any model")
     console.print(f"cross-validation wall time {_fmt_seconds(wall_s)}")
+
+
+def _print_errors(scores) -> None:
+    """Reward-grounding errors of every model by kind, as shares of the commands it grounded."""
+    from ..grounding.error_analysis import KINDS, error_table
+    from ..grounding.training import display_name
+
+    table = Table(title="reward-grounding errors by kind (share of all commands, over every run)",
+                  title_justify="left", box=box.SIMPLE_HEAD)
+    table.add_column("kind")
+    rows = {name: {r.kind: r for r in error_table(s.confusion)} for name, s in scores.items()}
+    for name in scores:
+        table.add_column(display_name(name), justify="right")
+    for kind in KINDS:
+        cells = []
+        for name, s in scores.items():
+            n = sum(s.confusion.values())
+            cells.append(f"{100 * rows[name][kind].count / n:.2f}%" if n else "—")
+        table.add_row(kind, *cells)
+    console.print(table)
+    best = max(scores, key=lambda name: scores[name].reward_accuracy, default=None)
+    if best is not None:
+        for kind in KINDS:
+            example = rows[best][kind].example
+            if example is not None:
+                console.print(f"  {kind} ({display_name(best)}), most often: {escape(example[0])} "
+                              f"-> {escape(example[1])}", soft_wrap=True)
 
 
 def _print_levels(level_table, levels, folds: int) -> None:

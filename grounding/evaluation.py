@@ -38,7 +38,8 @@ from .vocabulary import LabelSpace
 
 @dataclass
 class ModelScores:
-    """Accuracies of one model over the runs (each pooled over its folds) and its confusion counts."""
+    """Accuracies of one model over the runs (each pooled over its folds) and its confusion counts,
+    ``{((gold level, gold lifted), (predicted level, predicted lifted)): count}``."""
 
     name: str
     level_runs: list[float] = field(default_factory=list)
@@ -156,7 +157,7 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
             tally[0] += level == gold.level
             tally[1] += level == gold.level and lifted == gold.lifted
             tally[2] += 1
-            s.confusion[(label_text(gold.level, gold.lifted), label_text(level, lifted))] += 1
+            s.confusion[((gold.level, gold.lifted), (level, lifted))] += 1
     for (name, _run), (level_ok, reward_ok, n) in sorted(hits.items(), key=lambda kv: kv[0][1]):
         scores[name].level_runs.append(level_ok / n)
         scores[name].reward_runs.append(reward_ok / n)

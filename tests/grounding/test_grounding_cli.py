@@ -49,6 +49,10 @@ def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
     data = json.loads(out.read_text())
     assert set(data["models"]["ibm2"]) >= {"level_accuracy", "reward_accuracy", "level_accuracy_std", "reward_accuracy_std"}
     assert "L1->L2" in data["train_on_one_level"]["ibm2"]
+    assert "ceiling" in result.output and "errors by kind" in result.output
+    assert data["ceiling"]["unreachable"] == 0 and data["ceiling"]["reward_ceiling"] == 1.0
+    errors = {row["kind"]: row["count"] for row in data["models"]["ibm2"]["errors"]}
+    assert sum(errors.values()) == round(33 * (1 - data["models"]["ibm2"]["reward_accuracy"]))
     assert sum(row["count"] for row in json.loads(confusion.read_text())["ibm2"]) == 33
 
 

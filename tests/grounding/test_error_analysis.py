@@ -1,0 +1,45 @@
+"""The accuracy ceiling of a corpus and the kinds of grounding errors."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from groundplan.grounding.error_analysis import (AGENT_VS_BLOCK, DIRECTION, KINDS, LEVEL_ONLY, ROOM, STEP_VS_GOAL,
+                                                 ceiling, error_kind, error_table)
+from groundplan.grounding.prediction import LiftedExample
+
+
+def test_ceiling_counts_commands_no_text_only_model_can_get_right():
+    examples = [LiftedExample("go north", 0, "goNorth")] * 3 + [LiftedExample("go north", 0, "goSouth")] \
+        + [LiftedExample("go to the red room", 2, "agentInRegion roomIsRed"),
+           LiftedExample("go to the red room", 1, "agentInRegion roomIsRed"),
+           LiftedExample("go to the blue room", 2, "agentInRegion roomIsBlue")]
+    bound = ceiling(examples)
+    # "go north": one of four is unreachable; "go to the red room": one of two (its level too).
+    assert (bound.commands, bound.ambiguous_texts, bound.unreachable, bound.level_unreachable) == (7, 2, 2, 1)
+    assert abs(bound.accuracy - 5 / 7) < 1e-12 and abs(bound.level_accuracy - 6 / 7) < 1e-12
+    assert ceiling([LiftedExample("a", 0, "goNorth"), LiftedExample("b", 0, "goSouth")]).accuracy == 1.0
+
+
+def test_error_kinds():
+    red, blue = "agentInRegion roomIsRed", "agentInRegion roomIsBlue"
+    assert error_kind((2, red), (2, red)) is None
+    assert error_kind((0, "agentInRoom roomIsRed"), (1, red)) == LEVEL_ONLY
+    assert error_kind((0, "goNorth"), (0, "goSouth")) == DIRECTION
+    assert error_kind((0, "goNorth"), (0, "agentInRoom roomIsRed")) == STEP_VS_GOAL
+    assert error_kind((2, red), (2, "blockInRegion blockIsChair roomIsRed")) == AGENT_VS_BLOCK
+    assert error_kind((2, "blockInRegion blockIsChair roomIsRed"),
+                      (2, "agentInRegion roomIsRed blockInRegion blockIsChair roomIsRed")) == AGENT_VS_BLOCK
+    assert error_kind((2, red), (2, blue)) == ROOM
+    assert error_kind((1, red), (2, blue)) == ROOM
+
+
+def test_error_table_counts_kinds_and_level_errors():
+    red, blue = "agentInRegion roomIsRed", "agentInRegion roomIsBlue"
+    confusion = Counter({((2, red), (2, red)): 10, ((2, red), (2, blue)): 3, ((1, red), (2, blue)): 1,
+                         ((0, "goEast"), (0, "goWest")): 2})
+    rows = {r.kind: r for r in error_table(confusion)}
+    assert list(rows) == list(KINDS)
+    assert rows[ROOM].count == 4 and rows[ROOM].level_wrong == 1
+    assert rows[ROOM].example == (f"L2 {red}", f"L2 {blue}")
+    assert rows[DIRECTION].count == 2 and rows[AGENT_VS_BLOCK].count == 0 and rows[AGENT_VS_BLOCK].example is None
