@@ -105,6 +105,8 @@ class Navigate(MotionSkill):
     """Drive to the first reachable of ``goals`` (poses in W) along a Reeds-Shepp path."""
 
     name = "navigate"
+    footprint = TURTLEBOT_FOOTPRINT
+    """The outline the path is planned for (a subclass plans for another robot's)."""
 
     def __init__(self, world, config, seed, goals: Sequence[tuple[float, float, float]], block_size: float):
         super().__init__(world, config, seed)
@@ -119,7 +121,7 @@ class Navigate(MotionSkill):
             self._attempts += 1
             world = self.world.with_obstacles(block_obstacles(obs.objects, self.block_size))
             try:
-                self.path = self._plan(TURTLEBOT_FOOTPRINT, world, obs.robot, self.goals, "reeds_shepp",
+                self.path = self._plan(self.footprint, world, obs.robot, self.goals, "reeds_shepp",
                                        self.config.turning_radius)
             except PathPlanningFailure as err:
                 self.failure = str(err)
