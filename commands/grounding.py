@@ -60,19 +60,17 @@ def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 
 def _corpus(corpus: Optional[Path]):
     """The validated corpus examples (lifted) and its label space, or a clear error."""
     from ..grounding.corpus import CorpusError
-    from ..grounding.dataset import label_space_of, lifted_examples
+    from ..grounding.dataset import load_multilevel_corpus
     from ..grounding.lifting import BindingError
-    from ..grounding.reward_functions import load_grounding_corpus, load_label_space
 
     path = corpus or DEFAULT_CORPUS
     if corpus is None and not path.exists():
         _fail(f"no corpus at the default {path}: pass --corpus DIR (or set ${CORPUS_ENV})")
     try:
-        examples = lifted_examples(load_grounding_corpus(path))
-        labels = label_space_of(load_label_space(path), examples)
+        loaded = load_multilevel_corpus(path)
     except (CorpusError, BindingError) as err:
         _fail(str(err))
-    return path, examples, labels
+    return path, list(loaded.examples), loaded.labels
 
 
 def _threads(threads: int) -> None:

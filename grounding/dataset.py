@@ -1,16 +1,29 @@
-"""The multi-level Cleanup corpus as classifier examples: grounded labels lifted in the corpus's world."""
+"""The multi-level Cleanup corpus, in one pass: its files read, each label checked and lifted, once.
+
+A corpus directory holds ``Lk.en``/``Lk.ml`` pairs, commands at level ``k``
+of the AMDP hierarchy and their grounded reward functions, and optionally
+``Lk.commands``, every reward function of the level (Arumugam et al., RSS
+2017). :func:`load_multilevel_corpus` reads the lines
+(:mod:`.corpus`), checks each label against its level
+(:mod:`.reward_functions`) and lifts it in the corpus's world
+(:mod:`.lifting`), giving the typed examples every classifier trains on and
+the label space they predict over.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 from typing import Sequence
 
 from ..planning.domains.cleanup import CleanupLayout
 from ..planning.domains.cleanup_scenarios import TASKS
 from ..planning.oomdp import OOState
-from .lifting import lift
+from .corpus import load_parallel
+from .lifting import BindingError, lift
 from .prediction import LiftedExample
-from .reward_functions import GroundingExample
+from .reward_functions import load_label_space, reward_label
 from .vocabulary import LabelSpace
 
 # The Cleanup configuration the crowd workers saw (cleanup-rss2017/README.md).
@@ -27,16 +40,36 @@ def corpus_world() -> OOState:
     return corpus_layout().initial_state()
 
 
-def lifted_examples(examples: Sequence[GroundingExample], world: OOState | None = None) -> list[LiftedExample]:
-    """Each example with its reward function lifted in ``world`` (the corpus's world by default)."""
+@dataclass(frozen=True)
+class MultiLevelCorpus:
+    """Where a corpus came from, its lifted examples (file order) and their label space."""
+
+    path: Path
+    examples: tuple[LiftedExample, ...]
+    labels: LabelSpace
+
+
+def load_multilevel_corpus(path: str | Path, world: OOState | None = None) -> MultiLevelCorpus:
+    """Read, check and lift a multi-level corpus (``world``: the corpus's world by default).
+
+    A label that is not a reward function of its level raises
+    :class:`~.reward_functions.LabelError`, one the world cannot lift a
+    :class:`~.lifting.BindingError`; both name file and line.
+    """
     world = corpus_world() if world is None else world
-    cache: dict[str, str] = {}
-    out = []
-    for ex in examples:
-        if ex.reward not in cache:
-            cache[ex.reward] = str(lift(ex.reward, world))
-        out.append(LiftedExample(ex.text, ex.level, cache[ex.reward]))
-    return out
+    listed = load_label_space(path)
+    known = {level: set(rewards) for level, rewards in listed.items()}
+    lifted: dict[str, str] = {}
+    examples = []
+    for example in load_parallel(path):
+        level, reward = reward_label(example, known)
+        if reward not in lifted:
+            try:
+                lifted[reward] = str(lift(reward, world))
+            except BindingError as err:
+                raise type(err)(f"{example.where}: {err}") from None
+        examples.append(LiftedExample(example.text, level, lifted[reward], example.where))
+    return MultiLevelCorpus(Path(path), tuple(examples), label_space_of(listed, examples, world))
 
 
 def label_space_of(label_space: dict[int, Sequence[str]], examples: Sequence[LiftedExample],

@@ -39,13 +39,12 @@ import torch
 from ..cache import cache_root
 from ..datasets import ICRA2018_CORPUS, RSS2017_CORPUS
 from ..planning.domains import cleanup_4room
-from .dataset import label_space_of, lifted_examples
+from .dataset import load_multilevel_corpus
 from .grounders import CLASSIFIER, FILE_KINDS, GROUNDER_KINDS, PARSER, SEQ2SEQ, Grounder, load_grounder
 from .ltl_corpus_gen import GENERATORS
 from .model_file import FORMAT_VERSION, ModelFileError, classifier_payload
 from .prediction import LiftedExample
 from .result import DEFAULT_THRESHOLD
-from .reward_functions import load_grounding_corpus, load_label_space
 from .seq2seq.training import TrainingConfig
 from .seq2seq.translator import LtlTranslator
 from .training import train_classifier
@@ -68,8 +67,8 @@ class ClassifierRecipe:
     seed: int = 0
 
     def data(self) -> tuple[list[LiftedExample], LabelSpace]:
-        examples = lifted_examples(load_grounding_corpus(RSS2017_CORPUS))
-        return examples, label_space_of(load_label_space(RSS2017_CORPUS), examples)
+        corpus = load_multilevel_corpus(RSS2017_CORPUS)
+        return list(corpus.examples), corpus.labels
 
     def steps(self) -> int:
         return 1 if self.model == "ibm2" else self.epochs

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -11,11 +11,13 @@ from .vocabulary import LabelSpace
 
 @dataclass(frozen=True)
 class LiftedExample:
-    """A training or test example for the classifiers: a command, its level and lifted reward function."""
+    """A training or test example for the classifiers: a command, its level and lifted reward function,
+    and where it came from (``file:line``, not compared)."""
 
     text: str
     level: int
     lifted: str
+    where: str = field(default="", compare=False)
 
 
 @dataclass(frozen=True)

@@ -12,13 +12,11 @@ function that level has.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Sequence
 
 from ..planning.task_spec import (AGENT_IN_REGION, AGENT_IN_ROOM, BLOCK_IN_REGION, BLOCK_IN_ROOM, Atom,
                                    RewardFunction, parse_reward_function)
-from .corpus import CorpusError, Example, load_parallel, read_lines
+from .corpus import CorpusError, Example, read_lines
 
 # Level-0 names of the functions that also exist at the higher levels (README of cleanup-rss2017).
 ACROSS_LEVELS = {AGENT_IN_ROOM: AGENT_IN_REGION, BLOCK_IN_ROOM: BLOCK_IN_REGION}
@@ -46,16 +44,6 @@ def across_levels(reward: str, level: int) -> str:
     return str(RewardFunction(tuple(Atom(ACROSS_LEVELS.get(a.function, a.function), a.args) for a in rf.atoms)))
 
 
-@dataclass(frozen=True)
-class GroundingExample:
-    """A command, the level it speaks at and the grounded reward function it names."""
-
-    text: str
-    level: int
-    reward: str
-    where: str
-
-
 def load_label_space(corpus: str | Path) -> dict[int, tuple[str, ...]]:
     """Every reward function per level from the ``Lk.commands`` files of a corpus directory (empty if none)."""
     folder = Path(corpus) if Path(corpus).is_dir() else Path(corpus).parent
@@ -74,24 +62,16 @@ def load_label_space(corpus: str | Path) -> dict[int, tuple[str, ...]]:
     return space
 
 
-def validate_reward_labels(examples: Iterable[Example], label_space: dict[int, Sequence[str]]) -> list[GroundingExample]:
-    """Check every label is a reward function of its group's level; the first bad one raises
-    :class:`LabelError` naming file and line. Levels without a listed label space are checked by grammar only."""
-    out = []
-    known = {level: set(labels) for level, labels in label_space.items()}
-    for ex in examples:
-        level = level_of(ex.group)
-        try:
-            reward = str(parse_reward_function(ex.label))
-        except ValueError as err:
-            raise LabelError(f"{ex.where}: {err}") from None
-        if level in known and reward not in known[level]:
-            raise LabelError(f"{ex.where}: unknown reward function {reward!r} at level {level} "
-                             f"(not among the {len(known[level])} listed in L{level}.commands)")
-        out.append(GroundingExample(ex.text, level, reward, ex.where))
-    return out
-
-
-def load_grounding_corpus(corpus: str | Path) -> list[GroundingExample]:
-    """A multi-level reward-function corpus (``L0.en``/``L0.ml``, ... and ``Lk.commands``), validated."""
-    return validate_reward_labels(load_parallel(corpus), load_label_space(corpus))
+def reward_label(example: Example, known: dict[int, set[str]]) -> tuple[int, str]:
+    """The level an example's group names and its label as a reward function of that level; a bad one
+    raises :class:`LabelError` naming file and line. ``known``: the listed reward functions per level
+    (levels without a list are checked by grammar only)."""
+    level = level_of(example.group)
+    try:
+        reward = str(parse_reward_function(example.label))
+    except ValueError as err:
+        raise LabelError(f"{example.where}: {err}") from None
+    if level in known and reward not in known[level]:
+        raise LabelError(f"{example.where}: unknown reward function {reward!r} at level {level} "
+                         f"(not among the {len(known[level])} listed in L{level}.commands)")
+    return level, reward

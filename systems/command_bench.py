@@ -20,10 +20,10 @@ from typing import Callable
 import numpy as np
 
 from ..datasets import RSS2017_CORPUS
-from ..grounding.dataset import label_space_of, lifted_examples
+from ..grounding.dataset import label_space_of, load_multilevel_corpus
 from ..grounding.grounders import ClassifierGrounder
 from ..grounding.lifting import BindingError, bind_goal
-from ..grounding.reward_functions import load_grounding_corpus, load_label_space
+from ..grounding.reward_functions import load_label_space
 from ..grounding.training import train_classifier
 from ..planning.task_spec import GoalSpec, parse_reward_function
 from .episode import run_episode
@@ -66,7 +66,7 @@ def start_state(scenario: Scenario):
 
 def draw_commands(scenario: Scenario, count: int, seed: int):
     """``count`` distinct L1/L2 corpus commands with realisable gold goals (seeded), and the rest of the corpus."""
-    examples = lifted_examples(load_grounding_corpus(RSS2017_CORPUS))
+    examples = load_multilevel_corpus(RSS2017_CORPUS).examples
     candidates = sorted({(e.text, e.level, e.lifted) for e in examples
                          if e.level in (1, 2) and realisable(scenario, e.lifted)})
     if len(candidates) < count:

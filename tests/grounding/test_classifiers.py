@@ -6,11 +6,10 @@ import pytest
 import torch
 
 from groundplan.grounding.classifiers import Hyperparameters
-from groundplan.grounding.dataset import label_space_of, lifted_examples
+from groundplan.grounding.dataset import load_multilevel_corpus
 from groundplan.grounding.grounder import ground_command
 from groundplan.grounding.ibm2 import IBM2Grounder
 from groundplan.grounding.model_file import FORMAT_VERSION, ModelFileError, load_classifier, save_classifier
-from groundplan.grounding.reward_functions import load_grounding_corpus, load_label_space
 from groundplan.grounding.training import train_classifier
 
 torch.set_num_threads(1)
@@ -18,8 +17,8 @@ torch.set_num_threads(1)
 
 @pytest.fixture
 def data(tiny_cleanup_corpus):
-    examples = lifted_examples(load_grounding_corpus(tiny_cleanup_corpus))
-    return examples, label_space_of(load_label_space(tiny_cleanup_corpus), examples)
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    return list(corpus.examples), corpus.labels
 
 
 def accuracy(model, examples):

@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from groundplan.grounding.corpus import CorpusError, find_parallel_files, load_parallel
-from groundplan.grounding.reward_functions import (LabelError, across_levels, load_grounding_corpus,
-                                                   parse_reward_function)
+from groundplan.grounding.dataset import load_multilevel_corpus
+from groundplan.grounding.reward_functions import LabelError, across_levels, parse_reward_function
 
 
 def test_en_ml_directory_groups_in_order(tiny_cleanup_corpus):
@@ -67,11 +67,11 @@ def test_unknown_reward_function_names_file_and_line(tiny_cleanup_corpus):
     lines[4] = "agentInRegion agent0 room7"
     ml.write_text("\n".join(lines) + "\n")
     with pytest.raises(LabelError, match=r"L2.ml:5: unknown reward function 'agentInRegion agent0 room7' at level 2"):
-        load_grounding_corpus(tiny_cleanup_corpus)
+        load_multilevel_corpus(tiny_cleanup_corpus)
     lines[4] = "flyTo moon"
     ml.write_text("\n".join(lines) + "\n")
     with pytest.raises(LabelError, match=r"L2.ml:5: 'flyTo' is not a reward function name"):
-        load_grounding_corpus(tiny_cleanup_corpus)
+        load_multilevel_corpus(tiny_cleanup_corpus)
 
 
 def test_reward_function_grammar_and_levels():
@@ -90,6 +90,28 @@ def test_the_shipped_corpus_loads_from_the_package():
 
     assert RSS2017_CORPUS.is_relative_to(Path(groundplan.__file__).parent)
     assert (RSS2017_CORPUS / "README.md").is_file() and (RSS2017_CORPUS.parent / "README.md").is_file()
-    examples = load_grounding_corpus(RSS2017_CORPUS)
+    examples = load_multilevel_corpus(RSS2017_CORPUS).examples
     assert len(examples) == 1309 + 872 + 866
     assert {e.level for e in examples} == {0, 1, 2}
+
+
+def test_one_pass_gives_lifted_examples_with_their_line_and_the_label_space(tiny_cleanup_corpus):
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    first = corpus.examples[0]
+    assert (first.text, first.level, first.lifted) == ("go up one step", 0, "goNorth")
+    assert first.where.endswith("L0.ml:1")
+    chair = next(e for e in corpus.examples if e.level == 2 and "chair" in e.text)
+    assert chair.lifted == "blockInRegion blockIsChair roomIsBlue"
+    assert (2, chair.lifted) in corpus.labels and len(corpus.labels) == 5 + 3 + 3
+
+
+def test_an_object_the_world_lacks_names_file_and_line(tiny_cleanup_corpus):
+    from groundplan.grounding.lifting import BindingError
+
+    (tiny_cleanup_corpus / "L2.commands").unlink()
+    ml = tiny_cleanup_corpus / "L2.ml"
+    lines = ml.read_text().splitlines()
+    lines[1] = "agentInRegion agent0 room9"
+    ml.write_text("\n".join(lines) + "\n")
+    with pytest.raises(BindingError, match=r"L2.ml:2: .*no object 'room9'"):
+        load_multilevel_corpus(tiny_cleanup_corpus)

@@ -5,15 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from groundplan.grounding.dataset import label_space_of, lifted_examples
+from groundplan.grounding.dataset import load_multilevel_corpus
 from groundplan.grounding.evaluation import cross_level, cross_validate, fold_indices
-from groundplan.grounding.reward_functions import load_grounding_corpus, load_label_space
 
 
 @pytest.fixture
 def data(tiny_cleanup_corpus):
-    examples = lifted_examples(load_grounding_corpus(tiny_cleanup_corpus))
-    return examples, label_space_of(load_label_space(tiny_cleanup_corpus), examples)
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    return list(corpus.examples), corpus.labels
 
 
 def test_folds_partition_and_follow_the_seed():

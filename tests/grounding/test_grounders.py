@@ -9,14 +9,13 @@ from typer.testing import CliRunner
 from groundplan.cli import app
 from groundplan.cache import CACHE_ENV
 from groundplan.grounding import default_models
-from groundplan.grounding.dataset import label_space_of, lifted_examples
+from groundplan.grounding.dataset import load_multilevel_corpus
 from groundplan.grounding.default_models import (DEFAULT_RECIPES, ClassifierRecipe, GrounderError, Seq2SeqRecipe,
                                                  default_grounder, default_model_path, grounder_for)
 from groundplan.grounding.grounders import ClassifierGrounder, Seq2SeqGrounder, load_grounder
 from groundplan.grounding.ltl_corpus_gen import generate_cleanup
 from groundplan.grounding.model_file import ModelFileError, save_classifier
 from groundplan.grounding.result import FormulaGrounding, GoalGrounding
-from groundplan.grounding.reward_functions import load_grounding_corpus, load_label_space
 from groundplan.grounding.seq2seq.training import TrainingConfig
 from groundplan.grounding.seq2seq.translator import LtlTranslator, save_translator
 from groundplan.planning.task_spec import FormulaSpec, GoalSpec
@@ -28,8 +27,8 @@ TINY_SEQ2SEQ = Seq2SeqRecipe(commands=120, epochs=1, hidden_size=16)
 def classifier_file(tmp_path, tiny_cleanup_corpus):
     from groundplan.grounding.training import train_classifier
 
-    examples = lifted_examples(load_grounding_corpus(tiny_cleanup_corpus))
-    labels = label_space_of(load_label_space(tiny_cleanup_corpus), examples)
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    examples, labels = list(corpus.examples), corpus.labels
     model = train_classifier("single-rnn", examples, labels, seed=0, epochs=30)
     return save_classifier(model, tmp_path / "classifier.pt", corpus="tiny")
 

@@ -9,9 +9,8 @@ import pytest
 import torch
 
 from groundplan.grounding.classifiers import Hyperparameters
-from groundplan.grounding.dataset import label_space_of, lifted_examples
+from groundplan.grounding.dataset import load_multilevel_corpus
 from groundplan.grounding.embeddings import SentenceEncoder
-from groundplan.grounding.reward_functions import load_grounding_corpus, load_label_space
 from groundplan.grounding.training import check_model_name, display_name, train_classifier
 from groundplan.grounding.vocabulary import tokenize
 
@@ -31,8 +30,8 @@ def fake_encoder(texts) -> SentenceEncoder:
 
 @pytest.fixture
 def data(tiny_cleanup_corpus):
-    examples = lifted_examples(load_grounding_corpus(tiny_cleanup_corpus))
-    return examples, label_space_of(load_label_space(tiny_cleanup_corpus), examples)
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    return list(corpus.examples), corpus.labels
 
 
 def test_names_and_settings():
