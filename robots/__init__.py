@@ -20,7 +20,13 @@ def _baxter() -> "RobotModule":
     return BaxterModule()
 
 
-ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot, "baxter": _baxter}
+def _movo() -> "RobotModule":
+    from .movo_module import MovoModule
+
+    return MovoModule()
+
+
+ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot, "baxter": _baxter, "movo": _movo}
 
 
 def robot_module(name: str) -> "RobotModule":

@@ -85,8 +85,17 @@ class CleanupParts:
 
     def add_perception(self, builder, plant, scene_graph, robot: RobotModule, model: RobotModel,
                        sensors: Mapping, seed: int):
-        """The overhead camera's detections (exported) and the grid projection; returns the projection."""
+        """The overhead camera's detections (exported) and the grid projection; returns the projection. A robot
+        that localises itself (a ``localisation`` sensor: its tag's detections, in a world without blocks) is
+        projected from that instead of the camera."""
         world = self.world
+        if "localisation" in sensors and not world.blocks:
+            self.detector = sensors["localisation"].get_system()
+            projection = builder.AddNamedSystem("projection", StateProjection(
+                world, AGENT, {robot.tag.tag_id: TrackedTag(AGENT, robot.tag.X_BT)}, self.detector.rate_hz,
+                self.detector.offset_s + 0.002))
+            builder.Connect(sensors["localisation"], projection.GetInputPort("detections"))
+            return projection
         X_block_tag = RigidTransform([0.0, 0.0, BLOCK_TAG_HEIGHT])
         tags = [FiducialTag(robot.tag.tag_id, model.base_body, robot.tag.X_BT, robot.tag.size,
                             model_instance=plant.GetModelInstanceName(model.instance))]
