@@ -59,17 +59,20 @@ def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 
 
 def _corpus(corpus: Optional[Path]):
     """The validated corpus examples (lifted) and its label space, or a clear error."""
-    from ..grounding.corpus import CorpusError
+    from ..grounding.corpus import CorpusError, corpus_warnings
     from ..grounding.dataset import load_multilevel_corpus
     from ..grounding.lifting import BindingError
+    from .seq2seq import print_blemishes
 
     path = corpus or DEFAULT_CORPUS
     if corpus is None and not path.exists():
         _fail(f"no corpus at the default {path}: pass --corpus DIR (or set ${CORPUS_ENV})")
     try:
-        loaded = load_multilevel_corpus(path)
+        with corpus_warnings() as found:
+            loaded = load_multilevel_corpus(path)
     except (CorpusError, BindingError) as err:
-        _fail(str(err))
+        _fail(str(err), code=2)
+    print_blemishes(found)
     return path, list(loaded.examples), loaded.labels
 
 
@@ -139,7 +142,7 @@ def train_grounding(
         try:
             vectors = load_glove(glove, vocabulary={w for e in examples for w in tokenize(e.text)})
         except EmbeddingError as err:
-            _fail(str(err))
+            _fail(str(err), code=2)
         console.print(f"word vectors: {len(vectors.words)} corpus words found in {glove} ({vectors.dim} dimensions)")
     _threads(threads)
     total = 1 if model == "ibm2" else (epochs or Hyperparameters().epochs)

@@ -61,15 +61,34 @@ def _check_attention(attention: str) -> None:
         raise typer.BadParameter(f"{attention!r} is not one of {', '.join(ATTENTIONS)}", param_hint="'--attention'")
 
 
-def _load_corpus(corpus: Path):
-    from ..grounding.corpus import CorpusError
-    from ..grounding.seq2seq.evaluation import load_ltl_corpus
+def print_blemishes(found) -> None:
+    """The corpus blemishes loading worked around (:mod:`groundplan.grounding.corpus`): the first few
+    with file and line, then the count of each kind."""
+    from ..grounding.corpus import blemish_counts
+
+    for warning in found[:5]:
+        console.print(f"[yellow]warning[/yellow]: {escape(str(warning))}", soft_wrap=True)
+    if found:
+        console.print("[yellow]corpus blemishes[/yellow]: " +
+                      ", ".join(f"{kind} {n}" for kind, n in blemish_counts(found).items()), soft_wrap=True)
+
+
+def _load_corpus(corpus: Path, propositions: Optional[str] = None):
+    """Commands, formulas and the declared propositions (``--propositions`` and ``NAME.props``), or exit 2."""
+    from ..grounding.corpus import CorpusError, corpus_warnings
+    from ..grounding.seq2seq.evaluation import corpus_propositions, load_ltl_corpus
+    from ..grounding.seq2seq.propositions import parse_propositions
 
     try:
-        examples = load_ltl_corpus(corpus)
+        with corpus_warnings() as found:
+            declared = corpus_propositions(corpus, parse_propositions(propositions or ""))
+            examples = load_ltl_corpus(corpus, declared)
     except CorpusError as err:
-        _fail(str(err))
-    return [e.text for e in examples], [e.label for e in examples]
+        _fail(str(err), code=2)
+    print_blemishes(found)
+    if declared:
+        console.print(f"declared propositions: {' '.join(declared)}")
+    return [e.text for e in examples], [e.label for e in examples], declared
 
 
 def _training(epochs: int, batch_size: int, seed: int):
@@ -95,6 +114,9 @@ BATCH = typer.Option(32, "--batch-size", min=1, metavar="N", help="Commands per 
 THREADS = typer.Option(1, "--threads", min=1, metavar="N", help="torch CPU threads.")
 GLOVE = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe-format word vectors for the encoder.")
 ENCODER = typer.Option(False, "--sentence-encoder", help="Frozen all-MiniLM-L6-v2 vectors of each word for the encoder.")
+PROPOSITIONS = typer.Option(None, "--propositions", "-p", metavar="A,B",
+                            help="Proposition names that win over operator letters (X, U, F, G: rooms in some "
+                                 "corpora); also read from NAME.props beside NAME.ml, one a line.")
 
 
 def train_seq2seq(
@@ -104,6 +126,7 @@ def train_seq2seq(
     epochs: int = EPOCHS, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
+    propositions: Optional[str] = PROPOSITIONS,
 ) -> None:
     """Train the GRU encoder-decoder on a whole corpus and save it (vocabularies, settings, weights)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -111,7 +134,7 @@ def train_seq2seq(
     from ..grounding.seq2seq.translator import LtlTranslator, save_translator
 
     _check_attention(attention)
-    commands, formulas = _load_corpus(corpus)
+    commands, formulas, declared = _load_corpus(corpus, propositions)
     embeddings = _embeddings(glove, sentence_encoder, seed)
     _threads(threads)
     console.print(f"training seq2seq ({attention} attention) on {len(commands)} commands, "
@@ -122,7 +145,7 @@ def train_seq2seq(
         task = progress.add_task("train", total=epochs, loss="—")
         translator = LtlTranslator.fit(commands, formulas, attention=attention,
                                        training=_training(epochs, batch_size, seed), embeddings=embeddings,
-                                       on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"))
+                                       declared=declared, on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"))
     console.print(f"trained in {_fmt_seconds(time.perf_counter() - start)} wall, "
                   f"{_fmt_seconds(time.process_time() - cpu_start)} CPU")
     save_translator(translator, out, corpus=str(corpus))
@@ -140,6 +163,7 @@ def eval_seq2seq(
     epochs: int = EPOCHS, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
+    propositions: Optional[str] = PROPOSITIONS,
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
 ) -> None:
     """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report."""
@@ -151,7 +175,7 @@ def eval_seq2seq(
     _check_attention(attention)
     if decoding not in DECODINGS:
         raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
-    commands, formulas = _load_corpus(corpus)
+    commands, formulas, declared = _load_corpus(corpus, propositions)
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
     embeddings = _embeddings(glove, sentence_encoder, seed)
@@ -167,7 +191,7 @@ def eval_seq2seq(
                       f"(trained in {_fmt_seconds(fold.train_seconds)}, CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
     result = cross_validate(commands, formulas, folds, runs, attention, _training(epochs, batch_size, seed), seed,
-                            on_fold=progress, embeddings=embeddings)
+                            on_fold=progress, embeddings=embeddings, declared=declared)
     wall = time.perf_counter() - start
     table = Table(title=f"exact match, {folds}-fold CV x {_runs_text(runs)} ({attention} attention)",
                   title_justify="left", box=box.SIMPLE_HEAD)
@@ -186,11 +210,13 @@ def eval_seq2seq(
     reports = {}
     for d in DECODINGS:
         indices, predictions = zip(*result.predictions(d))
-        reports[d] = error_report([commands[i] for i in indices], [formulas[i] for i in indices], predictions)
+        reports[d] = error_report([commands[i] for i in indices], [formulas[i] for i in indices], predictions,
+                                  declared=declared)
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
         data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
                 "seed": seed, "commands": len(commands), "distinct_formulas": len(set(formulas)), "decoding": decoding,
+                "declared_propositions": list(declared),
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()}}
@@ -223,7 +249,7 @@ def eval_seq2seq_unseen(
     trials: int = typer.Option(10, "--trials", "-n", min=1, metavar="N", help="Random splits per fraction."),
     epochs: int = EPOCHS, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed of the splits and the training."),
-    threads: int = THREADS,
+    threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
     plot: Path = typer.Option(Path("out/seq2seq/unseen.png"), "--plot", metavar="PATH", help="Where to save the plot."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write every trial's accuracy here."),
 ) -> None:
@@ -241,7 +267,7 @@ def eval_seq2seq_unseen(
     if not values or any(not 0.0 < v < 1.0 for v in values):
         raise typer.BadParameter(f"fractions must lie strictly between 0 and 1, got {fractions!r}",
                                  param_hint="'--fractions'")
-    commands, formulas = _load_corpus(corpus)
+    commands, formulas, declared = _load_corpus(corpus, propositions)
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
     _threads(threads)
@@ -250,7 +276,8 @@ def eval_seq2seq_unseen(
         console.print(f"[bold]{kind}[/bold] attention")
         curves[kind] = unseen_formula_experiment(
             commands, formulas, values, trials, kind, _training(epochs, batch_size, seed), seed,
-            on_trial=lambda f, t, a: console.print(f"  fraction {f:g} trial {t + 1}: {100 * a:.1f}%"))
+            on_trial=lambda f, t, a: console.print(f"  fraction {f:g} trial {t + 1}: {100 * a:.1f}%"),
+            declared=declared)
     table = Table(title=f"exact match on unseen formulas ({trials} trials, mean ± 95% CI)", title_justify="left",
                   box=box.SIMPLE_HEAD)
     table.add_column("fraction seen", justify="right")
@@ -302,7 +329,7 @@ def ltl_corpus(
         if not colours:
             raise typer.BadParameter("--expand needs --colour WORD=PROP (or --domain for its colours)",
                                      param_hint="'--colour'")
-        pairs = list(zip(*_load_corpus(expand)))
+        pairs = list(zip(*_load_corpus(expand)[:2]))
     else:
         pairs = [(p.command, p.formula) for p in GENERATORS[domain](count, seed=seed)]
     if expand is not None or expanded:

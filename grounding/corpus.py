@@ -5,12 +5,23 @@ The two layouts of DESIGN.md are accepted: ``X.en`` beside ``X.ml``, and
 function, an LTL formula in prefix notation, ...): checking that they mean
 something is a separate step (:mod:`groundplan.grounding.reward_functions`
 for reward functions), so the same loader serves every grounding model.
+
+Real corpora come with blemishes, and those are warned about
+(:class:`CorpusWarning`, file and line named) and counted, not fatal: bytes
+that are not UTF-8 (decoded with replacement characters), blank labels (the
+pair is skipped), CRLF line ends, a byte-order mark, blank lines at the end
+of a file. Structural errors stay errors (:class:`CorpusError`): no corpus
+files, a file without its partner, line counts that differ.
 """
 
 from __future__ import annotations
 
+import warnings
+from collections import Counter
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterator
 
 # (text suffix, label suffix): "X.en" pairs with "X.ml", "X_src.txt" with "X_tar.txt".
 LAYOUTS = ((".en", ".ml"), ("_src.txt", "_tar.txt"))
@@ -18,6 +29,41 @@ LAYOUTS = ((".en", ".ml"), ("_src.txt", "_tar.txt"))
 
 class CorpusError(ValueError):
     """A corpus that cannot be read; the message names the file (and line, where there is one)."""
+
+
+# Kinds of blemish, as counted in a summary.
+UNDECODABLE, BLANK_LABEL, CRLF, BOM, TRAILING_BLANK = (
+    "undecodable bytes replaced", "blank labels skipped", "CRLF files", "byte-order marks", "trailing blank lines")
+
+
+class CorpusWarning(UserWarning):
+    """A blemish in a corpus file that loading works around; ``kind`` is one of the kinds above."""
+
+    def __init__(self, message: str, kind: str):
+        super().__init__(message)
+        self.kind = kind
+
+
+def _blemish(message: str, kind: str) -> None:
+    warnings.warn(CorpusWarning(message, kind), stacklevel=3)
+
+
+@contextmanager
+def corpus_warnings() -> Iterator[list[CorpusWarning]]:
+    """Collect every :class:`CorpusWarning` raised inside the block (instead of printing them)."""
+    found: list[CorpusWarning] = []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CorpusWarning)
+        yield found
+        found.extend(w.message for w in caught if isinstance(w.message, CorpusWarning))
+    for w in caught:
+        if not isinstance(w.message, CorpusWarning):
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+
+
+def blemish_counts(found: list[CorpusWarning]) -> Counter:
+    """How many blemishes of each kind."""
+    return Counter(w.kind for w in found)
 
 
 @dataclass(frozen=True)
@@ -90,26 +136,55 @@ def _pair(folder: Path, group: str, text_suffix: str, label_suffix: str) -> Para
 
 
 def read_lines(path: Path) -> list[str]:
-    """The lines of a UTF-8 text file without their line ends; a bad byte is reported with its line."""
+    """The lines of a UTF-8 text file without their line ends (``\n`` or ``\r\n``).
+
+    A line with bytes that are not UTF-8 is decoded with replacement
+    characters and warned about with its line; so are CRLF line ends (once
+    per file) and a byte-order mark.
+    """
     try:
         data = path.read_bytes()
     except OSError as err:
         raise CorpusError(f"cannot read {path}: {err.strerror}") from None
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+        _blemish(f"{path}: starts with a UTF-8 byte-order mark (ignored)", BOM)
     lines = data.split(b"\n")
     if lines and lines[-1] == b"":
         lines.pop()
+    if any(raw.endswith(b"\r") for raw in lines):
+        _blemish(f"{path}: CRLF line ends (read as LF)", CRLF)
     out = []
     for number, raw in enumerate(lines, start=1):
+        raw = raw[:-1] if raw.endswith(b"\r") else raw
         try:
-            out.append(raw.decode("utf-8").rstrip("\r"))
+            out.append(raw.decode("utf-8"))
         except UnicodeDecodeError as err:
-            raise CorpusError(f"{path}:{number}: not UTF-8 text ({err.reason} at byte {err.start})") from None
+            out.append(raw.decode("utf-8", errors="replace"))
+            _blemish(f"{path}:{number}: not UTF-8 ({err.reason} at byte {err.start}); decoded with replacement "
+                     f"characters: {out[-1]!r}", UNDECODABLE)
     return out
 
 
+def _content_length(lines: list[str]) -> int:
+    """The number of lines up to the last one that is not blank."""
+    end = len(lines)
+    while end and not lines[end - 1].strip():
+        end -= 1
+    return end
+
+
 def load_pair(files: ParallelFiles) -> list[Example]:
-    """The examples of one file pair; unequal line counts or an empty label is an error naming file and line."""
+    """The examples of one file pair; unequal line counts are an error naming both files and where the
+    shorter ends (unless only blank lines at the end differ), a blank label skips its pair with a
+    warning naming file and line."""
     texts, labels = read_lines(files.text_path), read_lines(files.label_path)
+    if len(texts) != len(labels) and _content_length(texts) == _content_length(labels):
+        end = _content_length(texts)
+        for path, lines in ((files.text_path, texts), (files.label_path, labels)):
+            if len(lines) > end:
+                _blemish(f"{path}: {len(lines) - end} blank line(s) at the end (ignored)", TRAILING_BLANK)
+        texts, labels = texts[:end], labels[:end]
     if len(texts) != len(labels):
         shorter = files.text_path if len(texts) < len(labels) else files.label_path
         raise CorpusError(f"{files.text_path} has {len(texts)} lines but {files.label_path} has {len(labels)}: "
@@ -118,7 +193,9 @@ def load_pair(files: ParallelFiles) -> list[Example]:
     for number, (text, label) in enumerate(zip(texts, labels), start=1):
         label = " ".join(label.split())
         if not label:
-            raise CorpusError(f"{files.label_path}:{number}: empty label (for command {text.strip()!r})")
+            _blemish(f"{files.label_path}:{number}: blank label, command {' '.join(text.split())!r} skipped",
+                     BLANK_LABEL)
+            continue
         examples.append(Example(" ".join(text.split()), label, files.group, files.label_path, number))
     return examples
 
@@ -127,7 +204,7 @@ def load_parallel(path: str | Path) -> list[Example]:
     """Every example at ``path`` (see :func:`find_parallel_files`), groups in name order, lines in file order.
 
     Whitespace inside a line is normalised to single spaces; an empty command
-    is kept (it is a command a user could give), an empty label is an error.
+    is kept (it is a command a user could give), a blank label skips its pair.
     """
     examples: list[Example] = []
     for files in find_parallel_files(path):

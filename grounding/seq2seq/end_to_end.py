@@ -20,6 +20,7 @@ from ...planning.ltl.scenarios import LABELLED_SCENARIOS, labelled_scenario
 from ...planning.ltl.labelled import LabelledScenario
 from ...planning.task_spec import FormulaSpec
 from ..result import DEFAULT_THRESHOLD, FormulaGrounding
+from .propositions import parse_declared
 from .translator import LtlTranslator
 
 
@@ -43,7 +44,7 @@ def scenario_for(formula: Formula | str, name: Optional[str] = None) -> Labelled
 def ground_formula(translator: LtlTranslator, command: str, threshold: float = DEFAULT_THRESHOLD) -> FormulaGrounding:
     """The formula ``command`` names (constrained decoding) as a :class:`FormulaSpec`, with its probability."""
     ((formula, probability),) = translator.translate_scored([command], constrained=True)
-    parsed = parse_prefix(formula, translator.propositions)
+    parsed = parse_declared(formula, translator.declared, translator.propositions)
     return FormulaGrounding(command, FormulaSpec(parsed), probability, translator.known_fraction(command), threshold,
                             to_infix(parsed))
 

@@ -23,21 +23,26 @@ ERROR_CLASSES = ("invalid", "swapped atoms", "wrong atoms", "wrong structure")
 LENGTH_BUCKETS = ((0, 5), (6, 10), (11, 15), (16, 20), (21, None))
 
 
-def _skeleton(tokens: Sequence[str]) -> tuple[str, ...]:
-    return tuple(t if t in OPERATORS else "p" for t in tokens)
+def _operator(token: str, declared: Sequence[str]) -> bool:
+    return token in OPERATORS and token not in declared
 
 
-def classify_error(reference: str, prediction: str) -> str | None:
-    """The error class of ``prediction`` against ``reference``, or None when they are equal."""
+def _skeleton(tokens: Sequence[str], declared: Sequence[str]) -> tuple[str, ...]:
+    return tuple(t if _operator(t, declared) else "p" for t in tokens)
+
+
+def classify_error(reference: str, prediction: str, declared: Sequence[str] = ()) -> str | None:
+    """The error class of ``prediction`` against ``reference``, or None when they are equal
+    (``declared``: proposition names that win over operator letters)."""
     if prediction == reference:
         return None
-    if not is_valid_formula(prediction):
+    if not is_valid_formula(prediction, declared):
         return "invalid"
     ref, pred = reference.split(), prediction.split()
-    if _skeleton(ref) != _skeleton(pred):
+    if _skeleton(ref, declared) != _skeleton(pred, declared):
         return "wrong structure"
-    ref_atoms = [t for t in ref if t not in OPERATORS]
-    pred_atoms = [t for t in pred if t not in OPERATORS]
+    ref_atoms = [t for t in ref if not _operator(t, declared)]
+    pred_atoms = [t for t in pred if not _operator(t, declared)]
     return "swapped atoms" if Counter(ref_atoms) == Counter(pred_atoms) else "wrong atoms"
 
 
@@ -76,7 +81,7 @@ def _bucket(length: int) -> str:
 
 
 def error_report(commands: Sequence[str], references: Sequence[str], predictions: Sequence[str],
-                 examples_per_class: int = 5) -> ErrorReport:
+                 examples_per_class: int = 5, declared: Sequence[str] = ()) -> ErrorReport:
     """Classify every prediction and tabulate accuracy by command words and formula tokens."""
     if not len(commands) == len(references) == len(predictions):
         raise ValueError(f"{len(commands)} commands, {len(references)} references, {len(predictions)} predictions")
@@ -85,7 +90,7 @@ def error_report(commands: Sequence[str], references: Sequence[str], predictions
     command_buckets: dict[str, list[bool]] = {}
     formula_buckets: dict[int, list[bool]] = {}
     for command, reference, prediction in zip(commands, references, predictions):
-        kind = classify_error(reference, prediction)
+        kind = classify_error(reference, prediction, declared)
         if kind is not None:
             by_class[kind] += 1
             if len(examples[kind]) < examples_per_class:

@@ -17,36 +17,37 @@ from typing import Callable, Optional, Sequence
 
 import numpy as np
 
-from ...planning.ltl.formula import FormulaError, parse_prefix
-from ..corpus import CorpusError, Example, load_parallel
+from ..corpus import Example, load_parallel
+from .propositions import check_label, is_valid, sidecar_propositions
 from .training import TrainingConfig
 from .translator import LtlTranslator
 
 DECODINGS = ("constrained", "greedy")
 
 
-def load_ltl_corpus(path: str | Path) -> list[Example]:
-    """The parallel corpus at ``path`` (DESIGN.md formats) whose labels are prefix formulas.
+def corpus_propositions(path: str | Path, given: Sequence[str] = ()) -> tuple[str, ...]:
+    """The corpus's declared propositions: ``given`` (``--propositions``) and its ``NAME.props`` sidecars."""
+    return tuple(dict.fromkeys((*given, *sidecar_propositions(path))))
 
-    A label that does not parse is reported with its file, line and the
-    parser's message.
+
+def load_ltl_corpus(path: str | Path, propositions: Sequence[str] = ()) -> list[Example]:
+    """The parallel corpus at ``path`` (DESIGN.md formats) whose labels are prefix formulas, with
+    ``propositions`` and the corpus's sidecar names declared (:func:`corpus_propositions`).
+
+    A label that does not parse is reported with its file, line, the
+    parser's message and, when declaring operator letters as propositions
+    would make it parse, that fix.
     """
+    declared = corpus_propositions(path, propositions)
     examples = load_parallel(path)
     for example in examples:
-        try:
-            parse_prefix(example.label)
-        except FormulaError as error:
-            raise CorpusError(f"{example.where}: {example.label!r} is not a prefix LTL formula: {error}") from None
+        check_label(example.label, example.where, declared)
     return examples
 
 
-def is_valid_formula(text: str) -> bool:
-    """Whether ``text`` parses as one prefix formula."""
-    try:
-        parse_prefix(text)
-    except FormulaError:
-        return False
-    return True
+def is_valid_formula(text: str, declared: Sequence[str] = ()) -> bool:
+    """Whether ``text`` parses as one prefix formula (``declared`` names read as propositions)."""
+    return is_valid(text, declared)
 
 
 @dataclass(frozen=True)
@@ -59,12 +60,13 @@ class FoldResult:
     predictions: dict[str, tuple[str, ...]]
     train_seconds: float
     train_cpu_seconds: float
+    declared: tuple[str, ...] = ()
 
     def accuracy(self, references: Sequence[str], decoding: str) -> float:
         return float(np.mean([p == references[i] for p, i in zip(self.predictions[decoding], self.test_indices)]))
 
     def invalid_rate(self, decoding: str) -> float:
-        return float(np.mean([not is_valid_formula(p) for p in self.predictions[decoding]]))
+        return float(np.mean([not is_valid_formula(p, self.declared) for p in self.predictions[decoding]]))
 
 
 @dataclass
@@ -121,7 +123,8 @@ def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int 
             test_commands = [commands[i] for i in test]
             predictions = {d: tuple(translator.translate(test_commands, constrained=d == "constrained"))
                            for d in DECODINGS}
-            outcome = FoldResult(run, fold, tuple(int(i) for i in test), predictions, seconds, cpu_seconds)
+            outcome = FoldResult(run, fold, tuple(int(i) for i in test), predictions, seconds, cpu_seconds,
+                                 translator.declared)
             result.folds.append(outcome)
             if on_fold is not None:
                 on_fold(outcome, result)

@@ -10,7 +10,8 @@ force it once none are (dissertation ch. 5; Gopalan et al. RSS 2018 report
 invalid outputs of unconstrained greedy decoding, which this rules out).
 
 Operators and their arities are those of :mod:`groundplan.planning.ltl.formula`;
-every other target token is a leaf (a proposition or a constant).
+every other target token is a leaf (a proposition or a constant), and so is a
+declared proposition that shares an operator's letter (:mod:`.propositions`).
 """
 
 from __future__ import annotations
@@ -26,18 +27,23 @@ OPERATOR_ARITY = {**{op: 1 for op in UNARY}, **{op: 2 for op in BINARY}}
 
 @dataclass(frozen=True)
 class PrefixGrammar:
-    """Arity of every target token: operators from :data:`OPERATOR_ARITY`, propositions 0."""
+    """Arity of every target token: operators from :data:`OPERATOR_ARITY`, propositions (and ``declared``
+    names) 0."""
 
     vocabulary: Vocabulary
+    declared: tuple[str, ...] = ()
+
+    def arity(self, token: str) -> int:
+        return 0 if token in self.declared else OPERATOR_ARITY.get(token, 0)
 
     @property
     def propositions(self) -> tuple[str, ...]:
         """The non-operator target tokens: the corpus's propositions."""
-        return tuple(t for t in self.vocabulary.tokens[len(SPECIALS):] if t not in OPERATOR_ARITY)
+        return tuple(t for t in self.vocabulary.tokens[len(SPECIALS):] if self.arity(t) == 0)
 
     def arities(self) -> torch.Tensor:
         """Per target id: its arity, or -1 for the special tokens (never part of a formula)."""
-        values = [-1] * len(SPECIALS) + [OPERATOR_ARITY.get(t, 0) for t in self.vocabulary.tokens[len(SPECIALS):]]
+        values = [-1] * len(SPECIALS) + [self.arity(t) for t in self.vocabulary.tokens[len(SPECIALS):]]
         return torch.tensor(values, dtype=torch.long)
 
     def allowed(self, open_slots: torch.Tensor, remaining: torch.Tensor, arities: torch.Tensor) -> torch.Tensor:

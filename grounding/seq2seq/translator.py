@@ -16,12 +16,13 @@ from typing import Callable, Mapping, Optional, Sequence
 
 import torch
 
-from ...planning.ltl.formula import FormulaError, parse_prefix
+from ...planning.ltl.formula import FormulaError
 from ..model_file import FORMAT, FORMAT_VERSION, ModelFileError, read_model_file
 from .batching import source_batch
 from .decoding import decode_scored
 from .grammar import PrefixGrammar
 from .model import ModelConfig, Seq2Seq
+from .propositions import parse_declared
 from .training import EpochReport, TrainingConfig, train_model
 from .vocabulary import Vocabulary, tokenize_command, tokenize_formula
 
@@ -43,10 +44,11 @@ class LtlTranslator:
     model: Seq2Seq
     max_target_length: int
     training: TrainingConfig
+    declared: tuple[str, ...] = ()
 
     @property
     def grammar(self) -> PrefixGrammar:
-        return PrefixGrammar(self.target_vocabulary)
+        return PrefixGrammar(self.target_vocabulary, self.declared)
 
     @property
     def propositions(self) -> tuple[str, ...]:
@@ -56,13 +58,15 @@ class LtlTranslator:
     def fit(cls, commands: Sequence[str], formulas: Sequence[str], attention: str = "none",
             training: TrainingConfig = TrainingConfig(),
             embeddings: Optional[Callable[[Vocabulary], torch.Tensor]] = None,
-            on_epoch: Optional[Callable[[EpochReport], None]] = None, **architecture) -> "LtlTranslator":
+            on_epoch: Optional[Callable[[EpochReport], None]] = None, declared: Sequence[str] = (),
+            **architecture) -> "LtlTranslator":
         """Train on ``commands`` paired with prefix ``formulas``.
 
         ``embeddings`` maps the source vocabulary to a frozen embedding matrix
         (:mod:`.pretrained`); ``architecture`` overrides :class:`.ModelConfig`
         fields (``hidden_size`` ...). A malformed formula is refused, naming
-        its position in ``formulas``.
+        its position in ``formulas``. ``declared`` names are propositions even where they share an
+        operator's letter (:mod:`.propositions`); the model file keeps them.
         """
         if len(commands) != len(formulas):
             raise TrainingDataError(f"{len(commands)} commands but {len(formulas)} formulas")
@@ -70,13 +74,13 @@ class LtlTranslator:
             raise TrainingDataError("no training pairs")
         for number, formula in enumerate(formulas, start=1):
             try:
-                parse_prefix(formula)
+                parse_declared(formula, declared)
             except FormulaError as error:
                 raise TrainingDataError(f"formula {number} ({formula!r}): {error}") from None
         targets = [tokenize_formula(f) for f in formulas]
         sources = [tokenize_command(c) for c in commands]
         source_vocabulary, target_vocabulary = Vocabulary.build(sources), Vocabulary.build(targets)
-        if not PrefixGrammar(target_vocabulary).propositions:
+        if not PrefixGrammar(target_vocabulary, tuple(declared)).propositions:
             raise TrainingDataError("the formulas use no proposition")
         pretrained = embeddings(source_vocabulary) if embeddings is not None else None
         config = ModelConfig(len(source_vocabulary), len(target_vocabulary), attention=attention,
@@ -88,7 +92,7 @@ class LtlTranslator:
         train_model(model, [source_vocabulary.encode(s) for s in sources],
                     [target_vocabulary.encode(t) for t in targets], training, on_epoch)
         return cls(source_vocabulary, target_vocabulary, model,
-                   max(len(t) for t in targets) + TARGET_LENGTH_MARGIN, training)
+                   max(len(t) for t in targets) + TARGET_LENGTH_MARGIN, training, tuple(declared))
 
     def translate(self, commands: Sequence[str], constrained: bool = True, batch_size: int = 256) -> list[str]:
         """The formula for each command; ``constrained`` guarantees well-formed output."""
@@ -120,7 +124,8 @@ class LtlTranslator:
             "vocabulary": list(self.source_vocabulary.tokens),
             "labels": list(self.target_vocabulary.tokens),
             "hyperparameters": {"model": self.model.config.to_dict(), "training": self.training.to_dict(),
-                                "max_target_length": self.max_target_length},
+                                "max_target_length": self.max_target_length,
+                                "declared_propositions": list(self.declared)},
             "weights": self.model.state_dict(),
         }
 
@@ -135,7 +140,8 @@ class LtlTranslator:
             model.load_state_dict(payload["weights"])
             model.eval()
             return cls(Vocabulary(tuple(payload["vocabulary"])), Vocabulary(tuple(payload["labels"])), model,
-                       int(hyperparameters["max_target_length"]), TrainingConfig.from_dict(hyperparameters["training"]))
+                       int(hyperparameters["max_target_length"]), TrainingConfig.from_dict(hyperparameters["training"]),
+                       tuple(str(p) for p in hyperparameters.get("declared_propositions", ())))
         except (KeyError, TypeError, ValueError, RuntimeError) as error:
             raise ModelFileError(f"{path}: inconsistent {KIND} model file ({type(error).__name__}: {error})") from None
 

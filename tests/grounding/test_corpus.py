@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from groundplan.grounding.corpus import CorpusError, find_parallel_files, load_parallel
+from groundplan.grounding.corpus import (BLANK_LABEL, BOM, CRLF, TRAILING_BLANK, UNDECODABLE, CorpusError,
+                                        blemish_counts, corpus_warnings, find_parallel_files, load_parallel)
 from groundplan.grounding.dataset import load_multilevel_corpus
 from groundplan.grounding.reward_functions import LabelError, across_levels, parse_reward_function
 
@@ -35,13 +36,27 @@ def test_mismatched_line_counts_name_both_files(tmp_path):
         load_parallel(tmp_path)
 
 
-def test_empty_label_and_bad_bytes_name_the_line(tmp_path):
-    (tmp_path / "L0.en").write_text("a\nb\n")
-    (tmp_path / "L0.ml").write_text("goNorth\n   \n")
-    with pytest.raises(CorpusError, match=r"L0.ml:2: empty label"):
-        load_parallel(tmp_path)
-    (tmp_path / "L0.ml").write_bytes(b"goNorth\ngo\xffSouth\n")
-    with pytest.raises(CorpusError, match=r"L0.ml:2: not UTF-8"):
+def test_blemishes_are_warned_with_file_and_line_and_counted(tmp_path):
+    (tmp_path / "L0.en").write_bytes(b"a\r\nb\r\nc caf\xe9\r\nd\r\n")
+    (tmp_path / "L0.ml").write_bytes(b"\xef\xbb\xbfgoNorth\r\n   \r\ngoSouth\r\ngoEast\r\n\r\n\r\n")
+    with corpus_warnings() as found:
+        examples = load_parallel(tmp_path)
+    assert [(e.text, e.label, e.line) for e in examples] == [
+        ("a", "goNorth", 1), ("c caf\ufffd", "goSouth", 3), ("d", "goEast", 4)]
+    counts = blemish_counts(found)
+    assert counts == {CRLF: 2, BLANK_LABEL: 1, UNDECODABLE: 1, BOM: 1, TRAILING_BLANK: 1}
+    messages = " ".join(str(w) for w in found)
+    assert "L0.ml:2: blank label, command 'b' skipped" in messages and "L0.en:3: not UTF-8" in messages
+
+
+def test_blank_lines_only_at_the_end_of_one_file_differ_still_structural_otherwise(tmp_path):
+    (tmp_path / "L0.en").write_text("a\nb\n\n")
+    (tmp_path / "L0.ml").write_text("goNorth\ngoSouth\n")
+    with corpus_warnings() as found:
+        assert len(load_parallel(tmp_path)) == 2
+    assert blemish_counts(found) == {TRAILING_BLANK: 1}
+    (tmp_path / "L0.en").write_text("a\nb\nc\n")
+    with pytest.raises(CorpusError, match="has 3 lines but"):
         load_parallel(tmp_path)
 
 

@@ -58,16 +58,16 @@ def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
 
 def test_clear_errors(tmp_path, tiny_cleanup_corpus):
     result = invoke("eval", "grounding", "--corpus", str(tmp_path / "nowhere"))
-    assert result.exit_code == 1 and "neither a corpus directory" in result.output
+    assert result.exit_code == 2 and "neither a corpus directory" in result.output
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "gpt")
     assert result.exit_code == 2 and "unknown model 'gpt'" in result.output
     result = invoke("ground", "--model", str(tmp_path / "missing.pt"), "hello")
     assert result.exit_code == 2 and "does not exist" in result.output
     (tmp_path / "bad.txt").write_text("chair 1 2\nroom 1\n")
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--glove", str(tmp_path / "bad.txt"))
-    assert result.exit_code == 1 and "bad.txt:2: word 'room' has 1 components" in result.output
+    assert result.exit_code == 2 and "bad.txt:2: word 'room' has 1 components" in result.output
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "-m", "ibm2", "--glove", str(tmp_path / "bad.txt"))
     assert result.exit_code == 2 and "has none" in result.output
     (tiny_cleanup_corpus / "L1.ml").write_text("agentInRegion agent0 room0\n")
     result = invoke("eval", "grounding", "--corpus", str(tiny_cleanup_corpus))
-    assert result.exit_code == 1 and "L1.en has 9 lines but" in result.output
+    assert result.exit_code == 2 and "L1.en has 9 lines but" in result.output
