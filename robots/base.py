@@ -45,11 +45,18 @@ class TagMount:
 
 @dataclass(frozen=True)
 class LidarMount:
-    """A planar LIDAR on body ``body`` at ``height`` m above its frame, configured by the scenario's ``lidar``
-    section (rays, field of view, range, noise, rate); the station builds it."""
+    """A planar LIDAR on body ``body`` at ``height`` m above its frame and ``forward`` m ahead of it, configured
+    by the scenario's ``lidar`` section (rays, field of view, range, noise, rate; ``rate_hz``, when set, is the
+    robot's own sensor rate and wins); the station builds it."""
 
     body: str
     height: float
+    forward: float = 0.0
+    rate_hz: float | None = None
+
+    def X_BS(self) -> RigidTransform:
+        """The sensor's pose in the body's frame."""
+        return RigidTransform([self.forward, 0.0, self.height])
 
 
 class RobotModule(ABC):
@@ -60,6 +67,8 @@ class RobotModule(ABC):
     control_rate_hz: float
     command_size: int
     tag: TagMount
+    hand: str | None = None
+    """The body of the robot's working hand (a scripted person keeps clear of it), or None."""
 
     @abstractmethod
     def fits(self, world: "World") -> str | None:
@@ -89,6 +98,13 @@ class RobotModule(ABC):
     def add_sensors(self, builder: "DiagramBuilder", plant: "MultibodyPlant", scene_graph, model: RobotModel,
                     scenario: "Scenario", seed: int) -> Mapping[str, "OutputPort"]:
         """Add any other sensors of the robot (cameras); returns their outputs by exported name."""
+        return {}
+
+    def add_estimators(self, builder: "DiagramBuilder", plant: "MultibodyPlant", model: RobotModel,
+                       scenario: "Scenario", sensors: Mapping[str, "OutputPort"], lidars: Mapping[str, Any], seed: int,
+                       meshcat=None) -> Mapping[str, "OutputPort"]:
+        """Estimators on the robot's sensors (after its LIDARs, ``lidars`` by name): their outputs by exported
+        name. ``localisation`` (detections of the robot's tag) replaces the world's overhead camera."""
         return {}
 
     @abstractmethod

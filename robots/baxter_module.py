@@ -28,7 +28,7 @@ from pydrake.systems.primitives import MatrixGain
 
 from .base import RobotModel, RobotModule
 from .baxter_arm import HOME, X_WBASE, ArmPlanner, arm_planner_for, top_down
-from .baxter_model import ARM_JOINTS, CAMERA_BODY, FINGER_JOINTS, FINGER_OPEN, add_baxter, filter_self_collisions
+from .baxter_model import ARM_JOINTS, CAMERA_BODY, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, add_baxter, filter_self_collisions
 from .baxter_skills import COMMAND_SIZE, PERIOD_S, TableGeometry, skill_factories
 from .skills import SkillTable
 
@@ -121,6 +121,7 @@ class BaxterModule(RobotModule):
     control_rate_hz = 1.0 / PERIOD_S
     command_size = COMMAND_SIZE
     tag = None
+    hand = HAND_FRAME
 
     def __init__(self) -> None:
         self._driver: BaxterDriver | None = None

@@ -101,6 +101,7 @@ class PhasedSkill(Skill):
         self.world, self.geometry, self.seed = world, geometry, seed
         self.phases, self.poses = tuple(phases), dict(poses or {})
         self.block, self.to_bin = block, to_bin
+        self.repeats_while_asked = block is None  # a moved block is only known where it is after the next scan
         self._index, self._follow, self._hold, self._until = 0, None, None, 0.0
         self.failure = None
 

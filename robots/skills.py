@@ -52,6 +52,9 @@ class Skill(ABC):
     failure: str | None = None
     completes_after_goal = False
     """True for a skill that finishes its motion even once the planner's goal holds (a one-cell grid move)."""
+    repeats_while_asked = True
+    """False for a skill whose effect the robot can only see after it looks again (a pick and place): once
+    done, it is not started again for the same leaf, and the robot holds still until the planner's leaf changes."""
 
     @abstractmethod
     def step(self, obs: Observation) -> tuple[tuple[float, ...], SkillStatus]:

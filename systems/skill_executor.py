@@ -5,7 +5,8 @@ Inputs ``leaf_subtask`` (an :class:`Invocation` from the planner) and
 (:mod:`groundplan.robots.skills`), looked up by the leaf's node name. A new
 leaf starts its skill; a skill that finishes while the planner still asks
 for the same leaf (the abstract state has not changed yet) starts again from
-where things are; a one-cell grid step finishes its move even after its
+where things are, unless it says it must not (``Skill.repeats_while_asked``:
+a pick and place whose effect is only seen on the next scan); a one-cell grid step finishes its move even after its
 goal cell is reached (``Skill.completes_after_goal``). A running skill is
 committed to (Algorithm 1 executes a subtask until it terminates): a new
 leaf replaces it only once it ends or
@@ -50,6 +51,7 @@ class ExecutorMemory:
     starts: int = 0
     consecutive_failures: int = 0
     retry_at: float = 0.0
+    finished: bool = False
     block_regions: dict = field(default_factory=dict)
     pending: list[PendingPlan] = field(default_factory=list)
     frozen: tuple | None = None
@@ -119,9 +121,9 @@ class SkillExecutor(LeafSystem):
         if leaf is not None and obs is not None:
             regions = {n: self._region_of(p[0], p[1]) for n, p in obs.objects.items()}
             if leaf != memory.leaf and not (memory.skill is not None and regions == memory.block_regions):
-                memory.leaf, memory.skill, memory.recovering = leaf, None, False
+                memory.leaf, memory.skill, memory.recovering, memory.finished = leaf, None, False, False
                 memory.consecutive_failures, memory.retry_at = 0, 0.0
-            if memory.skill is None and now >= memory.retry_at:
+            if memory.skill is None and now >= memory.retry_at and not memory.finished:
                 recover = (self._recovery is not None and memory.consecutive_failures > 0
                            and memory.consecutive_failures % 3 == 0)
                 memory.skill = self._recovery(leaf, obs, self._seed) if recover else self._new_skill(leaf, obs, memory)
@@ -140,6 +142,7 @@ class SkillExecutor(LeafSystem):
                         memory.retry_at = now + self._retry_delay
                     elif not memory.recovering:
                         memory.consecutive_failures = 0
+                        memory.finished = not memory.skill.repeats_while_asked
                     memory.skill, memory.recovering = None, False
         elif leaf is None and memory.skill is not None and memory.skill.completes_after_goal and obs is not None:
             command, status = memory.skill.step(obs)

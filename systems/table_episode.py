@@ -3,7 +3,9 @@
 The scripted person of dissertation 5.3.2: a seeded draw of ``blocks`` of the
 world's tagged blocks (any colours), each put down at a random free spot of
 the reveal area, the first after :data:`FIRST_PLACE_S` and each next one a
-random gap later (uniform in ``gap_s``; she waits while the area has no room). The station runs the instruction
+random gap later (uniform in ``gap_s``; she waits while the area has no room,
+and never puts a block within :data:`HAND_CLEARANCE` of the robot's hand while
+it is low over the table). The station runs the instruction
 throughout; the episode ends once the last block has been put down and every
 block is off the table (in the bin or the aside area), or at ``max_sim_s``.
 
@@ -31,6 +33,10 @@ from .tabletop_scene import block_pose, place_block
 FIRST_PLACE_S = 1.0
 MIN_SPACING = 0.07
 """A new block is put down at least this far (m, centre to centre) from every block on the table."""
+HAND_CLEARANCE = 0.12
+"""A new block is put down at least this far (m, in the table plane) from the robot's hand when the hand is
+less than :data:`HAND_LOW` above the table."""
+HAND_LOW = 0.30
 
 
 @dataclass
@@ -62,13 +68,16 @@ class TableEpisode:
         return self.sim_s / self.wall_s if self.wall_s > 0 else math.inf
 
 
-def _free_spot(world, rng: np.random.Generator, taken: list[np.ndarray]) -> tuple[float, float] | None:
-    """A random spot of the reveal area clear of ``taken``; None when the person finds none (she waits)."""
+def _free_spot(world, rng: np.random.Generator, taken: list[np.ndarray],
+               hand: np.ndarray | None = None) -> tuple[float, float] | None:
+    """A random spot of the reveal area clear of ``taken`` (and of ``hand``, a point in the table plane);
+    None when the person finds none (she waits)."""
     xmin, ymin, xmax, ymax = world.reveal.bounds
     m = 0.75 * world.block_size
     for _ in range(200):
         x, y = rng.uniform(xmin + m, xmax - m), rng.uniform(ymin + m, ymax - m)
-        if all(math.hypot(x - p[0], y - p[1]) >= MIN_SPACING for p in taken):
+        if all(math.hypot(x - p[0], y - p[1]) >= MIN_SPACING for p in taken) and (
+                hand is None or math.hypot(x - hand[0], y - hand[1]) >= HAND_CLEARANCE):
             return float(x), float(y)
     return None
 
@@ -89,6 +98,15 @@ class Person:
     def done(self) -> bool:
         return len(self.revealed) == len(self.chosen)
 
+    def _low_hand(self, plant_context) -> np.ndarray | None:
+        """Where the robot's hand is, when it is low over the table."""
+        hand = self.station.robot.hand
+        if hand is None:
+            return None
+        plant = self.station.plant
+        p = plant.EvalBodyPoseInWorld(plant_context, plant.GetBodyByName(hand)).translation()
+        return p if p[2] < self.station.world.table.z + HAND_LOW else None
+
     def step(self, root_context) -> None:
         """Put the next block down if it is due and the reveal area has room."""
         now = root_context.get_time()
@@ -99,7 +117,7 @@ class Person:
         block = self.chosen[len(self.revealed)]
         taken = [block_pose(plant, plant_context, b).translation() for b in self.chosen[:len(self.revealed)]]
         spot = _free_spot(world, self.rng, [p for p in taken if area_of(world, p[0], p[1]) not in
-                                            (BIN_AREA, ASIDE_AREA)])
+                                            (BIN_AREA, ASIDE_AREA)], self._low_hand(plant_context))
         if spot is None:
             return
         place_block(plant, plant_context, block, world, *spot, float(self.rng.uniform(-math.pi / 4, math.pi / 4)))

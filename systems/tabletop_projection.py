@@ -18,7 +18,9 @@ of :mod:`groundplan.planning.domains.pick_place`:
   skills (:attr:`TabletopState.workspace_block`); none while the gripper has
   closed since the last scan (the table must be looked at again);
 - ``aside``: the colours in the aside area; ``just_binned``: the colour of
-  the block that entered the bin last, until the next block is revealed.
+  the block that entered the bin last, until the next block is revealed (so
+  never beside a workspace block, as in the domain). A block seen in the air
+  (in the hand) is on no part of the table: its record is dropped.
 
 Output ``projected`` (a :class:`~.state_projection.ProjectedState`): the
 blocks' planar poses (x, y, yaw), the base's pose as the agent's, the arm's
@@ -40,8 +42,9 @@ from .tabletop_world import TabletopWorld
 
 MATCH_RADIUS = 0.03
 """A block seen without its tag within this distance (m) of a known block is that block."""
-GRIPPER_CLOSED = 0.016
-"""A finger nearer than this to closed (m) means the gripper closed on something."""
+GRIPPER_CLOSED = 0.019
+"""A finger nearer than this to closed (m) means the gripper has closed (open is 0.0208; holding a 4 cm block,
+0.0165-0.017; on nothing, 0)."""
 TABLE, BIN_AREA, ASIDE_AREA = "table", "bin", "aside"
 UNREAD_AS = "red"
 """The colour the domain state gives a block whose colour the camera could not read (no tag, no clear
@@ -132,9 +135,13 @@ class TabletopProjection(LeafSystem):
         """Update the records with one scan: matched or new blocks, table blocks gone from the view dropped."""
         records, seen = memory.records, set()
         was_binned = {n for n, r in records.items() if r.area == BIN_AREA}
+        aloft = self._world.table.z + 2 * self._world.block_size
         for obs in observations:
             area = area_of(self._world, obs.p_W[0], obs.p_W[1])
-            if area is None:
+            if obs.tag_id is not None and obs.p_W[2] > aloft:  # in the hand: on no part of the table
+                records.pop(f"block{obs.tag_id}", None)
+                continue
+            if area is None or obs.p_W[2] > aloft:
                 continue
             name = f"block{obs.tag_id}" if obs.tag_id is not None else self._nearest(records, obs.p_W)
             if name is None:
@@ -175,7 +182,7 @@ class TabletopProjection(LeafSystem):
         symbolic = PickPlaceState(
             pending=bool(pending), workspace=(workspace.colour or UNREAD_AS) if workspace else None,
             aside=frozenset(r.colour or UNREAD_AS for r in records.values() if r.area == ASIDE_AREA),
-            just_binned=memory.just_binned)
+            just_binned=memory.just_binned if workspace is None else None)  # the domain forgets it on a reveal
         poses = {n: np.array([r.p_W[0], r.p_W[1], r.yaw]) for n, r in records.items()}
         poses[self._agent] = np.zeros(3)
         seen = {n: r.seen_at for n, r in records.items()}

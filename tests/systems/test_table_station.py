@@ -112,6 +112,23 @@ def test_a_block_of_unreadable_colour_counts_as_red_and_a_vanished_table_block_i
     assert p.update(0.2).state.symbolic.workspace is None
 
 
+def test_a_grip_on_a_block_counts_as_closed_a_held_block_is_off_the_table_and_a_reveal_ends_just_binned(world):
+    p = Projection(world)
+    z = world.table.z + world.block_size / 2
+    p.scan([_observation("green", [world.reveal.x, world.reveal.y, z])], 1)
+    assert p.update(0.1).state.workspace_block == "block4"
+    p.joints(0.0167)  # the fingers closed on a 4 cm block (not on nothing)
+    assert p.update(0.2).state.symbolic.pending
+    p.joints(FINGER_OPEN)
+    p.scan([_observation("green", [world.bin.x, world.bin.y, z + 0.2])], 2)  # seen over the bin, still in the hand
+    held = p.update(0.3).state.symbolic
+    assert held.workspace is None and held.just_binned is None and "block4" not in p.update(0.4).poses
+    p.scan([_observation("green", [world.bin.x, world.bin.y, z], tag_id=4),
+            _observation("blue", [world.reveal.x, world.reveal.y, z], tag_id=5)], 3)
+    revealed = p.update(0.5).state.symbolic  # binned and a new block revealed in one look: a domain state
+    assert revealed == PickPlaceState(workspace="blue")
+
+
 def test_the_standing_planner_bins_green_sets_red_aside_and_refuses_an_unsatisfiable_formula():
     planner = PickPlaceFormulaPlanner()
     spec = parse_formula_spec(pick_place.ALL_BUT_RED, PROPS)
