@@ -110,14 +110,17 @@ def build_station(scenario: Scenario, meshcat: Meshcat | None = None, seed: int 
 
     command_port = robot.add_drivers(builder, plant, model)
     sensors = dict(robot.add_sensors(builder, plant, scene_graph, model, scenario, seed))
+    lidars = {}
     for name, mount in robot.lidar_mounts(scenario).items():
         cfg = scenario.lidar
         spec = LidarSpec(fov_deg=cfg.fov_deg, rays=cfg.rays, range_max=cfg.range_max, noise_std=cfg.noise_std,
-                         rate_hz=cfg.rate_hz, phase_s=SENSOR_PHASE_S, height=mount.height)
+                         rate_hz=mount.rate_hz or cfg.rate_hz, phase_s=SENSOR_PHASE_S, height=mount.height)
         body = plant.GetBodyByName(mount.body, model.instance)
-        lidar = builder.AddNamedSystem(f"lidar_{name}", PlanarLidar(plant, scene_graph, body, spec=spec, seed=seed))
+        lidars[name] = lidar = builder.AddNamedSystem(f"lidar_{name}", PlanarLidar(
+            plant, scene_graph, body, X_BS=mount.X_BS(), spec=spec, seed=seed))
         builder.Connect(scene_graph.get_query_output_port(), lidar.GetInputPort("geometry_query"))
         sensors[name] = lidar.GetOutputPort("ranges")
+    sensors.update(robot.add_estimators(builder, plant, model, scenario, sensors, lidars, seed, meshcat))
     for name, port in sensors.items():
         builder.ExportOutput(port, name)
 
