@@ -119,12 +119,14 @@ def move_block_if_due(station: Station, root_context) -> float | None:
 def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshcat: Meshcat | None = None,
                 realtime: bool = False, specs: Sequence[TaskSpec] | None = None, record_html: str | None = None,
                 on_stack: Callable[[float, tuple[str, ...]], None] | None = None,
-                station: Station | None = None, on_task: Callable[[int, TaskSpec], None] | None = None) -> EpisodeReport:
+                station: Station | None = None, on_task: Callable[[int, TaskSpec], None] | None = None,
+                on_end: Callable[[object], None] | None = None) -> EpisodeReport:
     """Simulate ``scenario`` until its task (or each of ``specs`` in turn, in the same simulation) ends.
 
     ``realtime`` paces the simulation to wall clock; plans then arrive when
     the worker finishes them, otherwise at their modelled sim-time latency
-    (deterministic). ``record_html`` writes a self-contained Meshcat replay.
+    (deterministic). ``record_html`` writes a self-contained Meshcat replay; ``on_end(context)`` sees the
+    final root Context (what the station's systems logged).
     """
     if perturb and scenario.perturbation is None:
         scenario = scenario.replace(perturbation=Perturbation())
@@ -186,6 +188,8 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
         station.visualizer.PublishRecording()
         with open(record_html, "w") as f:
             f.write(station.meshcat.StaticHtml())
+    if on_end is not None:
+        on_end(context)
     memory = station.planner.memory(context)
     executor = station.executor.memory(context)
     last = results[-1]
