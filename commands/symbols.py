@@ -40,15 +40,16 @@ def progress_bar(title: str, total: int):
         yield lambda: progress.advance(task)
 
 
-def corridor_scenarios(names: str):
-    """The corridor scenarios named (comma-separated); a bad name or a non-corridor world exits 2."""
+def corridor_scenarios(names: str, robot: Optional[str] = None):
+    """The corridor scenarios named (comma-separated), with ``robot`` swapped in; a bad name or a non-corridor
+    world exits 2."""
     from ..systems.scenario import load_scenario
     from ..systems.world import ScenarioError
 
     out = []
     for name in [n.strip() for n in names.split(",") if n.strip()]:
         try:
-            scenario = load_scenario(name)
+            scenario = load_scenario(name, robot=robot)
         except ScenarioError as err:
             fail(str(err), 2)
         if scenario.world_data.corridor_map is None or not scenario.behaviours:
@@ -64,22 +65,28 @@ def start_of(scenario) -> tuple[float, float, float]:
 
 
 def record_set(scenarios, per_behaviour: int, out: Path, seed: int, count: Optional[int] = None,
-               part: str = "train", progress=None) -> int:
-    """Record demonstrations round-robin over behaviours and worlds into ``out``; returns how many."""
-    from ..planning.domains.corridor import BEHAVIOURS
+               part: str = "train", progress=None, robot: str = "turtlebot") -> int:
+    """Record ``robot``'s demonstrations round-robin over its behaviours and the worlds into ``out``; returns
+    how many."""
     from ..symbols.demos import save_demo
     from ..symbols.language import InstructionGenerator
     from ..symbols.recorder import Route, record_demo
+    from ..symbols.robots import demo_robot
 
+    profile = demo_robot(robot)
+    behaviours = profile.behaviours
     rng = np.random.default_rng(seed)
     generator = InstructionGenerator(seed=seed)
-    total = count if count is not None else per_behaviour * len(BEHAVIOURS)
+    total = count if count is not None else per_behaviour * len(behaviours)
     for k in range(total):
-        behaviour = BEHAVIOURS[k % len(BEHAVIOURS)]
-        scenario = scenarios[(k // len(BEHAVIOURS)) % len(scenarios)]
+        behaviour = behaviours[k % len(behaviours)]
+        scenario = scenarios[(k // len(behaviours)) % len(scenarios)]
+        if behaviour not in scenario.behaviours:
+            fail(f"{scenario.source}: behaviours: the {robot}'s {behaviour!r} is not written down", 2)
         goal = scenario.behaviours[behaviour]
         demo = record_demo(scenario.world_data.corridor_map, Route(start_of(scenario), goal.straight_m, goal.turn_deg),
-                           behaviour, generator.draw(behaviour, part, rng), f"demo_{k:04d}", rng)
+                           behaviour, generator.draw(behaviour, part, rng), f"demo_{k:04d}", rng,
+                           profile.scanner, profile.expert)
         save_demo(demo, out)
         if progress is not None:
             progress()
@@ -96,7 +103,7 @@ def load_demos_or_exit(folder: Path):
 
 
 def record_demos(
-    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The demonstrating robot (turtlebot)."),
+    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The demonstrating robot (turtlebot, movo)."),
     worlds: str = typer.Option(TRAINING_WORLDS, "--worlds", metavar="W1,W2", help="Corridor scenarios to record in."),
     per_behaviour: int = typer.Option(6, "--per-behaviour", "-n", min=1, metavar="N", help="Demonstrations per behaviour."),
     count: Optional[int] = typer.Option(None, "--count", min=1, metavar="N",
@@ -109,13 +116,17 @@ def record_demos(
     commands_per_behaviour: int = typer.Option(6, "--commands-per-behaviour", min=1, metavar="N"),
     seed: int = seed_option(0),
 ) -> None:
-    """Record demonstrations: a scripted, noisy expert drives the five behaviours while LIDAR and twist are logged.
+    """Record demonstrations: a scripted, noisy expert drives the robot's five behaviours while LIDAR and twist are logged.
 
     Writes NAME.npz (observations, t_observations, actions, t_actions), NAME.txt
     (the instruction) and NAME.label.json (behaviour and phase ends, for scoring
-    only). The expert is a kinematic unicycle with the Turtlebot's limits,
-    scanned by the same numpy LIDAR model and wall segments the Drake world
-    is built from. With --check, validate a folder instead (exit 2 naming the bad file).
+    only). The expert is a kinematic base with the robot's limits and rates
+    (turtlebot: a unicycle, twist 20 Hz, LIDAR 30 Hz; movo: holonomic, twist
+    45 Hz with (v_x, omega) logged, front LIDAR 15 Hz; its behaviours
+    intersection_left intersection_right inplace_left inplace_right
+    intersection, 15 each over the 5 training worlds' starts for the published
+    75), scanned by the same numpy LIDAR model and wall segments the Drake
+    world is built from. With --check, validate a folder instead (exit 2 naming the bad file).
     """
     if check is not None:
         demos = load_demos_or_exit(check)
@@ -125,32 +136,41 @@ def record_demos(
                       f"{demos[0].actions.shape[1]} wide at {np.median([d.action_rate_hz for d in demos]):.1f} Hz; "
                       f"labelled behaviours: {', '.join(behaviours) or 'none'}")
         return
-    if robot != "turtlebot":
-        fail(f"--robot {robot}: demonstrations are recorded for the turtlebot (the Movo follows)", 2)
+    profile = robot_or_exit(robot)
     if out is None:
         fail("--out DIR is required (or --check DIR to validate a folder)", 2)
     if out.exists() and any(out.glob("*.npz")):
         fail(f"--out {out} already holds demonstrations; choose an empty folder", 2)
-    scenarios = corridor_scenarios(worlds)
-    from ..planning.domains.corridor import BEHAVIOURS
-
-    total = count if count is not None else per_behaviour * len(BEHAVIOURS)
-    with progress_bar("recording demonstrations", total) as advance:
-        record_set(scenarios, per_behaviour, out, seed, count, progress=advance)
+    scenarios = corridor_scenarios(worlds, robot)
+    total = count if count is not None else per_behaviour * len(profile.behaviours)
+    with progress_bar(f"recording the {robot}'s demonstrations", total) as advance:
+        record_set(scenarios, per_behaviour, out, seed, count, progress=advance, robot=robot)
     console.print(f"wrote {total} demonstrations to {out} ({', '.join(s.name for s in scenarios)})")
     if commands_out is not None:
-        write_commands(commands_out, commands_per_behaviour, seed)
+        write_commands(commands_out, commands_per_behaviour, seed, profile.behaviours)
         console.print(f"wrote test-phrasing commands to {commands_out}")
 
 
-def write_commands(path: Path, per_behaviour: int, seed: int) -> Path:
-    """``command<TAB>behaviour`` lines of test phrasings (never used for training demonstrations)."""
+def robot_or_exit(name: str):
+    """The symbol pipeline's description of robot ``name`` (:mod:`groundplan.symbols.robots`); unknown: exit 2."""
+    from ..symbols.robots import demo_robot
+
+    try:
+        return demo_robot(name)
+    except KeyError as err:
+        fail(f"--robot: {err.args[0]}", 2)
+
+
+def write_commands(path: Path, per_behaviour: int, seed: int, behaviours: Optional[tuple] = None) -> Path:
+    """``command<TAB>behaviour`` lines of test phrasings (never used for training demonstrations), for
+    ``behaviours`` (default: the Turtlebot's five)."""
     from ..planning.domains.corridor import BEHAVIOURS
     from ..symbols.language import InstructionGenerator
 
     rng = np.random.default_rng(seed + 1)
     generator = InstructionGenerator(seed=seed)
-    lines = [f"{c}\t{b}" for b in BEHAVIOURS for c in generator.draw_distinct(b, "test", per_behaviour, rng)]
+    lines = [f"{c}\t{b}" for b in behaviours or BEHAVIOURS
+             for c in generator.draw_distinct(b, "test", per_behaviour, rng)]
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -158,7 +178,7 @@ def write_commands(path: Path, per_behaviour: int, seed: int) -> Path:
 
 def read_commands(path: Path) -> list[tuple[str, str]]:
     """``command<TAB>behaviour`` lines; a bad line exits 2 naming the file and line."""
-    from ..planning.domains.corridor import BEHAVIOURS
+    from ..planning.domains.corridor import ALL_BEHAVIOURS
 
     if not path.is_file():
         fail(f"--commands {path}: no such file", 2)
@@ -169,8 +189,8 @@ def read_commands(path: Path) -> list[tuple[str, str]]:
         parts = line.split("\t")
         if len(parts) != 2 or not parts[0].strip():
             fail(f"{path}:{number}: expected 'command<TAB>behaviour', got {line!r}", 2)
-        if parts[1].strip() not in BEHAVIOURS:
-            fail(f"{path}:{number}: behaviour {parts[1].strip()!r} is none of {', '.join(BEHAVIOURS)}", 2)
+        if parts[1].strip() not in ALL_BEHAVIOURS:
+            fail(f"{path}:{number}: behaviour {parts[1].strip()!r} is none of {', '.join(ALL_BEHAVIOURS)}", 2)
         out.append((parts[0].strip(), parts[1].strip()))
     if not out:
         fail(f"{path}: no commands", 2)
@@ -180,9 +200,13 @@ def read_commands(path: Path) -> list[tuple[str, str]]:
 def train_symbols(
     demos: Path = typer.Option(..., "--demos", "-d", metavar="DIR", help="Folder of demonstrations (record-demos)."),
     out: Path = output_file_option(..., "--out", "-o", metavar="MODEL", help="Model file to write."),
+    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME",
+                              help="Whose demonstrations (turtlebot, movo): its scanner, features and defaults."),
     kernel: str = typer.Option("rbf", "--kernel", metavar="KIND", help="One-class SVM kernel: rbf, or sigmoid (published)."),
-    eps: float = typer.Option(4.0, "--eps", min=0.0, metavar="M", help="DBSCAN eps on the end scans (metres, 270-D)."),
-    min_skill_s: float = typer.Option(1.0, "--min-skill-s", min=0.0, metavar="S", help="Minimum skill length (0.5 on the Movo)."),
+    eps: Optional[float] = typer.Option(None, "--eps", min=0.0, metavar="E",
+                                        help="DBSCAN eps on the end scans' features (turtlebot: 4, metres, 270-D; movo: 200, cm, forward 90 degrees; published 88)."),
+    min_skill_s: Optional[float] = typer.Option(None, "--min-skill-s", min=0.0, metavar="S",
+                                                help="Minimum skill length (turtlebot 1.0, movo 0.5)."),
     epochs: int = typer.Option(40, "--epochs", min=1, metavar="N", help="Translator training epochs."),
     glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe vectors for the translator."),
     seed: int = seed_option(0),
@@ -191,14 +215,12 @@ def train_symbols(
     """Learn skills, symbols and the translator from demonstrations (unsupervised; labels only score)."""
     import torch
 
-    from ..grounding.seq2seq.training import TrainingConfig
-    from ..symbols.classifiers import SymbolConfig
-    from ..symbols.hmm import StickyHmmConfig
     from ..symbols.model import save_symbol_model
-    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+    from ..symbols.pipeline import train_symbol_model
 
     if kernel not in ("rbf", "sigmoid"):
         fail(f"--kernel must be rbf or sigmoid, not {kernel!r}", 2)
+    profile = robot_or_exit(robot)
     torch.set_num_threads(1)
     loaded = load_demos_or_exit(demos)
     embeddings = None
@@ -208,10 +230,10 @@ def train_symbols(
         if not glove.is_file():
             fail(f"--glove {glove}: no such file", 2)
         embeddings = glove_embeddings(glove, seed)
-    config = PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=SymbolConfig(eps=eps, kernel=kernel),
-                            training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed), min_skill_s=min_skill_s)
+    config = pipeline_config(profile, seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs)
     with console.status("training") as status:
-        model, report = train_symbol_model(loaded, config, embeddings=embeddings, on_stage=status.update)
+        model, report = train_symbol_model(loaded, config, profile.scanner, embeddings=embeddings,
+                                           on_stage=status.update)
     save_symbol_model(model, out, str(demos))
     summary = describe_training(loaded, model, report)
     console.print(f"saved {out}")
@@ -219,7 +241,22 @@ def train_symbols(
         write_json(json_path, summary, {"seed": seed})
 
 
-def describe_training(demos, model, report) -> dict:
+def pipeline_config(profile, seed: int, kernel: str = "rbf", eps: Optional[float] = None,
+                    min_skill_s: Optional[float] = None, epochs: int = 40):
+    """The pipeline's configuration for ``profile``'s robot, with any of its defaults overridden."""
+    import dataclasses
+
+    from ..grounding.seq2seq.training import TrainingConfig
+    from ..symbols.hmm import StickyHmmConfig
+    from ..symbols.pipeline import PipelineConfig
+
+    symbols = dataclasses.replace(profile.symbols, kernel=kernel, **({} if eps is None else {"eps": eps}))
+    return PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=symbols,
+                          training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed),
+                          min_skill_s=profile.min_skill_s if min_skill_s is None else min_skill_s)
+
+
+def describe_training(demos, model, report, published_symbols: Optional[int] = 4) -> dict:
     """Print the skills, symbols, merge log and scores of a training run; returns them as a dict."""
     from ..symbols.pipeline import report_f1
 
@@ -238,7 +275,7 @@ def describe_training(demos, model, report) -> dict:
                       f"{record.second_in_first:.0%} inliers -> {'merged' if record.merged else 'kept apart'}")
     f1, ari = report_f1(demos, report), report.adjusted_rand()
     console.print(f"segmentation boundary F1 (within 3 steps) {f1:.3f}; symbols {report.symbol_count} "
-                  f"(published: 4); ARI against the true end places {ari:.3f}; "
+                  f"(published: {published_symbols}); ARI against the true end places {ari:.3f}; "
                   + ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items()))
     for behaviour, sequence in sorted(model.references.items()):
         console.print(f"  {behaviour}: {' -> '.join(sequence)}")
@@ -252,7 +289,9 @@ def register(apps: Apps) -> None:
     apps.root.command("record-demos", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan record-demos --robot turtlebot --per-behaviour 30 --out out/symbols/demos150[/cyan]\n\n"
+        "  [cyan]groundplan record-demos --robot movo --per-behaviour 15 --out out/symbols/movo75[/cyan]\n\n"
         "  [cyan]groundplan record-demos --check my_demos/[/cyan]"))(record_demos)
     apps.train.command("symbols", epilog=(
         "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan train symbols --demos out/symbols/demos150 --out out/symbols/model150.pt[/cyan]"))(train_symbols)
+        "  [cyan]groundplan train symbols --demos out/symbols/demos150 --out out/symbols/model150.pt[/cyan]\n\n"
+        "  [cyan]groundplan train symbols --robot movo --demos out/symbols/movo75 --out out/symbols/movo75.pt[/cyan]"))(train_symbols)

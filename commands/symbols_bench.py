@@ -25,25 +25,35 @@ from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
 from .options import output_dir_option, output_file_option, seed_option
-from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training, progress_bar, record_set,
-                      start_of, write_commands, read_commands)
+from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training, pipeline_config,
+                      progress_bar, record_set, robot_or_exit, start_of, write_commands, read_commands)
 
 
-def drake_run(scenario, spec, seed: int):
-    """One symbol sequence run by the Drake station from the scenario's start: (final pose, report)."""
+def drake_run(scenario, spec, seed: int, localisation_errors: Optional[list] = None):
+    """One symbol sequence run by the Drake station from the scenario's start: (final pose, report); a robot that
+    localises itself appends its estimate's position error at every scan to ``localisation_errors``."""
     from ..systems.episode import run_episode
+    from ..systems.station import build_station
 
-    report = run_episode(scenario, seed=seed, specs=[spec])
+    station = build_station(scenario, seed=seed)
+    report = run_episode(scenario, seed=seed, specs=[spec], station=station, on_end=(
+        None if localisation_errors is None else lambda context: localisation_errors.extend(localiser_errors(station, context))))
     return tuple(float(v) for v in report.trajectory[-1][1:4]), report
 
 
-def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -> dict:
+def localiser_errors(station, context) -> list[float]:
+    """The localiser's position error at every scan of a run (none for a robot without one)."""
+    systems = {s.get_name(): s for s in station.diagram.GetSystems()}
+    return [float(e) for e in systems["localiser"].errors(context)] if "localiser" in systems else []
+
+
+def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, robot: str = "turtlebot") -> dict:
     """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs."""
     from ..robots import robot_module
     from ..symbols.evaluation import map_success, success_table, unseen_phrasing_accuracy
     from ..symbols.evaluation import MapRun
 
-    footprint = robot_module("turtlebot").footprint
+    footprint = robot_module(robot).footprint
     worlds = {s.name: (s.world_data.corridor_map, start_of(s), {b: g.region() for b, g in s.behaviours.items()})
               for s in scenarios}
     accuracy, per_behaviour = unseen_phrasing_accuracy(model.translator.translate, pairs, model.references)
@@ -53,10 +63,10 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -
               "map_success_rate": table["success_rate"], "map_per_world": table["per_world"],
               "map_per_behaviour": table["per_behaviour"], "runs": len(runs)}
     limit = len(runs) if drake is None else min(drake, len(runs))
-    drake_runs = []
+    drake_runs, errors = [], []
     if limit:
         by_name = {s.name: s for s in scenarios}
-        wall0 = time.perf_counter()
+        wall0, sim_total, wall_total = time.perf_counter(), 0.0, 0.0
         with progress_bar("Drake station runs", limit) as advance:
             for run in runs[:limit]:
                 scenario = by_name[run.world]
@@ -66,7 +76,8 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -
                                              False, None, "no symbol"))
                     advance()
                     continue
-                end, report = drake_run(scenario, spec, seed)
+                end, report = drake_run(scenario, spec, seed, errors)
+                sim_total, wall_total = sim_total + report.sim_s, wall_total + report.wall_s
                 ok = scenario.behaviours[run.behaviour].region().holds(*end)
                 drake_runs.append(MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
                                          ok, end, report.reason))
@@ -75,7 +86,13 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int) -
         result.update({"drake_runs": limit, "drake_success_rate": drake_table["success_rate"],
                        "drake_per_world": drake_table["per_world"], "drake_per_behaviour": drake_table["per_behaviour"],
                        "drake_wall_s": time.perf_counter() - wall0,
-                       "drake_failures": [vars(r) for r in drake_runs if not r.success]})
+                       "drake_failures": [vars(r) for r in drake_runs if not r.success],
+                       "drake_realtime_factor": sim_total / wall_total if wall_total > 0 else float("nan")})
+        if errors:
+            result.update({"localisation_error_m_median": float(np.median(errors)),
+                           "localisation_error_m_p95": float(np.percentile(errors, 95)), "localisation_scans": len(errors)})
+            console.print(f"ICP localisation: position error median {np.median(errors) * 100:.1f} cm, p95 "
+                          f"{np.percentile(errors, 95) * 100:.1f} cm over {len(errors)} scans")
         headline = drake_table
     else:
         headline = table
@@ -99,6 +116,7 @@ def eval_symbols(
     model_path: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A symbols model file (train symbols)."),
     commands: Path = typer.Option(..., "--commands", "-c", metavar="FILE", help="Lines command<TAB>behaviour."),
     worlds: str = typer.Option(UNSEEN_WORLDS, "--worlds", metavar="W1,W2,W3", help="Corridor scenarios to run in."),
+    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The robot the model was trained on (turtlebot, movo)."),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
     seed: int = seed_option(0),
@@ -108,8 +126,9 @@ def eval_symbols(
 
     Every run is planned on the map (symbol regions by the ray caster) and,
     for the first --drake pairs (all by default), executed by the real Drake
-    station: the Turtlebot, its LIDAR and overhead camera, the symbol planner
-    and OMPL + ruckig navigation. Exit 1 if no run succeeds.
+    station: the robot (the Turtlebot with its LIDAR and overhead camera, or
+    the Movo localising itself by ICP on its LIDAR), the symbol planner and
+    OMPL + ruckig navigation. Exit 1 if no run succeeds.
     """
     import torch
 
@@ -121,9 +140,10 @@ def eval_symbols(
         model = load_symbol_model(model_path)
     except ModelFileError as err:
         fail(str(err), 2)
+    robot_or_exit(robot)
     pairs = read_commands(commands)
-    scenarios = corridor_scenarios(worlds)
-    result = evaluate_on_maps(model, pairs, scenarios, drake, seed)
+    scenarios = corridor_scenarios(worlds, robot)
+    result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot)
     if json_path is not None:
         write_json(json_path, result, {"seed": seed})
         console.print(f"wrote {json_path}")
@@ -142,36 +162,54 @@ def region_share(model, scenarios) -> float:
     return float(np.mean(shares))
 
 
-def compare_kernels(folder: Path, pairs, scenarios, seed: int) -> dict:
+def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
     """The published sigmoid kernel against the RBF default on the same demonstrations: how much of each unseen
     map the symbols cover, and success planned on the map."""
-    from ..symbols.classifiers import SymbolConfig
+    import dataclasses
+
     from ..symbols.demos import load_demos
     from ..symbols.pipeline import PipelineConfig, train_symbol_model
 
     demos = load_demos(folder)
     out = {}
     for kernel in ("rbf", "sigmoid"):
+        config = PipelineConfig(symbols=dataclasses.replace(profile.symbols, kernel=kernel), min_skill_s=profile.min_skill_s)
         with console.status(f"training with the {kernel} kernel"):
-            model, _ = train_symbol_model(demos, PipelineConfig(symbols=SymbolConfig(kernel=kernel)))
+            model, _ = train_symbol_model(demos, config, profile.scanner)
         console.rule(f"one-class SVM kernel {kernel}")
-        result = evaluate_on_maps(model, pairs, scenarios, 0, seed)
+        result = evaluate_on_maps(model, pairs, scenarios, 0, seed, profile.name)
         out[kernel] = {"map_success_rate": result["map_success_rate"], "region_share": region_share(model, scenarios)}
         console.print(f"{kernel}: symbols fire on {out[kernel]['region_share']:.1%} of a map's free poses on average")
     return out
 
 
+DEFAULT_OUT = Path("out/symbols")
+PUBLISHED_SYMBOLS = {"turtlebot": 4, "movo": 5}
+"""How many symbols the dissertation's DBSCAN found (7.4)."""
+
+
 def bench_symbols(
-    out: Path = output_dir_option(Path("out/symbols"), "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
-    sizes: str = typer.Option("26,150", "--sizes", metavar="N1,N2", help="Demonstration set sizes."),
+    out: Path = output_dir_option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
+    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME",
+                              help="turtlebot, or movo (its own behaviours, 75 demonstrations, ICP localisation, a 45 Hz paced test)."),
+    sizes: Optional[str] = typer.Option(None, "--sizes", metavar="N1,N2",
+                                        help="Demonstration set sizes (turtlebot: 26,150; movo: 75)."),
     folds: int = typer.Option(5, "--folds", min=2, metavar="K"),
     runs: int = typer.Option(5, "--runs", min=1, metavar="R"),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Drake station runs for the largest set (default all 90; 0: map only)."),
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, metavar="S",
+                                       help="Sim seconds of the paced rate test (movo; 0: skip)."),
     seed: int = seed_option(0),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
 ) -> None:
-    """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots."""
+    """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots.
+
+    With --robot movo: the Movo's five behaviours (75 demonstrations by
+    default), its Drake runs localised by ICP (localisation_error_m_median),
+    and a paced rate test of its diagram (twist 45 Hz, LIDAR 15 Hz;
+    --rate-seconds, jitter and rate_test.deadline_misses in the JSON).
+    """
     import shutil
 
     import torch
@@ -184,26 +222,33 @@ def bench_symbols(
     from ..symbols.plots import plot_regions, plot_segments
     from ..symbols.segmentation import ruptures_f1
 
+    profile = robot_or_exit(robot)
     torch.set_num_threads(1)
-    training, unseen = corridor_scenarios(TRAINING_WORLDS), corridor_scenarios(UNSEEN_WORLDS)
-    commands_file = write_commands(out / "commands.tsv", 6, seed)
+    training, unseen = corridor_scenarios(TRAINING_WORLDS, robot), corridor_scenarios(UNSEEN_WORLDS, robot)
+    if out == DEFAULT_OUT and robot != "turtlebot":
+        out = out / robot
+    commands_file = write_commands(out / "commands.tsv", 6, seed, profile.behaviours)
     pairs = read_commands(commands_file)
-    counts = [int(n) for n in sizes.split(",")]
+    try:
+        counts = [int(n) for n in (sizes or ("26,150" if robot == "turtlebot" else str(profile.demonstrations))).split(",")]
+    except ValueError:
+        fail(f"--sizes {sizes!r}: give comma-separated whole numbers", 2)
     results = {}
     for n in counts:
         folder = out / f"demos{n}"
         shutil.rmtree(folder, ignore_errors=True)
         t0 = time.perf_counter()
-        record_set(training, 0, folder, seed, count=n)
+        record_set(training, 0, folder, seed, count=n, robot=robot)
         record_s = time.perf_counter() - t0
         demos = load_demos(folder)
         t0 = time.perf_counter()
         with console.status(f"training on {n} demonstrations") as status:
-            model, report = train_symbol_model(demos, PipelineConfig(), on_stage=status.update)
+            model, report = train_symbol_model(demos, pipeline_config(profile, seed), profile.scanner,
+                                               on_stage=status.update)
         train_s = time.perf_counter() - t0
         save_symbol_model(model, out / f"model{n}.pt", str(folder))
         console.rule(f"{n} demonstrations")
-        entry = describe_training(demos, model, report)
+        entry = describe_training(demos, model, report, PUBLISHED_SYMBOLS.get(robot))
         entry.update({"record_s": record_s, "pipeline_s": train_s, "ruptures_f1": ruptures_f1(demos)})
         console.print(f"change-point baseline (ruptures, binary segmentation, L2): boundary F1 {entry['ruptures_f1']:.3f}")
         t0 = time.perf_counter()
@@ -214,14 +259,14 @@ def bench_symbols(
                       "cross_validation_s": time.perf_counter() - t0})
         console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published 52.8% +- 4.6 on 26)")
         largest = n == max(counts)
-        entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed)
+        entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot)
         plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
         for scenario in unseen:
             poses, fires = symbol_regions(model, scenario.world_data.corridor_map)
             plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
                          start_of(scenario))
         results[str(n)] = entry
-    kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed)
+    kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed, profile)
     table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
                   "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
     for n, e in results.items():
@@ -232,9 +277,54 @@ def bench_symbols(
                       f"{u['drake_success_rate']:.1%}" if "drake_success_rate" in u else "-", f"{e['pipeline_s']:.0f}")
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
+    payload = {"robot": robot, "sizes": results, "kernels": kernels}
+    if robot != "turtlebot" and rate_seconds > 0:
+        payload["rate_test"] = symbol_rate_test(unseen[0], model, pairs, rate_seconds, seed)
     if json_path is not None:
-        write_json(json_path, {"sizes": results, "kernels": kernels}, {"seed": seed})
+        write_json(json_path, payload, {"seed": seed})
         console.print(f"wrote {json_path}")
+
+
+def symbol_rate_test(scenario, model, pairs, seconds: float, seed: int) -> dict:
+    """The robot's whole station paced at real-time rate 1.0 for ``seconds`` while it follows instructions (the
+    scenario's behaviours' commands in turn): every command timed at the robot's control rate."""
+    from ..systems.rate_harness import run_paced, with_command_logger
+    from ..systems.station import build_station
+
+    station = build_station(scenario, seed=seed)
+    rate_hz = station.robot.control_rate_hz
+    paced, logger = with_command_logger(station.diagram, "command", 1.0 / rate_hz)
+    context = paced.CreateDefaultContext()
+    specs = [model.ground(command).spec for command, _ in pairs]
+    specs = [s for s in specs if s.symbols]
+    queue = list(specs)
+    paced.GetInputPort("task").FixValue(context, queue.pop(0))
+    station.set_blocking(context, False)
+    done = []
+
+    def next_task(root) -> None:
+        memory = station.planner.memory(root)
+        if memory.done and memory.spec is not None and queue:
+            done.append(memory.success)
+            station.set_blocking(root, False)
+            paced.GetInputPort("task").FixValue(root, queue.pop(0))
+
+    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=next_task)
+    jitter = report.jitter_ms()
+    lidar = station.diagram.GetSubsystemByName("lidar_ranges")
+    result = {"sim_seconds": seconds, "control_rate_hz": rate_hz, "lidar_rate_hz": lidar.spec.rate_hz,
+              "commands": report.publications, "jitter_ms": jitter, "deadline_misses": report.deadline_misses,
+              "achieved_realtime_rate": report.measured_realtime_factor, "tasks_finished": len(done),
+              "tasks_succeeded": int(sum(done))}
+    table = Table("commands", "jitter ms", "jitter p99 ms", "jitter max ms", "deadline misses", "achieved rate",
+                  "tasks done", box=box.SIMPLE_HEAVY,
+                  title=f"paced rate test: {seconds:.0f} s at real-time rate 1.0, twist {rate_hz:.0f} Hz, LIDAR "
+                        f"{lidar.spec.rate_hz:.0f} Hz", caption="jitter: |wall-clock interval - period|; a deadline "
+                        "miss: a command later than one period behind its wall-clock schedule")
+    table.add_row(str(report.publications), f"{jitter['median']:.2f}", f"{jitter['p99']:.2f}", f"{jitter['max']:.2f}",
+                  str(report.deadline_misses), f"{report.measured_realtime_factor:.3f}", f"{int(sum(done))}/{len(done)}")
+    console.print(table)
+    return result
 
 
 def register(apps: Apps) -> None:
@@ -245,4 +335,5 @@ def register(apps: Apps) -> None:
     apps.bench.command("symbols", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench symbols --json out/symbols/bench.json[/cyan]\n\n"
-        "  [cyan]groundplan bench symbols --sizes 26 --drake 0[/cyan]"))(bench_symbols)
+        "  [cyan]groundplan bench symbols --sizes 26 --drake 0[/cyan]\n\n"
+        "  [cyan]groundplan bench symbols --robot movo --json out/bench/symbols-movo.json[/cyan]"))(bench_symbols)

@@ -3,7 +3,8 @@
 Per skill, the scans at its segments' ends are clustered by DBSCAN
 (scikit-learn; ``min_samples`` 5 as published, ``eps`` for our features:
 ranges in metres, misses and everything beyond ``feature_range`` at that
-limit, so a place is told by its local geometry); each cluster gets a
+limit, so a place is told by its local geometry; on the Movo the forward
+90 degrees of the scan, in centimetres, as :mod:`.robots` describes); each cluster gets a
 one-class SVM (gamma ``1 / (D var(X))`` from the variance of the skill's
 end scans, on scans centred on the cluster's mean). The published sigmoid
 kernel is an option, but on our scans its symbols fire on 77% of an unseen
@@ -32,12 +33,18 @@ from ..planning.motion.raycast import clip_misses
 
 @dataclass(frozen=True)
 class SymbolConfig:
+    """``crop_deg``: learn on the forward ``crop_deg`` of a ``scan_fov_deg`` scan (0: all of it, the Turtlebot;
+    90 on the Movo, as published); ``feature_scale``: the features' unit per metre (100: centimetres)."""
+
     feature_range: float = 2.0
     eps: float = 4.0
     min_samples: int = 5
     kernel: str = "rbf"
     nu: float = 0.1
     merge_inlier: float = 0.85
+    crop_deg: float = 0.0
+    scan_fov_deg: float = 270.0
+    feature_scale: float = 1.0
 
 
 @dataclass
@@ -102,7 +109,7 @@ def learn_symbols(end_scans: np.ndarray, skills: np.ndarray, config: SymbolConfi
     with its mutual inlier shares; symbols of different skills never merge:
     a symbol is reached by running its own skill).
     """
-    features = clip_misses(end_scans, config.feature_range)
+    features = symbol_features(end_scans, config)
     assignment = np.full(len(features), "", dtype=object)
     symbols: list[Symbol] = []
     merges: list[MergeRecord] = []
@@ -144,7 +151,14 @@ def _merge_groups(skill: int, groups: list[np.ndarray], features: np.ndarray, co
 
 
 def symbol_features(scans: np.ndarray, config: SymbolConfig) -> np.ndarray:
-    return clip_misses(scans, config.feature_range)
+    """The features symbols are learned on: misses at the range limit, the forward crop, in the config's unit."""
+    scans = np.atleast_2d(scans)
+    if config.crop_deg:
+        rays = scans.shape[1]
+        keep = int(round(rays * config.crop_deg / config.scan_fov_deg))
+        first = (rays - keep) // 2
+        scans = scans[:, first:first + keep]
+    return clip_misses(scans, config.feature_range) * config.feature_scale
 
 
 def end_scans(demos: Sequence, segments: Sequence) -> np.ndarray:

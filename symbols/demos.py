@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..planning.domains.corridor import BEHAVIOURS
+from ..planning.domains.corridor import ALL_BEHAVIOURS
 
 ARRAYS = ("observations", "t_observations", "actions", "t_actions")
 RATE_TOLERANCE = 0.2
@@ -101,8 +101,8 @@ def _label(path: Path) -> DemoLabel | None:
                           tuple(float(t) for t in data["phase_ends"]), tuple(str(p) for p in data["phase_places"]))
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
         raise DemoError(f"{path}: not a label sidecar ({type(err).__name__}: {err})") from None
-    if label.behaviour not in BEHAVIOURS:
-        raise DemoError(f"{path}: behaviour {label.behaviour!r} is none of {', '.join(BEHAVIOURS)}")
+    if label.behaviour not in ALL_BEHAVIOURS:
+        raise DemoError(f"{path}: behaviour {label.behaviour!r} is none of {', '.join(ALL_BEHAVIOURS)}")
     if len(label.phase_ends) != len(label.phase_places):
         raise DemoError(f"{path}: {len(label.phase_ends)} phase_ends but {len(label.phase_places)} phase_places")
     return label

@@ -1,10 +1,11 @@
-"""Instructions for the five corridor behaviours, in varied phrasings, split into train and test phrasings.
+"""Instructions for the corridor behaviours (the Turtlebot's five and the Movo's), in varied phrasings, split into
+train and test phrasings.
 
 The published instructions came from one person (dissertation 7.4); these
 are generated: templates per behaviour, synonyms (corridor / hallway / hall,
 intersection / junction / crossing), word order, filler ("please", "okay
 robot"), references to corridor features ("where the corridors cross",
-"until the dead end") and typos. Every distinct phrasing (before typos) is
+"until the dead end") and typos. The Movo's in-place turns are phrased like the Turtlebot's turns on the spot. Every distinct phrasing (before typos) is
 put in the train or the test half by a seeded shuffle per behaviour, so a
 translator trained on train phrasings is measured on phrasings it never saw.
 """
@@ -17,7 +18,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..planning.domains.corridor import BEHAVIOURS
+from ..planning.domains.corridor import ALL_BEHAVIOURS
 
 _HALL = ("corridor", "hallway", "hall", "passage")
 _JUNCTION = ("intersection", "junction", "crossing", "crossroads")
@@ -40,11 +41,16 @@ _AT = ("{go} {ahead} and turn {side} at the {junction}", "{go} to the {junction}
        "take the {side} at the {junction}", "{go} {ahead} to the {junction} then go {side}",
        "{go} up the {hall} and take a {side} at the {junction}", "when you reach the {junction} turn {side}",
        "{go} {ahead} and take the {side} branch of the {junction}", "follow the {hall} and turn {side} at the {junction}")
+_TO = ("{go} {ahead} to the {junction}", "{go} to the {junction}", "{go} {ahead} until the {junction}",
+       "stop at the {junction}", "{go} down the {hall} to the {junction}", "{go} {ahead} and stop at the {junction}",
+       "{go} up to the next {junction}", "{go} {ahead} until you reach the {junction}", "{go} as far as the {junction}",
+       "follow the {hall} to the {junction}", "{go} {ahead} to where the {hall}s cross", "{go} to the next {junction} and stop")
 _BEFORE = ("", "", "", "please ", "okay robot, ", "robot, ", "now ", "could you ", "i want you to ", "alright, ")
 _AFTER = ("", "", "", " please", " now", " for me", " thanks")
 
 TEMPLATES = {"turn_right": (_TURN, "right"), "turn_left": (_TURN, "left"), "corridor_end": (_END, ""),
-             "intersection_left": (_AT, "left"), "intersection_right": (_AT, "right")}
+             "intersection_left": (_AT, "left"), "intersection_right": (_AT, "right"),
+             "inplace_left": (_TURN, "left"), "inplace_right": (_TURN, "right"), "intersection": (_TO, "")}
 
 
 def _fill(template: str, side: str) -> list[str]:
@@ -82,7 +88,7 @@ class InstructionGenerator:
     def split(self) -> dict[str, dict[str, tuple[str, ...]]]:
         """behaviour -> {"train": phrasings, "test": phrasings}, disjoint."""
         out = {}
-        for index, behaviour in enumerate(BEHAVIOURS):
+        for index, behaviour in enumerate(ALL_BEHAVIOURS):
             templates, side = TEMPLATES[behaviour]
             pool = sorted({p for t in templates for p in _fill(t, side)})
             order = np.random.default_rng([self.seed, index]).permutation(len(pool))
@@ -94,8 +100,8 @@ class InstructionGenerator:
     def draw(self, behaviour: str, part: str, rng: np.random.Generator) -> str:
         """One instruction for ``behaviour`` from the ``part`` ("train" or "test") phrasings, with filler and
         maybe a typo."""
-        if behaviour not in BEHAVIOURS:
-            raise ValueError(f"{behaviour!r} is none of the behaviours {', '.join(BEHAVIOURS)}")
+        if behaviour not in ALL_BEHAVIOURS:
+            raise ValueError(f"{behaviour!r} is none of the behaviours {', '.join(ALL_BEHAVIOURS)}")
         phrasings = self.split[behaviour][part]
         text = _BEFORE[int(rng.integers(len(_BEFORE)))] + phrasings[int(rng.integers(len(phrasings)))]
         text += _AFTER[int(rng.integers(len(_AFTER)))]

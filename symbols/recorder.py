@@ -1,11 +1,13 @@
 """The demonstration recorder: a scripted, closed-loop, noisy expert drives the five behaviours (dissertation 7.4).
 
-The expert drives a kinematic unicycle integrated in numpy (the Turtlebot's
-drive model: it cannot slide sideways) with the Turtlebot's limits
-(0.2 m/s, 0.8 rad/s here, 0.5 m/s^2), commanding a twist (v, omega) at
-20 Hz, while the 270-degree LIDAR of :class:`~groundplan.planning.motion.raycast.ScanModel`
+The expert drives a kinematic base integrated in numpy with the robot's
+limits and rates (:mod:`.robots`): the Turtlebot is a unicycle (it cannot
+slide sideways; 0.2 m/s, 0.8 rad/s, 0.5 m/s^2, a twist (v, omega) at 20 Hz,
+its 270-degree LIDAR at 30 Hz); the Movo is holonomic (it centres itself by
+sliding sideways; twist at 45 Hz, of which (v_x, omega) is logged, its front
+LIDAR at 15 Hz). Scans come from :class:`~groundplan.planning.motion.raycast.ScanModel`
 (the same scan model and the same wall segments the Drake world is built
-from) scans at 30 Hz, phase-shifted by 0.01 s as on the station. A
+from), phase-shifted by 0.01 s as on the station. A
 behaviour is a route: ``straight_m`` along the corridor, centring itself on
 it (feedback on the lateral and heading errors), then a turn of
 ``turn_deg`` on the spot at full turn rate until the heading is reached
@@ -30,7 +32,8 @@ from ..planning.motion.se2 import wrap_angle
 from .demos import Demonstration, DemoLabel
 
 PHASE_PLACES = {"corridor_end": "dead_end", "intersection_left": "crossing", "intersection_right": "crossing",
-                "turn_left": "crossing", "turn_right": "crossing"}
+                "turn_left": "crossing", "turn_right": "crossing", "inplace_left": "crossing",
+                "inplace_right": "crossing", "intersection": "crossing"}
 """Where each behaviour's straight phase ends (label only): at the dead end or at the crossing; its turns are
 made where corridors cross (the start's side openings or the crossing)."""
 
@@ -52,6 +55,9 @@ class ExpertConfig:
     omega_noise: float = 0.08
     slip: float = 0.03
     substeps: int = 6
+    holonomic: bool = False
+    """A holonomic base (the Movo): it centres itself on the corridor by sliding sideways (``k_lateral`` on
+    v_y) instead of steering, and the demonstration logs (v_x, omega) only, as published."""
 
 
 @dataclass(frozen=True)
@@ -86,12 +92,16 @@ def _commands(route: Route, config: ExpertConfig, rng: np.random.Generator):
                 if remaining <= 0.005:
                     break
                 v = min(config.v_max, math.sqrt(2 * config.a_max * remaining), v_prev + config.a_max * dt)
-                omega = -config.k_lateral * lateral - config.k_heading * wrap_angle(pose[2] - yaw0)
+                omega = -config.k_heading * wrap_angle(pose[2] - yaw0)
+                if config.holonomic:
+                    v_side = -config.k_lateral * lateral
+                else:
+                    v_side, omega = 0.0, omega - config.k_lateral * lateral
             else:
                 error = wrap_angle(target - pose[2])
                 if abs(error) < 0.02:
                     break
-                v = 0.0
+                v, v_side = 0.0, 0.0
                 omega = math.copysign(min(config.omega_max, abs(error) * config.control_hz), error)
             v_prev = v
             command = (v + rng.normal(0, config.v_noise), float(np.clip(omega, -config.omega_max, config.omega_max))
@@ -99,9 +109,11 @@ def _commands(route: Route, config: ExpertConfig, rng: np.random.Generator):
             times.append(t)
             commands.append(command)
             actual_v, actual_w = (c * (1 + rng.normal(0, config.slip)) for c in command)
+            actual_side = v_side * (1 + rng.normal(0, config.slip)) if v_side else 0.0
             h = dt / config.substeps
             for _ in range(config.substeps):
-                pose = pose + h * np.array([actual_v * math.cos(pose[2]), actual_v * math.sin(pose[2]), actual_w])
+                c, s = math.cos(pose[2]), math.sin(pose[2])
+                pose = pose + h * np.array([actual_v * c - actual_side * s, actual_v * s + actual_side * c, actual_w])
                 t += h
                 fine_t.append(t)
                 fine_poses.append(pose.copy())

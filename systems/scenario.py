@@ -24,7 +24,7 @@ import yaml
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 from ..planning.domains import pick_place
-from ..planning.domains.corridor import BEHAVIOURS, Box, GoalRegion
+from ..planning.domains.corridor import ALL_BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
 from .tabletop_world import TabletopWorld, load_tabletop_world
 from .world import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
@@ -223,8 +223,8 @@ def validate(scenario: Scenario) -> None:
     if problem:
         raise ScenarioError(f"{where}: start: {problem}")
     for name, goal in scenario.behaviours.items():
-        if name not in BEHAVIOURS:
-            raise ScenarioError(f"{where}: behaviours: {name!r} is no behaviour (known: {', '.join(BEHAVIOURS)})")
+        if name not in ALL_BEHAVIOURS:
+            raise ScenarioError(f"{where}: behaviours: {name!r} is no behaviour (known: {', '.join(ALL_BEHAVIOURS)})")
         if not (goal.x1 > goal.x0 and goal.y1 > goal.y0):
             raise ScenarioError(f"{where}: behaviours: {name}: the box ({goal.x0}, {goal.y0})-({goal.x1}, {goal.y1}) "
                                 "is empty")

@@ -16,3 +16,7 @@ behaviours:
   corridor_end: {x0: 5.5, y0: -0.5, x1: 6.5, y1: 0.5, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 6.05, turn_deg: 0}
   intersection_left: {x0: 3.5, y0: -0.35, x1: 4.5, y1: 1.5, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 4.0, turn_deg: 90}
   intersection_right: {x0: 3.5, y0: -1.5, x1: 4.5, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 4.0, turn_deg: -90}
+  # the Movo's own: turns in place (as the turns on the spot), and straight to the intersection
+  inplace_left: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: 90}
+  inplace_right: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: -90}
+  intersection: {x0: 3.5, y0: -0.35, x1: 4.5, y1: 0.35, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 4, turn_deg: 0}

@@ -16,3 +16,7 @@ behaviours:
   corridor_end: {x0: -0.6, y0: 5.0, x1: 0.6, y1: 6.0, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 5.55, turn_deg: 0}
   intersection_left: {x0: -1.6, y0: 2.9, x1: 0.35, y1: 4.1, yaw_deg: -180, yaw_tol_deg: 30, straight_m: 3.5, turn_deg: 90}
   intersection_right: {x0: -0.35, y0: 2.9, x1: 1.6, y1: 4.1, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 3.5, turn_deg: -90}
+  # the Movo's own: turns in place (as the turns on the spot), and straight to the intersection
+  inplace_left: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: -180, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: 90}
+  inplace_right: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: -90}
+  intersection: {x0: -0.35, y0: 2.9, x1: 0.35, y1: 4.1, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 3.5, turn_deg: 0}

@@ -16,3 +16,7 @@ behaviours:
   corridor_end: {x0: 5.2, y0: -0.525, x1: 6.2, y1: 0.525, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 5.75, turn_deg: 0}
   intersection_left: {x0: 3.275, y0: -0.35, x1: 4.325, y1: 1.525, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 3.8, turn_deg: 90}
   intersection_right: {x0: 3.275, y0: -1.525, x1: 4.325, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 3.8, turn_deg: -90}
+  # the Movo's own: turns in place (as the turns on the spot), and straight to the intersection
+  inplace_left: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: 90}
+  inplace_right: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: -90}
+  intersection: {x0: 3.275, y0: -0.35, x1: 4.325, y1: 0.35, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 3.8, turn_deg: 0}

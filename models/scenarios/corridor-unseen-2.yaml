@@ -16,3 +16,7 @@ behaviours:
   corridor_end: {x0: -0.625, y0: 6.2, x1: 0.625, y1: 7.2, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 6.75, turn_deg: 0}
   intersection_left: {x0: -1.625, y0: 3.575, x1: 0.35, y1: 4.825, yaw_deg: -180, yaw_tol_deg: 30, straight_m: 4.2, turn_deg: 90}
   intersection_right: {x0: -0.35, y0: 3.575, x1: 1.625, y1: 4.825, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 4.2, turn_deg: -90}
+  # the Movo's own: turns in place (as the turns on the spot), and straight to the intersection
+  inplace_left: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: -180, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: 90}
+  inplace_right: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: -90}
+  intersection: {x0: -0.35, y0: 3.575, x1: 0.35, y1: 4.825, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 4.2, turn_deg: 0}

@@ -16,3 +16,7 @@ behaviours:
   corridor_end: {x0: 4.8, y0: -0.675, x1: 5.8, y1: 0.675, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 5.35, turn_deg: 0}
   intersection_left: {x0: 2.625, y0: -0.35, x1: 3.975, y1: 1.675, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 3.3, turn_deg: 90}
   intersection_right: {x0: 2.625, y0: -1.675, x1: 3.975, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 3.3, turn_deg: -90}
+  # the Movo's own: turns in place (as the turns on the spot), and straight to the intersection
+  inplace_left: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: 90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: 90}
+  inplace_right: {x0: -0.35, y0: -0.35, x1: 0.35, y1: 0.35, yaw_deg: -90, yaw_tol_deg: 30, straight_m: 0.0, turn_deg: -90}
+  intersection: {x0: 2.625, y0: -0.35, x1: 3.975, y1: 0.35, yaw_deg: 0, yaw_tol_deg: 30, straight_m: 3.3, turn_deg: 0}

@@ -26,8 +26,13 @@ from ..motion.occupancy import OccupancyMap, Rectangle
 from ..motion.se2 import wrap_angle
 
 BEHAVIOURS = ("turn_right", "turn_left", "corridor_end", "intersection_left", "intersection_right")
-"""The five demonstrated behaviours (dissertation 7.4): turn right or left on the spot, go straight to the
-end of the corridor, go straight and turn left or right at the intersection."""
+"""The Turtlebot's five demonstrated behaviours (dissertation 7.4): turn right or left on the spot, go straight
+to the end of the corridor, go straight and turn left or right at the intersection."""
+MOVO_BEHAVIOURS = ("intersection_left", "intersection_right", "inplace_left", "inplace_right", "intersection")
+"""The Movo's five (dissertation 7.4): straight then left or right at the intersection, a holonomic turn left or
+right in place, go to the intersection."""
+ALL_BEHAVIOURS = BEHAVIOURS + tuple(b for b in MOVO_BEHAVIOURS if b not in BEHAVIOURS)
+"""Every behaviour a corridor scenario may write down and a demonstration may be labelled with."""
 
 DRIVE_TO_POSE = "driveToPose"
 """The leaf subtask of a corridor world: ``driveToPose((x, y, yaw), ...)``, reach any of the poses (W)."""

@@ -27,7 +27,8 @@ CHUNK = 64
 
 @dataclass(frozen=True)
 class ScanModel:
-    """A Hokuyo-like 270-degree scanner (the Turtlebot's: 270 rays, 5.6 m, 1 cm noise, 30 Hz)."""
+    """A Hokuyo-like 270-degree scanner (the Turtlebot's: 270 rays, 5.6 m, 1 cm noise, 30 Hz), ``offset_x`` m ahead
+    of the pose it is cast from (the robot's base pose; the Movo's LIDAR sits on its front edge)."""
 
     fov_deg: float = 270.0
     rays: int = 270
@@ -36,6 +37,7 @@ class ScanModel:
     noise_std: float = 0.01
     rate_hz: float = 30.0
     miss_range: float = math.inf
+    offset_x: float = 0.0
 
     def angles(self) -> np.ndarray:
         """Ray angles relative to the heading (rad), first to last, endpoints included."""
@@ -45,6 +47,8 @@ class ScanModel:
     def true_ranges(self, segments: np.ndarray, poses: np.ndarray) -> np.ndarray:
         """Noise-free ranges (N, rays) from (N, 3) poses against (S, 4) segments [x0, y0, x1, y1]; misses inf."""
         poses = np.asarray(poses, dtype=float).reshape(-1, 3)
+        if self.offset_x:
+            poses = poses + self.offset_x * np.column_stack([np.cos(poses[:, 2]), np.sin(poses[:, 2]), np.zeros(len(poses))])
         out = np.empty((len(poses), self.rays))
         for begin in range(0, len(poses), CHUNK):
             out[begin:begin + CHUNK] = _cast(segments, poses[begin:begin + CHUNK], self.angles(), self.range_max)
