@@ -91,29 +91,53 @@ def _load_corpus(corpus: Path, propositions: Optional[str] = None):
     return [e.text for e in examples], [e.label for e in examples], declared
 
 
-def _training(epochs: int, batch_size: int, seed: int):
+def _training(epochs: int, batch_size: int, seed: int, patience: int = 0, validation: float = 0.1):
     from ..grounding.seq2seq.training import TrainingConfig
 
-    return TrainingConfig(epochs=epochs, batch_size=batch_size, seed=seed)
+    return TrainingConfig(epochs=epochs, batch_size=batch_size, seed=seed, patience=patience, validation=validation)
 
 
-def _embeddings(glove: Optional[Path], sentence_encoder: bool, seed: int):
+ENCODERS = ("none", "glove:FILE", "minilm", "minilm-ft")
+
+
+def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
+    """``LtlTranslator.fit`` options for ``--encoder`` (``--glove FILE`` is ``--encoder glove:FILE``)."""
     from ..grounding.seq2seq.pretrained import glove_embeddings, sentence_encoder_embeddings
 
-    if glove is not None and sentence_encoder:
-        raise typer.BadParameter("choose --glove or --sentence-encoder, not both", param_hint="'--glove'")
     if glove is not None:
-        if not glove.is_file():
-            raise typer.BadParameter(f"{glove} does not exist", param_hint="'--glove'")
-        return glove_embeddings(glove, seed)
-    return sentence_encoder_embeddings() if sentence_encoder else None
+        if encoder not in ("none", f"glove:{glove}"):
+            raise typer.BadParameter(f"--glove is --encoder glove:FILE; it cannot go with --encoder {encoder}",
+                                     param_hint="'--glove'")
+        encoder = f"glove:{glove}"
+    if encoder.startswith("glove:"):
+        path = Path(encoder[len("glove:"):])
+        if not path.is_file():
+            raise typer.BadParameter(f"{path} does not exist", param_hint="'--encoder'")
+        return {"embeddings": glove_embeddings(path, seed)}
+    if encoder == "minilm":
+        return {"embeddings": sentence_encoder_embeddings()}
+    if encoder == "minilm-ft":
+        raise typer.BadParameter("minilm-ft is not built yet", param_hint="'--encoder'")
+    if encoder != "none":
+        raise typer.BadParameter(f"{encoder!r}: choose one of {', '.join(ENCODERS)}", param_hint="'--encoder'")
+    return {}
 
 
 EPOCHS = typer.Option(20, "--epochs", "-e", min=1, metavar="N", help="Training epochs.")
+CEILING = typer.Option(100, "--epochs", "-e", min=1, metavar="N",
+                       help="Most training epochs (with --patience 0: exactly this many).")
+PATIENCE = typer.Option(5, "--patience", min=0, metavar="N",
+                        help="Stop once N epochs in a row bring no gain on the held-out validation split of the "
+                             "training data (0: train all --epochs).")
+VALIDATION = typer.Option(0.1, "--validation", min=0.01, max=0.5, metavar="SHARE",
+                          help="Share of the training pairs held out for early stopping.")
+ENCODER_OPTION = typer.Option("none", "--encoder", metavar="KIND",
+                              help="Source encoder input: none (learned embeddings), glove:FILE (frozen GloVe-format "
+                                   "vectors), minilm (frozen all-MiniLM-L6-v2 word vectors) or minilm-ft (MiniLM's "
+                                   "token states, fine-tuned with the translator).")
 BATCH = typer.Option(32, "--batch-size", min=1, metavar="N", help="Commands per batch.")
 THREADS = typer.Option(1, "--threads", min=1, metavar="N", help="torch CPU threads.")
-GLOVE = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe-format word vectors for the encoder.")
-ENCODER = typer.Option(False, "--sentence-encoder", help="Frozen all-MiniLM-L6-v2 vectors of each word for the encoder.")
+GLOVE = typer.Option(None, "--glove", metavar="FILE", help="Same as --encoder glove:FILE.")
 PROPOSITIONS = typer.Option(None, "--propositions", "-p", metavar="A,B",
                             help="Proposition names that win over operator letters (X, U, F, G: rooms in some "
                                  "corpora); also read from NAME.props beside NAME.ml, one a line.")
@@ -123,9 +147,9 @@ def train_seq2seq(
     corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
     attention: str = typer.Option("agnostic", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
     out: Path = output_file_option(Path("out/seq2seq/model.pt"), "--out", "-o", metavar="FILE", help="Model file to write."),
-    epochs: int = EPOCHS, batch_size: int = BATCH,
+    epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
-    glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
+    encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
 ) -> None:
     """Train the GRU encoder-decoder on a whole corpus and save it (vocabularies, settings, weights)."""
@@ -135,19 +159,22 @@ def train_seq2seq(
 
     _check_attention(attention)
     commands, formulas, declared = _load_corpus(corpus, propositions)
-    embeddings = _embeddings(glove, sentence_encoder, seed)
+    options = _encoder_options(encoder, glove, seed)
     _threads(threads)
+    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
     console.print(f"training seq2seq ({attention} attention) on {len(commands)} commands, "
-                  f"{len(set(formulas))} distinct formulas")
+                  f"{len(set(formulas))} distinct formulas; {stopping}")
     start, cpu_start = time.perf_counter(), time.process_time()
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console) as progress:
         task = progress.add_task("train", total=epochs, loss="—")
         translator = LtlTranslator.fit(commands, formulas, attention=attention,
-                                       training=_training(epochs, batch_size, seed), embeddings=embeddings,
-                                       declared=declared, on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"))
+                                       training=_training(epochs, batch_size, seed, patience, validation),
+                                       declared=declared, on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
+                                       **options)
+        progress.update(task, completed=epochs)
     console.print(f"trained in {_fmt_seconds(time.perf_counter() - start)} wall, "
-                  f"{_fmt_seconds(time.process_time() - cpu_start)} CPU")
+                  f"{_fmt_seconds(time.process_time() - cpu_start)} CPU; weights of epoch {translator.epochs_used} kept")
     save_translator(translator, out, corpus=str(corpus))
     console.print(f"propositions: {' '.join(translator.propositions)}")
     console.print(f"model: {out}")
@@ -160,13 +187,17 @@ def eval_seq2seq(
     attention: str = typer.Option("none", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
     decoding: str = typer.Option("constrained", "--decoding", "-d", metavar="HOW",
                                  help="Decoding --json reports first: constrained or greedy (both are measured)."),
-    epochs: int = EPOCHS, batch_size: int = BATCH,
+    epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
-    glove: Optional[Path] = GLOVE, sentence_encoder: bool = ENCODER, threads: int = THREADS,
+    encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
+    model: Optional[Path] = typer.Option(None, "--model", metavar="FILE",
+                                         help="Score this trained translator on the whole corpus instead of "
+                                              "cross-validating (zero-shot: a corpus it never saw)."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
 ) -> None:
-    """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report."""
+    """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report;
+    with --model, one trained translator's accuracy on the whole corpus."""
     import numpy as np
 
     from ..grounding.seq2seq.errors import error_report
@@ -176,22 +207,28 @@ def eval_seq2seq(
     if decoding not in DECODINGS:
         raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
     commands, formulas, declared = _load_corpus(corpus, propositions)
+    if model is not None:
+        _eval_model(model, corpus, commands, formulas, decoding, json_path)
+        return
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
-    embeddings = _embeddings(glove, sentence_encoder, seed)
+    options = _encoder_options(encoder, glove, seed)
     _threads(threads)
+    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{folds}-fold CV x {_runs_text(runs)}, {attention} attention, {epochs} epochs")
+                  f"{folds}-fold CV x {_runs_text(runs)}, {attention} attention, encoder {encoder}, {stopping}")
     start = time.perf_counter()
 
     def progress(fold, result) -> None:
         console.print(f"  run {fold.run + 1} fold {fold.fold + 1}: constrained "
                       f"{100 * fold.accuracy(result.references, 'constrained'):.2f}%, greedy "
                       f"{100 * fold.accuracy(result.references, 'greedy'):.2f}% "
-                      f"(trained in {_fmt_seconds(fold.train_seconds)}, CPU {_fmt_seconds(fold.train_cpu_seconds)})")
+                      f"(epoch {fold.epochs_used} kept; trained in {_fmt_seconds(fold.train_seconds)}, "
+                      f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
-    result = cross_validate(commands, formulas, folds, runs, attention, _training(epochs, batch_size, seed), seed,
-                            on_fold=progress, embeddings=embeddings, declared=declared)
+    result = cross_validate(commands, formulas, folds, runs, attention,
+                            _training(epochs, batch_size, seed, patience, validation), seed,
+                            on_fold=progress, declared=declared, **options)
     wall = time.perf_counter() - start
     table = Table(title=f"exact match, {folds}-fold CV x {_runs_text(runs)} ({attention} attention)",
                   title_justify="left", box=box.SIMPLE_HEAD)
@@ -204,9 +241,11 @@ def eval_seq2seq(
     console.print(table)
     train_times = [f.train_seconds for f in result.folds]
     cpu_times = [f.train_cpu_seconds for f in result.folds]
+    used = [f.epochs_used for f in result.folds]
     console.print(f"training per fold: median {_fmt_seconds(float(np.median(train_times)))} wall, "
                   f"{_fmt_seconds(float(np.median(cpu_times)))} CPU; max {_fmt_seconds(max(train_times))} wall; "
-                  f"total {_fmt_seconds(wall)}", soft_wrap=True)
+                  f"total {_fmt_seconds(wall)}; epochs used: median {float(np.median(used)):g}, "
+                  f"range {min(used)}-{max(used)}", soft_wrap=True)
     reports = {}
     for d in DECODINGS:
         indices, predictions = zip(*result.predictions(d))
@@ -215,12 +254,51 @@ def eval_seq2seq(
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
         data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
+                "patience": patience, "validation": validation, "encoder": encoder, "epochs_used": used,
                 "seed": seed, "commands": len(commands), "distinct_formulas": len(set(formulas)), "decoding": decoding,
                 "declared_propositions": list(declared),
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()}}
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
+        console.print(f"json: {json_path}")
+
+
+def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:
+    """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings."""
+    from ..grounding.model_file import ModelFileError
+    from ..grounding.seq2seq.errors import error_report
+    from ..grounding.seq2seq.evaluation import DECODINGS, is_valid_formula
+    from ..grounding.seq2seq.translator import load_translator
+
+    try:
+        translator = load_translator(path)
+    except ModelFileError as err:
+        _fail(str(err), code=2)
+    _threads(1)
+    unknown = sorted({t for f in formulas for t in f.split()} - set(translator.target_vocabulary.tokens))
+    if unknown:
+        console.print(f"[yellow]warning[/yellow]: the model never saw {', '.join(unknown)}: those commands "
+                      "cannot be right", soft_wrap=True)
+    table = Table(title=f"exact match of {path} on all {len(commands)} commands of {corpus}", title_justify="left",
+                  box=box.SIMPLE_HEAD)
+    for name, justify in (("decoding", "left"), ("accuracy", "right"), ("invalid", "right")):
+        table.add_column(name, justify=justify)
+    summaries, reports = {}, {}
+    for d in DECODINGS:
+        predictions = translator.translate(commands, constrained=d == "constrained")
+        accuracy = sum(p == f for p, f in zip(predictions, formulas)) / len(formulas)
+        invalid = sum(not is_valid_formula(p, translator.declared) for p in predictions) / len(formulas)
+        summaries[d] = {"accuracy": accuracy, "invalid_rate": invalid}
+        reports[d] = error_report(commands, formulas, predictions, declared=translator.declared)
+        table.add_row(d, f"{100 * accuracy:.2f}%", f"{100 * invalid:.2f}%")
+    console.print(table)
+    _print_errors(reports[decoding], decoding)
+    if json_path is not None:
+        write_json(json_path, {"corpus": str(corpus), "model": str(path), "commands": len(commands),
+                               "decoding": decoding, **summaries[decoding], "decodings": summaries,
+                               "unknown_target_tokens": unknown,
+                               "errors": {d: r.to_dict() for d, r in reports.items()}}, seeds={}, indent=1)
         console.print(f"json: {json_path}")
 
 
@@ -300,6 +378,9 @@ def ltl_corpus(
     domain: Optional[str] = typer.Option(None, "--domain", "-d", metavar="NAME",
                                          help="Generate a synthetic corpus: cleanup-4room or pick-place."),
     expand: Optional[Path] = typer.Option(None, "--expand", metavar="DIR", help="Colour-expand this corpus instead."),
+    derive: Optional[Path] = typer.Option(None, "--derive", metavar="DIR",
+                                          help="Derive the real LTL corpus of a multi-level RSS 2017 corpus instead: "
+                                               "its commands whose goals read as LTL (agent/chair in a room, both)."),
     colour: Optional[List[str]] = typer.Option(None, "--colour", metavar="WORD=PROP[,PROP]",
                                                help="With --expand: a colour word and its propositions; repeat per "
                                                     "colour (default: the --domain's colours)."),
@@ -310,9 +391,13 @@ def ltl_corpus(
                                            help="Keep at most K colour variants per command."),
     name: str = typer.Option("corpus", "--name", metavar="NAME", help="File name stem."),
 ) -> None:
-    """Write a synthetic command-formula corpus, or the colour-substitution expansion of any corpus."""
+    """Write a synthetic command-formula corpus, the colour-substitution expansion of any corpus, or the LTL
+    corpus derived from the real RSS 2017 commands."""
     from ..grounding.ltl_corpus_gen import COLOUR_PROPOSITIONS, GENERATORS, expand_colours, write_corpus
 
+    if derive is not None:
+        _derive_corpus(derive, out, name)
+        return
     if domain is None and expand is None:
         raise typer.BadParameter("give --domain to generate, or --expand DIR to expand a corpus", param_hint="'--domain'")
     if domain is not None and domain not in GENERATORS:
@@ -339,6 +424,30 @@ def ltl_corpus(
             raise typer.BadParameter(str(err), param_hint="'--colour'") from None
     text_path, label_path = write_corpus(pairs, out, name)
     console.print(f"{len(pairs)} commands, {len(set(f for _, f in pairs))} distinct formulas: {text_path}, {label_path}")
+
+
+def _derive_corpus(corpus: Path, out: Path, name: str) -> None:
+    from collections import Counter
+
+    from ..grounding.corpus import CorpusError, corpus_warnings
+    from ..grounding.dataset import load_multilevel_corpus
+    from ..grounding.lifting import BindingError
+    from ..grounding.ltl_corpus_gen import write_corpus
+    from ..grounding.ltl_from_goals import derive_ltl_pairs
+
+    try:
+        with corpus_warnings() as found:
+            examples = load_multilevel_corpus(corpus).examples
+    except (CorpusError, BindingError) as err:
+        _fail(str(err), code=2)
+    print_blemishes(found)
+    pairs = derive_ltl_pairs(examples)
+    if not pairs:
+        _fail(f"no command of {corpus} has a goal with an LTL reading (agent or chair in a room)", code=2)
+    text_path, label_path = write_corpus([(p.text, p.formula) for p in pairs], out, name)
+    console.print(f"{len(pairs)} of {len(examples)} commands have an LTL reading: {text_path}, {label_path}")
+    for formula, n in Counter(p.formula for p in pairs).most_common():
+        console.print(f"  {n:>5}  {formula}")
 
 
 def print_ltl_plan(grounding) -> None:

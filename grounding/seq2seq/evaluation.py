@@ -61,6 +61,7 @@ class FoldResult:
     train_seconds: float
     train_cpu_seconds: float
     declared: tuple[str, ...] = ()
+    epochs_used: int = 0
 
     def accuracy(self, references: Sequence[str], decoding: str) -> float:
         return float(np.mean([p == references[i] for p, i in zip(self.predictions[decoding], self.test_indices)]))
@@ -83,7 +84,7 @@ class CrossValidation:
         accuracies = self.accuracies(decoding)
         return {"accuracy_mean": float(accuracies.mean()), "accuracy_std": float(accuracies.std()),
                 "invalid_rate": float(np.mean([f.invalid_rate(decoding) for f in self.folds])),
-                "fold_accuracies": accuracies.tolist()}
+                "fold_accuracies": accuracies.tolist(), "epochs_used": [f.epochs_used for f in self.folds]}
 
     def predictions(self, decoding: str) -> list[tuple[int, str]]:
         """(corpus index, prediction) over all folds and runs."""
@@ -124,7 +125,7 @@ def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int 
             predictions = {d: tuple(translator.translate(test_commands, constrained=d == "constrained"))
                            for d in DECODINGS}
             outcome = FoldResult(run, fold, tuple(int(i) for i in test), predictions, seconds, cpu_seconds,
-                                 translator.declared)
+                                 translator.declared, translator.epochs_used)
             result.folds.append(outcome)
             if on_fold is not None:
                 on_fold(outcome, result)

@@ -5,12 +5,21 @@ Each sample of a batch is fed, for the whole sequence, either the reference
 previous token (teacher forcing, probability 0.5 as published) or the
 model's own previous prediction. The loss is the mean cross-entropy of the
 reference tokens and the end symbol. Everything random (initial weights,
-dropout, batch order, teacher forcing) is drawn from the seed, so one seed
-gives one model.
+dropout, batch order, teacher forcing, the validation split) is drawn from
+the seed, so one seed gives one model.
+
+A fixed epoch count undertrains small real corpora (and synthetic language
+is too easy to show it), so training can stop early instead: with
+``patience`` > 0, a seeded ``validation`` share of the training pairs is
+held out, the model is scored on it after every epoch (exact match under
+greedy decoding, then the held-out loss to break ties), and training stops
+once ``patience`` epochs in a row bring no improvement, or at ``epochs``
+(the ceiling); the best epoch's weights are kept.
 """
 
 from __future__ import annotations
 
+import copy
 import time
 from dataclasses import asdict, dataclass
 from typing import Callable, Mapping, Optional, Sequence
@@ -20,25 +29,34 @@ import torch
 from torch import nn
 
 from .batching import source_batch, target_batch
+from .decoding import decode
 from .model import Seq2Seq
 from .vocabulary import PAD_ID, SOS_ID
 
 
 @dataclass(frozen=True)
 class TrainingConfig:
-    """Optimisation settings; the published ones are the defaults except epochs and batch size."""
+    """Optimisation settings; the published ones are the defaults except epochs and batch size.
+
+    ``patience`` 0 trains exactly ``epochs``; otherwise ``epochs`` is the
+    ceiling of early stopping on a ``validation`` share of the pairs.
+    """
 
     epochs: int = 20
     batch_size: int = 32
     learning_rate: float = 0.001
     teacher_forcing: float = 0.5
     seed: int = 0
+    patience: int = 0
+    validation: float = 0.1
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
             raise ValueError(f"epochs and batch_size must be at least 1, got {self.epochs}, {self.batch_size}")
         if not 0.0 <= self.teacher_forcing <= 1.0:
             raise ValueError(f"teacher_forcing must be a probability, got {self.teacher_forcing}")
+        if self.patience < 0 or not 0.0 < self.validation < 1.0:
+            raise ValueError(f"patience must be >= 0 and validation in (0, 1), got {self.patience}, {self.validation}")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -50,9 +68,13 @@ class TrainingConfig:
 
 @dataclass(frozen=True)
 class EpochReport:
+    """One epoch: training loss, time and, when stopping early, the held-out exact match and loss."""
+
     epoch: int
     loss: float
     seconds: float
+    validation_accuracy: Optional[float] = None
+    validation_loss: Optional[float] = None
 
 
 def batch_loss(model: Seq2Seq, source: torch.Tensor, lengths: torch.Tensor, target: torch.Tensor,
@@ -87,10 +109,33 @@ def length_bucketed_batches(source_lengths: np.ndarray, target_lengths: np.ndarr
     return [batches[i] for i in rng.permutation(len(batches))]
 
 
+def validation_split(count: int, config: TrainingConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(training rows, held-out rows) for early stopping, drawn from the seed; all rows train without it."""
+    if config.patience == 0 or count < 2:
+        return np.arange(count), np.arange(0)
+    order = np.random.default_rng([config.seed, 1]).permutation(count)
+    held = max(1, int(round(config.validation * count)))
+    return np.sort(order[held:]), np.sort(order[:held])
+
+
+@torch.no_grad()
+def _score(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Sequence[Sequence[int]]) -> tuple[float, float]:
+    """Exact match under greedy decoding and the teacher-forced loss on held-out pairs."""
+    model.eval()
+    source, lengths = source_batch(sources, model.config.max_source_length)
+    target = target_batch(targets)
+    predicted = decode(model, source, lengths, target.shape[1] + 4)
+    accuracy = float(np.mean([p == list(t) for p, t in zip(predicted, targets)]))
+    loss = batch_loss(model, source, lengths, target, torch.ones(len(sources), dtype=torch.bool))
+    return accuracy, float(loss)
+
+
 def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Sequence[Sequence[int]],
                 config: TrainingConfig,
                 on_epoch: Optional[Callable[[EpochReport], None]] = None) -> list[EpochReport]:
-    """Train ``model`` in place on id sequences; returns the loss of every epoch."""
+    """Train ``model`` in place on id sequences; returns every epoch's report. With early stopping
+    (``config.patience``) the model ends with the weights of its best held-out epoch, and the last
+    report's ``epoch`` is the one kept only when it was the best (see :func:`epochs_used`)."""
     if len(sources) != len(targets) or not sources:
         raise ValueError(f"need equally many sources and targets, at least one; got {len(sources)}, {len(targets)}")
     torch.manual_seed(config.seed)
@@ -98,9 +143,13 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
     parameters = [p for p in model.parameters() if p.requires_grad]
     optimiser = torch.optim.Adam(parameters, lr=config.learning_rate)
     max_source = model.config.max_source_length
+    train_rows, held_rows = validation_split(len(sources), config)
+    held_sources, held_targets = [sources[i] for i in held_rows], [targets[i] for i in held_rows]
+    sources, targets = [sources[i] for i in train_rows], [targets[i] for i in train_rows]
     source_lengths = np.array([min(len(s), max_source) for s in sources])
     target_lengths = np.array([len(t) for t in targets])
-    reports = []
+    reports: list[EpochReport] = []
+    best, best_state, since_best = None, None, 0
     for epoch in range(1, config.epochs + 1):
         model.train()
         start, total, count = time.perf_counter(), 0.0, 0
@@ -113,8 +162,29 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
             loss.backward()
             optimiser.step()
             total, count = total + loss.item() * len(rows), count + len(rows)
-        report = EpochReport(epoch, total / count, time.perf_counter() - start)
+        accuracy = held_loss = None
+        if len(held_rows):
+            accuracy, held_loss = _score(model, held_sources, held_targets)
+        report = EpochReport(epoch, total / count, time.perf_counter() - start, accuracy, held_loss)
         reports.append(report)
         if on_epoch is not None:
             on_epoch(report)
+        if accuracy is None:
+            continue
+        if best is None or (accuracy, -held_loss) > best[1:]:
+            best, best_state, since_best = (epoch, accuracy, -held_loss), copy.deepcopy(model.state_dict()), 0
+        else:
+            since_best += 1
+            if since_best >= config.patience:
+                break
+    if best_state is not None:
+        model.load_state_dict(best_state)
     return reports
+
+
+def epochs_used(reports: Sequence[EpochReport]) -> int:
+    """The epoch whose weights training kept: the best held-out one when stopping early, else the last."""
+    scored = [r for r in reports if r.validation_accuracy is not None]
+    if not scored:
+        return len(reports)
+    return max(scored, key=lambda r: (r.validation_accuracy, -r.validation_loss, -r.epoch)).epoch

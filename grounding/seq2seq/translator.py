@@ -23,7 +23,7 @@ from .decoding import decode_scored
 from .grammar import PrefixGrammar
 from .model import ModelConfig, Seq2Seq
 from .propositions import parse_declared
-from .training import EpochReport, TrainingConfig, train_model
+from .training import EpochReport, TrainingConfig, epochs_used, train_model
 from .vocabulary import Vocabulary, tokenize_command, tokenize_formula
 
 KIND = "seq2seq-ltl"
@@ -45,6 +45,7 @@ class LtlTranslator:
     max_target_length: int
     training: TrainingConfig
     declared: tuple[str, ...] = ()
+    epochs_used: int = 0
 
     @property
     def grammar(self) -> PrefixGrammar:
@@ -89,10 +90,11 @@ class LtlTranslator:
             config = replace(config, embedding_size=int(pretrained.shape[1]), frozen_embeddings=True)
         torch.manual_seed(training.seed)
         model = Seq2Seq(config, pretrained)
-        train_model(model, [source_vocabulary.encode(s) for s in sources],
-                    [target_vocabulary.encode(t) for t in targets], training, on_epoch)
+        reports = train_model(model, [source_vocabulary.encode(s) for s in sources],
+                              [target_vocabulary.encode(t) for t in targets], training, on_epoch)
         return cls(source_vocabulary, target_vocabulary, model,
-                   max(len(t) for t in targets) + TARGET_LENGTH_MARGIN, training, tuple(declared))
+                   max(len(t) for t in targets) + TARGET_LENGTH_MARGIN, training, tuple(declared),
+                   epochs_used(reports))
 
     def translate(self, commands: Sequence[str], constrained: bool = True, batch_size: int = 256) -> list[str]:
         """The formula for each command; ``constrained`` guarantees well-formed output."""
@@ -125,7 +127,7 @@ class LtlTranslator:
             "labels": list(self.target_vocabulary.tokens),
             "hyperparameters": {"model": self.model.config.to_dict(), "training": self.training.to_dict(),
                                 "max_target_length": self.max_target_length,
-                                "declared_propositions": list(self.declared)},
+                                "declared_propositions": list(self.declared), "epochs_used": self.epochs_used},
             "weights": self.model.state_dict(),
         }
 
@@ -141,7 +143,8 @@ class LtlTranslator:
             model.eval()
             return cls(Vocabulary(tuple(payload["vocabulary"])), Vocabulary(tuple(payload["labels"])), model,
                        int(hyperparameters["max_target_length"]), TrainingConfig.from_dict(hyperparameters["training"]),
-                       tuple(str(p) for p in hyperparameters.get("declared_propositions", ())))
+                       tuple(str(p) for p in hyperparameters.get("declared_propositions", ())),
+                       int(hyperparameters.get("epochs_used", 0)))
         except (KeyError, TypeError, ValueError, RuntimeError) as error:
             raise ModelFileError(f"{path}: inconsistent {KIND} model file ({type(error).__name__}: {error})") from None
 

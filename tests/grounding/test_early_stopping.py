@@ -1,0 +1,82 @@
+"""Early stopping of the seq2seq translator on a held-out split of its training pairs."""
+
+from __future__ import annotations
+
+import json
+
+import torch
+from typer.testing import CliRunner
+
+from groundplan.cli import app
+from groundplan.grounding.seq2seq.training import EpochReport, TrainingConfig, epochs_used, validation_split
+from groundplan.grounding.seq2seq.translator import LtlTranslator, load_translator, save_translator
+
+torch.set_num_threads(1)
+COLOURS = {"red": "R", "green": "C", "blue": "B"}
+
+
+def corpus():
+    commands, formulas = [], []
+    for a, pa in COLOURS.items():
+        for b, pb in COLOURS.items():
+            if a != b:
+                commands += [f"go to the {a} room but avoid the {b} room", f"go to the {a} room then the {b} room"]
+                formulas += [f"& F {pa} G ! {pb}", f"F & {pa} F {pb}"]
+    return commands * 4, formulas * 4
+
+
+def test_the_validation_split_is_seeded_and_disjoint():
+    config = TrainingConfig(patience=3, validation=0.25, seed=4)
+    train, held = validation_split(40, config)
+    assert len(held) == 10 and not set(train) & set(held) and len(train) + len(held) == 40
+    assert (validation_split(40, config)[1] == held).all()
+    assert (validation_split(40, TrainingConfig(patience=3, validation=0.25, seed=5))[1] != held).any()
+    train, held = validation_split(40, TrainingConfig())
+    assert len(train) == 40 and len(held) == 0
+
+
+def test_epochs_used_is_the_first_best_held_out_epoch():
+    reports = [EpochReport(1, 1.0, 0.1, 0.5, 0.9), EpochReport(2, 0.8, 0.1, 0.9, 0.4),
+               EpochReport(3, 0.7, 0.1, 0.9, 0.4), EpochReport(4, 0.6, 0.1, 0.8, 0.3)]
+    assert epochs_used(reports) == 2
+    assert epochs_used([EpochReport(e, 1.0, 0.1) for e in (1, 2, 3)]) == 3
+
+
+def test_training_stops_when_held_out_accuracy_stops_improving(tmp_path):
+    commands, formulas = corpus()
+    seen = []
+    config = TrainingConfig(epochs=60, batch_size=8, learning_rate=0.01, patience=2, validation=0.2, seed=1)
+    translator = LtlTranslator.fit(commands, formulas, attention="bahdanau", training=config, hidden_size=32,
+                                   embedding_size=16, on_epoch=seen.append)
+    assert len(seen) < 60 and all(r.validation_accuracy is not None for r in seen)
+    best = max(r.validation_accuracy for r in seen)
+    assert best == 1.0 and translator.epochs_used == len(seen) - 2
+    assert seen[translator.epochs_used - 1].validation_accuracy == best
+    loaded = load_translator(save_translator(translator, tmp_path / "m.pt"))
+    assert loaded.epochs_used == translator.epochs_used
+
+
+def test_eval_with_a_model_scores_it_on_a_corpus_it_never_saw(tmp_path):
+    runner = CliRunner()
+    commands, formulas = corpus()
+    train = tmp_path / "train"
+    train.mkdir()
+    (train / "a.en").write_text("".join(c + "\n" for c in commands))
+    (train / "a.ml").write_text("".join(f + "\n" for f in formulas))
+    result = runner.invoke(app, ["train", "seq2seq", "--corpus", str(train), "--attention", "bahdanau",
+                                 "--epochs", "2", "--patience", "3", "--out", str(tmp_path / "cli.pt")])
+    assert result.exit_code == 0, result.output
+    assert "early stopping (patience 3, at most 2 epochs)" in result.output and "kept" in result.output
+    translator = LtlTranslator.fit(commands, formulas, attention="bahdanau", hidden_size=32, embedding_size=16,
+                                   training=TrainingConfig(epochs=25, batch_size=8, learning_rate=0.01, seed=1))
+    save_translator(translator, tmp_path / "m.pt")
+    test = tmp_path / "test"
+    test.mkdir()
+    (test / "b.en").write_text("go to the red room but avoid the blue room\ngo to the yellow room\n")
+    (test / "b.ml").write_text("& F R G ! B\nF Y\n")
+    result = runner.invoke(app, ["eval", "seq2seq", "--corpus", str(test), "--model", str(tmp_path / "m.pt"),
+                                 "--json", str(tmp_path / "e.json")])
+    assert result.exit_code == 0, result.output
+    assert "never saw Y" in result.output
+    data = json.loads((tmp_path / "e.json").read_text())
+    assert data["commands"] == 2 and data["decodings"]["constrained"]["accuracy"] == 0.5
