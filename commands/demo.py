@@ -18,12 +18,29 @@ if TYPE_CHECKING:
 
 SCENARIO_HELP = ("An embedded scenario by name (cleanup-3room, cleanup-4room, baxter-table, corridor-...) or a "
                  "scenario YAML file.")
-ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter); a robot that does not fit the world is refused. "
-              "Without --scenario, the robot's own scenario (baxter: baxter-table).")
-ROBOT_SCENARIOS = {"baxter": "baxter-table"}
+ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter, movo); a robot that does not fit the world is refused. "
+              "Without --scenario, the robot's own scenario (baxter: baxter-table, movo: corridor-unseen-1).")
+ROBOT_SCENARIOS = {"baxter": "baxter-table", "movo": "corridor-unseen-1"}
 """The scenario ``--robot NAME`` runs in when no ``--scenario`` is given (else the default Cleanup World)."""
 TABLE_COMMAND = "put all the blocks except the red ones in the bin"
 """Baxter's default command (dissertation 5.3.2), grounded by the pick-and-place seq2seq translator."""
+CORRIDOR_COMMANDS = {"movo": "go straight and then turn right"}
+"""A robot's default command in a corridor world (one of its behaviours, dissertation ch. 7), grounded by its
+default symbol model (:mod:`groundplan.symbols.default_model`) unless --model names another."""
+
+
+def default_symbol_model(robot: str) -> Path:
+    """``robot``'s default symbol model file, recorded and trained once (a progress line) and cached."""
+    from ..symbols.default_model import DEFAULT_DEMOS, default_model_path, ensure_default_symbol_model
+    from .symbols import TRAINING_WORLDS, corridor_scenarios, record_set
+
+    if not default_model_path(robot).exists():
+        console.print(f"training the {robot}'s default symbol model once ({DEFAULT_DEMOS.get(robot)} recorded "
+                      "demonstrations; under a minute) ...")
+    scenarios = corridor_scenarios(TRAINING_WORLDS, robot)
+    with console.status("training") as status:
+        return ensure_default_symbol_model(
+            robot, lambda folder, count: record_set(scenarios, 0, folder, 0, count=count, robot=robot), status.update)
 
 
 def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
@@ -161,6 +178,10 @@ def demo(
         specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
         run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out)
         return
+    if scenario.world_data.corridor_map is not None and not (goal or ltl):
+        command = command or ([CORRIDOR_COMMANDS[scenario.robot]] if scenario.robot in CORRIDOR_COMMANDS else [])
+        if command and model is None and grounder in (None, "symbols"):
+            grounder, model = "symbols", default_symbol_model(scenario.robot)
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
     if seed is not None and scenario.world_data.corridor_map is not None:
         fail("--seed draws random starts in Cleanup Worlds; a corridor scenario starts where its behaviours "
@@ -273,4 +294,5 @@ def register(apps: Apps) -> None:
         "  [cyan]groundplan demo --scenario cleanup-4room --grounder seq2seq "
         "--command \"go to the blue room but avoid the red room\"[/cyan]\n\n"
         "  [cyan]groundplan demo --robot baxter[/cyan]   (\"put all the blocks except the red ones in the bin\")\n\n"
+        "  [cyan]groundplan demo --robot movo --scenario corridor-unseen-1 --command \"go straight and then turn right\"[/cyan]\n\n"
         "  [cyan]groundplan demo --robot baxter --ltl \"G F & S A\" --gltl 0.99[/cyan]"))(demo)

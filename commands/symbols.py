@@ -230,7 +230,7 @@ def train_symbols(
         if not glove.is_file():
             fail(f"--glove {glove}: no such file", 2)
         embeddings = glove_embeddings(glove, seed)
-    config = pipeline_config(profile, seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs)
+    config = profile.pipeline_config(seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs)
     with console.status("training") as status:
         model, report = train_symbol_model(loaded, config, profile.scanner, embeddings=embeddings,
                                            on_stage=status.update)
@@ -239,21 +239,6 @@ def train_symbols(
     console.print(f"saved {out}")
     if json_path is not None:
         write_json(json_path, summary, {"seed": seed})
-
-
-def pipeline_config(profile, seed: int, kernel: str = "rbf", eps: Optional[float] = None,
-                    min_skill_s: Optional[float] = None, epochs: int = 40):
-    """The pipeline's configuration for ``profile``'s robot, with any of its defaults overridden."""
-    import dataclasses
-
-    from ..grounding.seq2seq.training import TrainingConfig
-    from ..symbols.hmm import StickyHmmConfig
-    from ..symbols.pipeline import PipelineConfig
-
-    symbols = dataclasses.replace(profile.symbols, kernel=kernel, **({} if eps is None else {"eps": eps}))
-    return PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=symbols,
-                          training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed),
-                          min_skill_s=profile.min_skill_s if min_skill_s is None else min_skill_s)
 
 
 def describe_training(demos, model, report, published_symbols: Optional[int] = 4) -> dict:

@@ -25,7 +25,7 @@ from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
 from .options import output_dir_option, output_file_option, seed_option
-from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training, pipeline_config,
+from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
                       progress_bar, record_set, robot_or_exit, start_of, write_commands, read_commands)
 
 
@@ -165,15 +165,13 @@ def region_share(model, scenarios) -> float:
 def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
     """The published sigmoid kernel against the RBF default on the same demonstrations: how much of each unseen
     map the symbols cover, and success planned on the map."""
-    import dataclasses
-
     from ..symbols.demos import load_demos
-    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+    from ..symbols.pipeline import train_symbol_model
 
     demos = load_demos(folder)
     out = {}
     for kernel in ("rbf", "sigmoid"):
-        config = PipelineConfig(symbols=dataclasses.replace(profile.symbols, kernel=kernel), min_skill_s=profile.min_skill_s)
+        config = profile.pipeline_config(seed, kernel=kernel)
         with console.status(f"training with the {kernel} kernel"):
             model, _ = train_symbol_model(demos, config, profile.scanner)
         console.rule(f"one-class SVM kernel {kernel}")
@@ -217,7 +215,7 @@ def bench_symbols(
     from ..symbols.demos import load_demos
     from ..symbols.evaluation import cross_validate_translation
     from ..symbols.model import save_symbol_model
-    from ..symbols.pipeline import PipelineConfig, train_symbol_model
+    from ..symbols.pipeline import train_symbol_model
     from ..symbols.planning import symbol_regions
     from ..symbols.plots import plot_regions, plot_segments
     from ..symbols.segmentation import ruptures_f1
@@ -243,7 +241,7 @@ def bench_symbols(
         demos = load_demos(folder)
         t0 = time.perf_counter()
         with console.status(f"training on {n} demonstrations") as status:
-            model, report = train_symbol_model(demos, pipeline_config(profile, seed), profile.scanner,
+            model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
                                                on_stage=status.update)
         train_s = time.perf_counter() - t0
         save_symbol_model(model, out / f"model{n}.pt", str(folder))

@@ -25,11 +25,15 @@ every robot; what differs is written down here (dissertation ch. 7):
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from ..planning.domains.corridor import BEHAVIOURS, MOVO_BEHAVIOURS
 from ..planning.motion.raycast import ScanModel
+from ..grounding.seq2seq.training import TrainingConfig
 from .classifiers import SymbolConfig
+from .hmm import StickyHmmConfig
+from .pipeline import PipelineConfig
 from .recorder import ExpertConfig
 
 
@@ -45,6 +49,14 @@ class DemoRobot:
     symbols: SymbolConfig
     min_skill_s: float
     demonstrations: int
+
+    def pipeline_config(self, seed: int = 0, kernel: str = "rbf", eps: float | None = None,
+                        min_skill_s: float | None = None, epochs: int = 40) -> PipelineConfig:
+        """The pipeline's configuration for this robot, seeded, with any of its defaults overridden."""
+        symbols = dataclasses.replace(self.symbols, kernel=kernel, **({} if eps is None else {"eps": eps}))
+        return PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=symbols,
+                              training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed),
+                              min_skill_s=self.min_skill_s if min_skill_s is None else min_skill_s)
 
 
 TURTLEBOT = DemoRobot("turtlebot", BEHAVIOURS, ExpertConfig(), ScanModel(), SymbolConfig(), 1.0, 26)

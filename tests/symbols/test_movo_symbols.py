@@ -9,7 +9,7 @@ import torch
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.commands.symbols import TRAINING_WORLDS, corridor_scenarios, pipeline_config, record_set, start_of
+from groundplan.commands.symbols import TRAINING_WORLDS, corridor_scenarios, record_set, start_of
 from groundplan.planning.domains.corridor import MOVO_BEHAVIOURS
 from groundplan.planning.motion.raycast import ScanModel
 from groundplan.symbols.classifiers import symbol_features
@@ -71,7 +71,7 @@ def test_the_scan_model_casts_from_its_forward_offset():
 
 def test_the_same_pipeline_learns_the_movos_five_behaviours(movo_demos):
     torch.set_num_threads(1)
-    config = pipeline_config(MOVO, 0)
+    config = MOVO.pipeline_config(0)
     config = type(config)(hmm=StickyHmmConfig(sweeps=40), symbols=config.symbols, training=config.training,
                           min_skill_s=config.min_skill_s)
     model, report = train_symbol_model(movo_demos, config, MOVO.scanner)
