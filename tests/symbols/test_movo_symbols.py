@@ -1,6 +1,7 @@
 """The symbol pipeline on the Movo: its demonstrator, its forward-crop features, the same pipeline learning its
 five behaviours, and (slow) one instruction followed in Drake with ICP localisation."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -25,6 +26,13 @@ def movo_demos(tmp_path_factory):
     folder = tmp_path_factory.mktemp("movo_demos")
     record_set(corridor_scenarios(TRAINING_WORLDS, "movo"), 5, folder, seed=0, robot="movo")
     return load_demos(folder)
+
+
+@pytest.fixture(scope="module")
+def movo_model(movo_demos):
+    torch.set_num_threads(1)
+    config = dataclasses.replace(MOVO.pipeline_config(0), hmm=StickyHmmConfig(sweeps=40))
+    return train_symbol_model(movo_demos, config, MOVO.scanner)[0]
 
 
 def test_the_movo_demonstrator_logs_v_omega_at_45_hz_and_scans_at_15_hz(movo_demos):
@@ -69,12 +77,8 @@ def test_the_scan_model_casts_from_its_forward_offset():
     assert ahead[0, 1] == pytest.approx(2.78)
 
 
-def test_the_same_pipeline_learns_the_movos_five_behaviours(movo_demos):
-    torch.set_num_threads(1)
-    config = MOVO.pipeline_config(0)
-    config = type(config)(hmm=StickyHmmConfig(sweeps=40), symbols=config.symbols, training=config.training,
-                          min_skill_s=config.min_skill_s)
-    model, report = train_symbol_model(movo_demos, config, MOVO.scanner)
+def test_the_same_pipeline_learns_the_movos_five_behaviours(movo_model):
+    model = movo_model
     refs = model.references
     assert set(refs) == set(MOVO_BEHAVIOURS)
     assert all(refs[b] for b in MOVO_BEHAVIOURS), refs
@@ -90,3 +94,27 @@ def test_an_unknown_robot_exits_2(tmp_path):
     assert result.exit_code == 2 and "r2d2" in result.output
     with pytest.raises(KeyError, match="known: turtlebot, movo"):
         demo_robot("r2d2")
+
+
+
+def test_the_movo_turns_in_place_in_drake_planning_from_its_icp_estimate(movo_model):
+    from groundplan.commands.symbols_bench import drake_run
+
+    (scenario,) = corridor_scenarios("corridor-unseen-3", "movo")
+    spec = movo_model.ground("turn to your left").spec
+    assert spec.symbols == movo_model.references["inplace_left"]
+    errors = []
+    end, report = drake_run(scenario, spec, seed=0, localisation_errors=errors)
+    assert report.success, report.reason
+    assert scenario.behaviours["inplace_left"].region().holds(*end)
+    assert len(errors) > 10 and np.median(errors) < 0.03
+
+
+@pytest.mark.slow
+def test_the_movo_demo_follows_its_default_instruction_and_writes_a_replay(tmp_path, monkeypatch):
+    monkeypatch.setenv("GROUNDPLAN_CACHE", str(tmp_path / "cache"))
+    result = CliRunner().invoke(app, ["demo", "--robot", "movo", "--scenario", "corridor-unseen-1", "--command",
+                                      "go straight and then turn right", "--fast", "--out", str(tmp_path / "demo")],
+                                env={"COLUMNS": "200", "NO_COLOR": "1"})
+    assert result.exit_code == 0, result.output
+    assert "success" in result.output and (tmp_path / "demo" / "replay.html").stat().st_size > 100_000
