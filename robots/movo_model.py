@@ -174,11 +174,6 @@ def filter_self_collisions(plant: MultibodyPlant, scene_graph, model: MovoModel)
         CollisionFilterDeclaration().ExcludeWithin(plant.CollectRegisteredGeometries(bodies)))
 
 
-def robot_bodies(plant: MultibodyPlant, model: MovoModel) -> list:
-    """Every body of the Movo (its body and both arms): the LIDAR does not see them."""
-    return [plant.get_body(i) for inst in (model.instance, *model.arms.values()) for i in plant.GetBodyIndices(inst)]
-
-
 def tucked_state(plant: MultibodyPlant, model: MovoModel, side: str) -> np.ndarray:
     """The desired state (positions, zero velocities, actuator order) that holds ``side``'s arm tucked."""
     order = [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(model.arms[side])]

@@ -27,7 +27,8 @@ from ..planning.domains.corridor import DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
 from ..systems.cleanup_geometry import check_base_start, occupancy_map
 from .base import LidarMount, RobotModel, RobotModule, TagMount
-from .movo_model import ARM_JOINTS, BASE_BODY, SIDES, TUCKED, add_movo, filter_self_collisions, tucked_state
+from .movo_model import (ARM_JOINTS, BASE_BODY, SIDES, TUCKED, MovoModel, add_movo, filter_self_collisions,
+                         tucked_state)
 from .skills import Observation, SkillTable
 from .turtlebot import set_planar_pose
 from .turtlebot_skills import Navigate, SkillConfig
@@ -118,7 +119,8 @@ class MovoModule(RobotModule):
     footprint = MOVO_FOOTPRINT
 
     def __init__(self) -> None:
-        self._servo: HolonomicTwistServo | None = None
+        self._model: MovoModel | None = None
+        """What :meth:`add_model` put into the plant (its drivers and sensors are added to the same plant)."""
 
     def fits(self, world) -> str | None:
         if getattr(world, "corridor_map", None) is None:
@@ -155,14 +157,14 @@ class MovoModule(RobotModule):
         base_frame = plant.GetBodyByName(BASE_BODY, self._model.instance).body_frame()
         spatial = plant.CalcSpatialInertia(context, base_frame, [i for inst in instances for i in plant.GetBodyIndices(inst)])
         yaw_inertia = float(spatial.CalcRotationalInertia().CopyToFullMatrix3()[2, 2])
-        self._servo = builder.AddNamedSystem("servo", HolonomicTwistServo(
+        servo = builder.AddNamedSystem("servo", HolonomicTwistServo(
             plant, model.joints["planar"], plant.CalcTotalMass(context, instances), yaw_inertia))
-        builder.Connect(plant.get_state_output_port(), self._servo.GetInputPort("plant_state"))
-        builder.Connect(self._servo.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
+        builder.Connect(plant.get_state_output_port(), servo.GetInputPort("plant_state"))
+        builder.Connect(servo.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
         for side in SIDES:
             hold = builder.AddNamedSystem(f"{side}_arm_hold", ConstantVectorSource(tucked_state(plant, self._model, side)))
             builder.Connect(hold.get_output_port(), plant.get_desired_state_input_port(self._model.arms[side]))
-        return self._servo.GetInputPort("command")
+        return servo.GetInputPort("command")
 
     def lidar_mounts(self, scenario) -> dict[str, LidarMount]:
         return {"ranges": self.lidar} if scenario.lidar.enabled else {}
@@ -172,7 +174,7 @@ class MovoModule(RobotModule):
         return {}
 
     def add_estimators(self, builder, plant, model: RobotModel, scenario, sensors, lidars, seed: int, meshcat=None):
-        """The ICP localiser on the front LIDAR (none without a LIDAR: the overhead camera tracks the tag then)."""
+        """The ICP localiser on the front LIDAR (none when the scenario turns the LIDAR off)."""
         from ..systems.lidar_localisation import LidarLocaliser
 
         if "ranges" not in sensors:
