@@ -184,6 +184,7 @@ def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
 DEFAULT_OUT = Path("out/symbols")
 PUBLISHED_SYMBOLS = {"turtlebot": 4, "movo": 5}
 """How many symbols the dissertation's DBSCAN found (7.4)."""
+PUBLISHED_TRANSLATION = {"turtlebot": "52.8% +- 4.6 on 26", "movo": "75.7%"}
 
 
 def bench_symbols(
@@ -255,7 +256,8 @@ def bench_symbols(
                                             on_fold=advance)
         entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
                       "cross_validation_s": time.perf_counter() - t0})
-        console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published 52.8% +- 4.6 on 26)")
+        console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published "
+                      f"{PUBLISHED_TRANSLATION.get(robot, '-')})")
         largest = n == max(counts)
         entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot)
         plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
