@@ -73,7 +73,7 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
         raise typer.Exit(1)
 
 
-def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: int):
+def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: int, planner: str = "auto"):
     """Median planning time over ``repeats`` cold runs (the automaton and progression caches cleared)."""
     from ..planning.ltl import plan_ltl
     from ..planning.ltl.automaton import translate
@@ -84,14 +84,15 @@ def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: in
         translate.cache_clear()
         geometric_progress.cache_clear()
         progress.cache_clear()
-        result = plan_ltl(scenario, formula, semantics=semantics, mu=mu)
+        result = plan_ltl(scenario, formula, semantics=semantics, mu=mu, planner=planner)
         times.append(result.planning_s)
     return statistics.median(times), result
 
 
 def bench_ltl(
     repeats: int = typer.Option(5, "--repeats", "-n", min=1, metavar="N", help="Timed runs per formula, exact semantics."),
-    gltl_repeats: int = typer.Option(1, "--gltl-repeats", min=1, metavar="N", help="Timed runs per formula under GLTL."),
+    gltl_repeats: int = typer.Option(5, "--gltl-repeats", min=1, metavar="N",
+                                     help="Timed runs per formula under GLTL (the reference path runs once)."),
     mu: float = typer.Option(0.99, "--mu", metavar="MU", help="GLTL: chance an operator stays active each step."),
     blocks: int = typer.Option(100, "--blocks", min=1, metavar="N", help="Pick-and-place: blocks revealed per run."),
     seed: int = seed_option(0, help="Seed of the pick-and-place runs."),
@@ -100,7 +101,9 @@ def bench_ltl(
     """Planning time of temporal formulas, exact LTLf against GLTL, and the "all but red" observation.
 
     Cleanup (four rooms, a chair): median planning ms per formula, target
-    <= 100 ms exact. Pick-and-place: the policy's planning time (target
+    <= 100 ms exact and GLTL, GLTL's sparse product beside the reference
+    (the generic value iteration on the product domain, timed once, with
+    whether both chose the same plan). Pick-and-place: the policy's planning time (target
     <= 1 s) and what each semantics does with red blocks over BLOCKS revealed.
     """
     from ..planning.domains.cleanup_4room import EXAMPLE_FORMULAS
@@ -119,27 +122,36 @@ def bench_ltl(
         for pattern, formula in EXAMPLE_FORMULAS:
             exact_s, exact = _time_formula(cleanup, formula, "exact", mu, repeats)
             gltl_s, gltl = _time_formula(cleanup, formula, "gltl", mu, gltl_repeats)
+            reference_s, reference = _time_formula(cleanup, formula, "gltl", mu, 1, planner="vi")
             rows.append(dict(pattern=pattern, formula=formula, infix=str(exact.formula),
                              exact_ms=exact_s * 1e3, exact_steps=len(exact.actions) if exact.found else None,
                              exact_satisfied=exact.satisfied, exact_message=exact.message,
                              gltl_ms=gltl_s * 1e3, gltl_steps=len(gltl.actions) if gltl.found else None,
-                             gltl_satisfied=gltl.satisfied))
+                             gltl_satisfied=gltl.satisfied, gltl_reference_ms=reference_s * 1e3,
+                             gltl_reference_same_actions=reference.actions == gltl.actions))
             progress.advance(task)
     table = Table(title=f"cleanup-4room: planning time (environment of {len(cleanup.compiled()):,} states "
                         f"compiled once in {_ms(compile_s)})", title_justify="left", box=box.SIMPLE_HEAD)
     for name, justify in (("pattern", "left"), ("formula", "left"), ("exact\nmedian", "right"),
                           ("exact\nsteps", "right"), ("sat", "center"), (f"GLTL mu={mu:g}\nmedian", "right"),
-                          ("GLTL\nsteps", "right"), ("sat ", "center")):
+                          ("GLTL\nsteps", "right"), ("sat ", "center"), ("GLTL reference\n(generic VI)", "right"),
+                          ("same\nplan", "center")):
         table.add_column(name, justify=justify, no_wrap=True)
     for r in rows:
         exact_steps = "unsat" if r["exact_steps"] is None else str(r["exact_steps"])
         gltl_steps = "unsat" if r["gltl_steps"] is None else str(r["gltl_steps"])
         table.add_row(r["pattern"], r["infix"], f"{r['exact_ms']:.1f} ms", exact_steps, "✓" if r["exact_satisfied"] else "·",
-                      f"{r['gltl_ms']:.1f} ms", gltl_steps, "✓" if r["gltl_satisfied"] else "·")
+                      f"{r['gltl_ms']:.1f} ms", gltl_steps, "✓" if r["gltl_satisfied"] else "·",
+                      f"{r['gltl_reference_ms']:.1f} ms", "✓" if r["gltl_reference_same_actions"] else "✗")
     console.print(table)
     worst = max(r["exact_ms"] for r in rows)
     mark = "[green]✓[/green]" if worst <= 100 else "[yellow]✗[/yellow]"
     console.print(f"  {mark} slowest exact formula: {worst:.1f} ms median (target <= 100 ms)")
+    worst = max(r["gltl_ms"] for r in rows)
+    mark = "[green]✓[/green]" if worst <= 100 else "[yellow]✗[/yellow]"
+    console.print(f"  {mark} slowest GLTL formula: {worst:.1f} ms median, sparse product (target <= 100 ms); "
+                  f"the reference (value iteration on the product domain) "
+                  f"{min(r['gltl_reference_ms'] for r in rows):.1f}-{max(r['gltl_reference_ms'] for r in rows):.1f} ms")
     console.print()
 
     records = {}

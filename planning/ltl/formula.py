@@ -17,6 +17,16 @@ Two notations, each read and written exactly (``parse(write(f)) == f``):
 A malformed formula raises :class:`FormulaError` naming the token position,
 the token, and what was expected; an unknown proposition is refused by name
 when the known ones are given.
+
+Depth is bounded: no node nests more than :data:`MAX_DEPTH` operators (a
+node knows its depth, set when it is made, so the bound costs one addition).
+Readers, writers, hashing, equality, progression and the Spot translation
+may then walk a tree recursively without ever meeting Python's recursion
+limit, and a formula from a user (``F F F ... a`` ten thousand times, 250
+nested parentheses) is refused with :class:`FormulaDepthError`, which names
+the limit and the token where it was passed. The readers themselves keep
+their own stacks (prefix) or count their nesting (infix), so no input
+reaches the interpreter's limit first.
 """
 
 from __future__ import annotations
@@ -36,17 +46,41 @@ OPERATORS = UNARY + BINARY
 TRUE_TOKEN, FALSE_TOKEN = "true", "false"
 
 PROPOSITION_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+MAX_DEPTH = 128
+"""The deepest operator nesting a formula may have (the published corpora's deepest is under 10)."""
+
+
+class FormulaError(ValueError):
+    """A formula that cannot be read: ``position`` is the 0-based index of the
+    offending token (``len(tokens)`` when the text ended too early) and
+    ``token`` the token itself (``None`` at the end)."""
+
+    def __init__(self, message: str, position: int, token: str | None):
+        super().__init__(message)
+        self.position = position
+        self.token = token
+
+
+class FormulaDepthError(FormulaError):
+    """A formula nested deeper than :data:`MAX_DEPTH` operators."""
+
+
+def _too_deep(where: str = "") -> FormulaDepthError:
+    return FormulaDepthError(f"the formula nests more than {MAX_DEPTH} operators{where} (the depth limit "
+                             f"MAX_DEPTH = {MAX_DEPTH})", 0, None)
 
 
 class Formula:
-    """Base of the syntax tree. Nodes are immutable, hashable and compare structurally."""
+    """Base of the syntax tree. Nodes are immutable, hashable and compare structurally.
+
+    ``depth``: operator nesting, 0 for an atom or a constant, at most :data:`MAX_DEPTH`.
+    """
+
+    depth = 0
 
     def __deepcopy__(self, memo) -> "Formula":
         """A formula tree is immutable: share it."""
         return self
-
-
-    __slots__ = ()
 
     def __str__(self) -> str:
         return to_infix(self)
@@ -76,6 +110,9 @@ class Unary(Formula):
     op: str
     operand: Formula
 
+    def __post_init__(self) -> None:
+        _set_depth(self, self.operand.depth + 1)
+
 
 @dataclass(frozen=True, repr=False)
 class Binary(Formula):
@@ -85,19 +122,17 @@ class Binary(Formula):
     left: Formula
     right: Formula
 
+    def __post_init__(self) -> None:
+        _set_depth(self, max(self.left.depth, self.right.depth) + 1)
+
+
+def _set_depth(node: Formula, value: int) -> None:
+    if value > MAX_DEPTH:
+        raise _too_deep()
+    object.__setattr__(node, "depth", value)
+
 
 TRUE, FALSE = Constant(True), Constant(False)
-
-
-class FormulaError(ValueError):
-    """A formula that cannot be read: ``position`` is the 0-based index of the
-    offending token (``len(tokens)`` when the text ended too early) and
-    ``token`` the token itself (``None`` at the end)."""
-
-    def __init__(self, message: str, position: int, token: str | None):
-        super().__init__(message)
-        self.position = position
-        self.token = token
 
 
 def atoms(formula: Formula) -> frozenset[str]:
@@ -119,11 +154,7 @@ def walk(formula: Formula) -> Iterator[Formula]:
 
 def depth(formula: Formula) -> int:
     """Operator nesting depth: 0 for an atom or constant."""
-    if isinstance(formula, Unary):
-        return 1 + depth(formula.operand)
-    if isinstance(formula, Binary):
-        return 1 + max(depth(formula.left), depth(formula.right))
-    return 0
+    return formula.depth
 
 
 # --------------------------------------------------------------------------- prefix
@@ -165,7 +196,7 @@ def parse_prefix(text: str, propositions: Collection[str] | None = None) -> Form
 
 
 class _PrefixReader:
-    """Recursive descent over prefix tokens, with an explicit stack to survive deep formulas."""
+    """Prefix tokens read with an explicit stack of open operators (no recursion)."""
 
     def __init__(self, tokens: Sequence[str], propositions: Collection[str] | None):
         self.tokens = tokens
@@ -173,7 +204,7 @@ class _PrefixReader:
         self.index = 0
 
     def formula(self, expected: str) -> Formula:
-        # Each frame: (operator, operands read so far, what the next operand is).
+        # Each frame: (operator, operands read so far).
         frames: list[tuple[str, list[Formula]]] = []
         need = expected
         while True:
@@ -183,6 +214,8 @@ class _PrefixReader:
             token = self.tokens[self.index]
             self.index += 1
             if token in UNARY or token in BINARY:
+                if len(frames) == MAX_DEPTH:
+                    raise _at(_too_deep(), self.index - 1, token)
                 frames.append((token, []))
                 need = f"the operand of {token!r} (token {self.index - 1})" if token in UNARY else \
                     f"the first operand of {token!r} (token {self.index - 1})"
@@ -199,6 +232,11 @@ class _PrefixReader:
                 node = Unary(op, done[0]) if arity == 1 else Binary(op, done[0], done[1])
             else:
                 return node
+
+
+def _at(error: FormulaError, position: int, token: str | None) -> FormulaError:
+    """``error`` placed at token ``position``."""
+    return type(error)(f"{error} at token {position} ({token!r})", position, token)
 
 
 def _leaf(token: str, position: int, propositions: Collection[str] | None, expected: str) -> Formula:
@@ -261,7 +299,13 @@ def parse_infix(text: str, propositions: Collection[str] | None = None) -> Formu
     """Read an infix formula such as ``F(B & F C)`` or ``F B & G !R``."""
     tokens, columns = _infix_tokens(text)
     reader = _InfixReader(tokens, columns, propositions)
-    formula = reader.disjunction()
+    try:
+        formula = reader.disjunction()
+    except FormulaDepthError as deep:
+        if deep.position or deep.token is not None:
+            raise
+        at = min(reader.index, len(tokens)) - 1
+        raise _at(deep, at, tokens[at] if at >= 0 else None) from None
     if reader.index < len(tokens):
         reader.fail("an operator '&', '|' or 'U', or the end")
     return formula
@@ -286,13 +330,24 @@ def _infix_tokens(text: str) -> tuple[list[str], list[int]]:
 
 
 class _InfixReader:
-    """Precedence climbing: disjunction > conjunction > until > unary > primary."""
+    """Precedence climbing: disjunction > conjunction > until > unary > primary.
+
+    ``nesting`` counts the operators and parentheses open around the token
+    being read; past :data:`MAX_DEPTH` the reader stops (a depth error at
+    that token) long before the interpreter's recursion limit.
+    """
 
     def __init__(self, tokens: list[str], columns: list[int], propositions: Collection[str] | None):
         self.tokens = tokens
         self.columns = columns
         self.propositions = propositions
         self.index = 0
+        self.nesting = 0
+
+    def enter(self) -> None:
+        self.nesting += 1
+        if self.nesting > MAX_DEPTH:
+            raise _at(_too_deep(), self.index, self.peek())
 
     def peek(self) -> str | None:
         return self.tokens[self.index] if self.index < len(self.tokens) else None
@@ -322,20 +377,28 @@ class _InfixReader:
         node = self.unary()
         if self.peek() == UNTIL:
             self.index += 1
-            return Binary(UNTIL, node, self.until())
+            self.enter()
+            right = self.until()
+            self.nesting -= 1
+            return Binary(UNTIL, node, right)
         return node
 
     def unary(self) -> Formula:
         token = self.peek()
         if token in UNARY:
             self.index += 1
-            return Unary(token, self.unary())
+            self.enter()
+            operand = self.unary()
+            self.nesting -= 1
+            return Unary(token, operand)
         if token == "(":
             self.index += 1
+            self.enter()
             node = self.disjunction()
             if self.peek() != ")":
                 self.fail("')' or an operator '&', '|' or 'U'")
             self.index += 1
+            self.nesting -= 1
             return node
         if token is None or token in (")", AND, OR, UNTIL):
             self.fail("a proposition, '(' or one of ! F G X")

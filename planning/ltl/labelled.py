@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
+from scipy import sparse
 
 from ..mdp import Action, Domain, State
 
@@ -88,6 +89,7 @@ class CompiledDomain(Domain):
                                      for per_action in self.outcomes], dtype=np.int64)
         self.truth = {name: np.array([bool(test(s)) for s in self.states]) for name, test in propositions.items()}
         self._action_index = {a: i for i, a in enumerate(self.action_names)}
+        self._matrices: list[sparse.csr_matrix] | None = None
 
     def __len__(self) -> int:
         return len(self.states)
@@ -98,6 +100,21 @@ class CompiledDomain(Domain):
         for i, name in enumerate(propositions):
             masks |= self.truth[name].astype(np.int64) << i
         return masks
+
+    def transition_matrices(self) -> list[sparse.csr_matrix]:
+        """``P(s' | s, a)`` as one sparse ``N x N`` matrix per action (in ``action_names`` order), built once."""
+        if self._matrices is None:
+            n = len(self.states)
+            self._matrices = []
+            for a in range(len(self.action_names)):
+                rows, cols, probs = [], [], []
+                for s, per_action in enumerate(self.outcomes):
+                    for p, nxt in per_action[a]:
+                        rows.append(s)
+                        cols.append(nxt)
+                        probs.append(p)
+                self._matrices.append(sparse.csr_matrix((probs, (rows, cols)), shape=(n, n)))
+        return self._matrices
 
     def actions(self, state: int) -> Sequence[Action]:
         return self.action_names

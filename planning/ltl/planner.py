@@ -21,6 +21,7 @@ from ..planners import PlanningFailure, ValueIteration
 from .automaton import translate
 from .formula import Formula, FormulaError, atoms, parse_infix, parse_prefix, to_infix
 from .gltl import GLTLProduct, SpecificationMDP, SpecificationTask
+from .gltl_sparse import SolutionActor, solve_gltl
 from .labelled import LabelledScenario
 from .product import AutomatonTask, ProductDomain, breadth_first_plan
 from .progression import satisfies
@@ -75,8 +76,10 @@ def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics
     (geometric operators with parameter ``mu``). For the exact semantics,
     ``planner="auto"`` searches the determinised product breadth-first when
     the environment is deterministic and runs value iteration on the
-    product otherwise; ``"vi"`` forces value iteration. ``seed`` draws the
-    stochastic outcomes of the run.
+    product otherwise; ``"vi"`` forces value iteration. For GLTL, ``"auto"``
+    is the sparse solver of :mod:`.gltl_sparse` and ``"vi"`` the planning
+    core's value iteration on the product (the slower reference). ``seed``
+    draws the stochastic outcomes of the run.
     """
     if isinstance(scenario, str):
         from .scenarios import labelled_scenario
@@ -102,7 +105,7 @@ def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics
     if semantics == EXACT:
         result = _plan_exact(scenario, formula, planner, gamma, rng, steps, t0)
     else:
-        result = _plan_gltl(scenario, formula, mu, gamma, rng, steps, t0)
+        result = _plan_gltl(scenario, formula, mu, gamma, planner, rng, steps, t0)
     result.compile_s = compile_s
     if result.trace:
         result.letters = [scenario.letter(s) for s in result.trace]
@@ -135,15 +138,32 @@ def _plan_exact(scenario: LabelledScenario, formula: Formula, planner: str, gamm
                           unreachable=f"no policy in {scenario.name} reaches a state satisfying {to_infix(formula)}")
 
 
-def _plan_gltl(scenario: LabelledScenario, formula: Formula, mu: float, gamma: float,
+def _plan_gltl(scenario: LabelledScenario, formula: Formula, mu: float, gamma: float, planner: str,
                rng: np.random.Generator, steps: int, t0: float) -> LTLPlanResult:
+    """GLTL: ``planner="auto"`` solves the product as sparse matrices (:mod:`.gltl_sparse`), ``"vi"`` with the
+    planning core's value iteration on the product domain (the reference it is measured against). A formula no
+    finite trace satisfies is reported unsatisfiable without planning (a geometric operator's expiry would
+    otherwise count as meeting it)."""
+    if translate(formula).is_empty:
+        return LTLPlanResult(formula=formula, semantics=f"{GLTL}(mu={mu:g})", satisfiable=False, found=False,
+                             satisfied=False, message=f"unsatisfiable: no finite trace satisfies {to_infix(formula)}",
+                             planning_s=time.perf_counter() - t0)
     spec = SpecificationMDP(formula, mu)
     base = dict(formula=formula, semantics=f"{GLTL}(mu={mu:g})", specification_states=len(spec))
     product = GLTLProduct(scenario.compiled(), spec)
-    problem = Problem(product, SpecificationTask(spec), (0, 0), gamma)
-    return _solve_and_run(problem, scenario, base, steps, rng, t0,
-                          unreachable=f"unsatisfiable under GLTL: no policy reaches acceptance of {to_infix(formula)}",
-                          lagging=True)
+    unreachable = f"unsatisfiable under GLTL: no policy reaches acceptance of {to_infix(formula)}"
+    if planner == "vi":
+        problem = Problem(product, SpecificationTask(spec), (0, 0), gamma)
+        return _solve_and_run(problem, scenario, base, steps, rng, t0, unreachable=unreachable, lagging=True)
+    solution = solve_gltl(scenario.compiled(), spec, gamma)
+    if not solution.accepts:
+        return LTLPlanResult(**base, satisfiable=False, found=False, satisfied=False, message=unreachable,
+                             planning_s=time.perf_counter() - t0)
+    planning_s = time.perf_counter() - t0
+    task = SpecificationTask(spec)
+    episode = run_episode(product, (0, 0), SolutionActor(solution), task.is_goal, rng, steps,
+                          backups=lambda: solution.backups)
+    return _run_result(episode, scenario, base, planning_s, int(solution.reachable.sum()), lagging=True)
 
 
 def _solve_and_run(problem: Problem, scenario: LabelledScenario, base: dict[str, Any], steps: int,
@@ -161,6 +181,11 @@ def _solve_and_run(problem: Problem, scenario: LabelledScenario, base: dict[str,
     actor.policy = policy
     episode = run_episode(problem.domain, problem.initial_state, actor, problem.task.is_goal, rng, steps,
                           backups=lambda: planner.stats.backups)
+    return _run_result(episode, scenario, base, planning_s, planner.stats.backups, lagging)
+
+
+def _run_result(episode, scenario: LabelledScenario, base: dict[str, Any], planning_s: float, product_states: int,
+                lagging: bool) -> LTLPlanResult:
     env = scenario.compiled()
     states, actions = [env.states[s] for s, _ in episode.trajectory], list(episode.actions)
     if lagging:  # the specification has read every state but the last: the run ends there
@@ -168,4 +193,4 @@ def _solve_and_run(problem: Problem, scenario: LabelledScenario, base: dict[str,
     verdict = "specification met" if episode.success else episode.reason
     return LTLPlanResult(**base, satisfiable=True, found=episode.success, satisfied=False, planning_s=planning_s,
                          message=f"{verdict} after {len(actions)} steps", actions=actions, trace=states,
-                         product_states=planner.stats.backups)
+                         product_states=product_states)

@@ -69,7 +69,7 @@ def test_cli_plan_ltl_prints_plan_trace_and_verdict():
     assert ok.exit_code == 0, ok.output
     assert "plan (13 steps)" in ok.output and "the trace satisfies the formula" in ok.output
     unsat = runner.invoke(app, ["plan", "--domain", "cleanup-4room", "--ltl", "& F R G ! R"])
-    assert unsat.exit_code == 2 and "unsatisfiable" in unsat.output
+    assert unsat.exit_code == 1 and "unsatisfiable" in unsat.output
     bad = runner.invoke(app, ["plan", "--domain", "cleanup-4room", "--ltl", "F & B"])
     assert bad.exit_code == 2 and "second operand" in bad.output
 
