@@ -33,6 +33,8 @@ def _ms(seconds: float) -> str:
 def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) -> None:
     """The ``plan --ltl`` path: plan, print the plan and trace, say whether the trace satisfies the formula."""
     from ..planning.ltl import FormulaError, plan_ltl
+    from ..planning.ltl.automaton import LTLfTranslationError
+    from ..planning.ltl.gltl import SpecificationTooLarge
     from ..planning.ltl.scenarios import UnknownLabelledScenario, labelled_scenario
 
     try:
@@ -44,8 +46,9 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
     try:
         result = plan_ltl(scenario, formula, semantics="exact" if gltl_mu is None else "gltl",
                           mu=gltl_mu if gltl_mu is not None else 0.99, seed=seed)
-    except FormulaError as bad:
-        raise typer.BadParameter(f"{formula!r}: {bad}", param_hint="'--ltl'") from None
+    except (FormulaError, LTLfTranslationError, SpecificationTooLarge) as bad:
+        shown = formula if len(formula) <= 80 else formula[:77] + "..."
+        raise typer.BadParameter(f"{shown!r}: {bad}", param_hint="'--ltl'") from None
     console.print(Text(scenario.name, style="bold"))
     console.print(Text(scenario.description))
     console.print(Text(f"  formula           {result.formula}   (prefix: {formula.strip()})"))

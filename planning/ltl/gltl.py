@@ -26,13 +26,10 @@ from typing import Sequence
 from ..mdp import Action, Domain, GoalReward
 from .formula import FALSE, TRUE, Formula, atoms
 from .labelled import CompiledDomain
-from .progression import geometric_progress
+from .progression import SpecificationTooLarge, geometric_progress
 
 GLTLState = tuple[int, int]  # (environment state, specification state)
-
-
-class SpecificationTooLarge(ValueError):
-    """Geometric progression met more obligation sets than the limit."""
+__all__ = ["GLTLProduct", "GLTLState", "SpecificationMDP", "SpecificationTask", "SpecificationTooLarge"]
 
 
 @dataclass

@@ -26,6 +26,12 @@ from .formula import (AND, EVENTUALLY, FALSE, NEXT, NOT, OR, TRUE, Atom, Binary,
                       Unary, to_prefix)
 
 Letter = frozenset  # the propositions true in one state
+MAX_OUTCOMES = 4096
+"""The most residual formulas one geometric step may weigh (nested operators multiply them)."""
+
+
+class SpecificationTooLarge(ValueError):
+    """GLTL's progression met more residual formulas than its limits allow."""
 
 
 def negation(f: Formula) -> Formula:
@@ -149,6 +155,8 @@ def geometric_progress(f: Formula, letter: Letter, mu: float) -> tuple[tuple[flo
         return _mix([(p * q, conjunction(g, rest)) for p, g in inner for q, rest in ((mu, f), (1 - mu, TRUE))])
     left = geometric_progress(f.left, letter, mu)
     right = geometric_progress(f.right, letter, mu)
+    if len(left) * len(right) > MAX_OUTCOMES:
+        raise _too_many()
     if f.op == AND:
         return _mix([(p * q, conjunction(a, b)) for p, a in left for q, b in right])
     if f.op == OR:
@@ -157,9 +165,16 @@ def geometric_progress(f: Formula, letter: Letter, mu: float) -> tuple[tuple[flo
                  for p, a in left for q, b in right for r, rest in ((mu, f), (1 - mu, FALSE))])
 
 
+def _too_many() -> SpecificationTooLarge:
+    return SpecificationTooLarge(f"one GLTL step weighs more than {MAX_OUTCOMES} residual formulas (the limit "
+                                 "MAX_OUTCOMES): too many nested temporal operators for GLTL")
+
+
 def _mix(outcomes: list[tuple[float, Formula]]) -> tuple[tuple[float, Formula], ...]:
     merged: dict[Formula, float] = {}
     for p, g in outcomes:
         if p > 0.0:
             merged[g] = merged.get(g, 0.0) + p
+    if len(merged) > MAX_OUTCOMES:
+        raise _too_many()
     return tuple(sorted(((p, g) for g, p in merged.items()), key=lambda o: to_prefix(o[1])))
