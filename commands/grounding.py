@@ -111,7 +111,8 @@ def register(apps: Apps) -> None:
 def train_grounding(
     corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
     model: str = typer.Option("single-rnn", "--model", "-m", metavar="NAME",
-                              help="ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder."),
+                              help="ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder; "
+                                   "minilm-ft fine-tunes MiniLM end to end (slow)."),
     out: Path = typer.Option(DEFAULT_MODEL, "--out", "-o", metavar="FILE", help="Model file to write."),
     epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
     seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed for initialisation, dropout and batches."),
@@ -123,6 +124,7 @@ def train_grounding(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ..grounding.classifiers import Hyperparameters
+    from ..grounding.finetuned import FineTuneSettings
     from ..grounding.model_file import save_classifier
     from ..grounding.training import check_model_name, display_name, train_classifier
 
@@ -145,7 +147,8 @@ def train_grounding(
             _fail(str(err), code=2)
         console.print(f"word vectors: {len(vectors.words)} corpus words found in {glove} ({vectors.dim} dimensions)")
     _threads(threads)
-    total = 1 if model == "ibm2" else (epochs or Hyperparameters().epochs)
+    default_epochs = FineTuneSettings().epochs if model == "minilm-ft" else Hyperparameters().epochs
+    total = 1 if model == "ibm2" else (epochs or default_epochs)
     console.print(f"training [bold]{display_name(model)}[/bold] on {len(examples)} commands, {len(labels)} labels")
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console, transient=False) as progress:
@@ -256,7 +259,8 @@ def eval_grounding(
     runs: int = typer.Option(3, "--runs", "-r", min=1, metavar="N", help="Runs with different fold assignments."),
     model: Optional[List[str]] = typer.Option(None, "--model", "-m", metavar="NAME",
                                               help="Model to evaluate; repeat for several (default: the four "
-                                                   "published ones and single-rnn+minilm when its package is installed)."),
+                                                   "published ones and single-rnn+minilm when its package is installed; "
+                                                   "minilm-ft, fine-tuned end to end, only when named)."),
     tables: str = typer.Option("both", "--tables", "-t", metavar="WHICH",
                                help="models (table 1), levels (train on one level: IBM2 and Single-RNN, "
                                     "one run of folds), or both."),
@@ -266,6 +270,10 @@ def eval_grounding(
     json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the tables here."),
     confusion: Path = typer.Option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
                                    help="Per-class confusion counts of every model."),
+    tune: Optional[str] = typer.Option(None, "--tune", metavar="RATES",
+                                       help="Instead of cross validation, choose minilm-ft's learning rate (these, "
+                                            "comma-separated) and epochs on a validation split of one training fold."),
+    tune_epochs: int = typer.Option(4, "--tune-epochs", min=1, metavar="N", help="With --tune: most epochs tried."),
 ) -> None:
     """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017)."""
     import time
@@ -284,6 +292,9 @@ def eval_grounding(
         except ValueError as err:
             raise typer.BadParameter(str(err), param_hint="'--model'") from None
     path, examples, labels = _corpus(corpus)
+    if tune is not None:
+        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path)
+        return
     bound = ceiling(examples)
     console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
                   f"{workers} workers")
@@ -324,6 +335,46 @@ def eval_grounding(
             data["train_on_one_level"] = {n: {f"L{i}->L{j}": c.to_dict() for (i, j), c in cells.items()}
                                           for n, cells in level_table.items()}
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
+        console.print(f"json: {json_path}")
+
+
+def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path) -> None:
+    """``eval grounding --tune``: minilm-ft's learning rate and epochs from one training fold's validation split."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from ..grounding.finetune_selection import select_settings, selection_split
+
+    try:
+        rates = [float(r) for r in rates_text.split(",") if r.strip()]
+    except ValueError:
+        raise typer.BadParameter(f"{rates_text!r} is not a comma-separated list of numbers", param_hint="'--tune'") from None
+    if not rates or any(r <= 0 for r in rates):
+        raise typer.BadParameter("learning rates must be positive", param_hint="'--tune'")
+    train, held = selection_split(examples, folds, seed, 0.1)
+    console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out")
+    _threads(2)
+    table = Table(title="held-out accuracy by learning rate and epochs", title_justify="left", box=box.SIMPLE_HEAD)
+    for name in ("learning rate", "epochs", "train loss", "level", "reward"):
+        table.add_column(name, justify="right")
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=console) as progress:
+        task = progress.add_task("batches", total=len(rates) * max_epochs * -(-len(train) // 32))
+
+        def shown(trial) -> None:
+            progress.console.print(f"  lr {trial.learning_rate:g} epoch {trial.epoch}: reward "
+                                   f"{100 * trial.reward_accuracy:.2f}%, level {100 * trial.level_accuracy:.2f}%")
+
+        chosen, trials = select_settings(examples, labels, rates, max_epochs, folds, seed, on_trial=shown,
+                                         on_step=lambda: progress.advance(task))
+    for t in trials:
+        table.add_row(f"{t.learning_rate:g}", str(t.epoch), f"{t.train_loss:.3f}", f"{100 * t.level_accuracy:.2f}%",
+                      f"{100 * t.reward_accuracy:.2f}%")
+    console.print(table)
+    console.print(f"chosen: learning rate {chosen.learning_rate:g}, {chosen.epochs} epochs")
+    if json_path is not None:
+        write_json(json_path, {"selection": [t.to_dict() for t in trials], "chosen": chosen.to_dict(),
+                               "train": len(train), "held_out": len(held), "folds": folds},
+                   seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
 
 

@@ -17,6 +17,7 @@ from typing import Sequence, Union
 import torch
 
 from .classifiers import Hyperparameters, NeuralGrounder
+from .finetuned import ARCHITECTURE as FINE_TUNED, FineTunedGrounder, FineTuneSettings
 from .ibm2 import IBM2Grounder, IBM2Settings
 from .vocabulary import LabelSpace, Vocabulary
 
@@ -24,7 +25,7 @@ FORMAT = "groundplan.grounding-model"
 FORMAT_VERSION = 1
 CLASSIFIER = "classifier"
 
-Classifier = Union[NeuralGrounder, IBM2Grounder]
+Classifier = Union[NeuralGrounder, IBM2Grounder, FineTunedGrounder]
 
 
 class ModelFileError(ValueError):
@@ -45,6 +46,9 @@ def classifier_payload(model: Classifier, corpus: str) -> dict:
         payload["sources"] = list(model.sources)
         payload["weights"] = {"t": torch.from_numpy(model.t), "a": torch.from_numpy(model.a),
                               "prior": torch.from_numpy(model.prior)}
+    elif isinstance(model, FineTunedGrounder):
+        payload["hyperparameters"] = model.settings.to_dict()
+        payload["weights"] = model.weights()
     else:
         payload["hyperparameters"] = model.hp.to_dict()
         payload["weights"] = model.weights()
@@ -91,6 +95,9 @@ def classifier_from_payload(payload: dict, path: str | Path = "<model>") -> Clas
             return IBM2Grounder(vocabulary, labels, tuple(payload["sources"]), weights["t"].numpy(),
                                 weights["a"].numpy(), weights["prior"].numpy(),
                                 IBM2Settings(**payload["hyperparameters"]))
+        if payload["architecture"] == FINE_TUNED:
+            settings = FineTuneSettings.from_dict(dict(payload["hyperparameters"]))
+            return FineTunedGrounder.from_weights(settings, vocabulary, labels, payload["weights"])
         hp = Hyperparameters.from_dict(dict(payload["hyperparameters"]))
         return NeuralGrounder.from_weights(hp, vocabulary, labels, payload["weights"])
     except (KeyError, TypeError, ValueError, RuntimeError) as err:

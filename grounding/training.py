@@ -1,4 +1,5 @@
-"""One entry point to train any reward-function classifier by name (IBM2, Multi-NN, Multi-RNN, Single-RNN)."""
+"""One entry point to train any reward-function classifier by name (IBM2, Multi-NN, Multi-RNN, Single-RNN,
+and ``minilm-ft``, the fine-tuned sentence encoder, which is slow and so not among :data:`MODEL_NAMES`)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ from typing import Callable, Sequence
 
 from .classifiers import ARCHITECTURES, Hyperparameters, NeuralGrounder
 from .embeddings import SentenceEncoder, WordVectors
+from .finetuned import ARCHITECTURE as FINE_TUNED, FineTunedGrounder, FineTuneSettings
 from .ibm2 import IBM2Grounder
 from .prediction import LiftedExample
 from .vocabulary import LabelSpace
@@ -13,14 +15,17 @@ from .vocabulary import LabelSpace
 ENCODER_SUFFIX = "+minilm"
 TOKENS_SUFFIX = "+minilm-tokens"  # frozen MiniLM token embeddings into the GRU, and its sentence vector
 MODEL_NAMES = ("ibm2", *ARCHITECTURES)
-DISPLAY = {"ibm2": "IBM Model 2", "multi-nn": "Multi-NN", "multi-rnn": "Multi-RNN", "single-rnn": "Single-RNN"}
+DISPLAY = {"ibm2": "IBM Model 2", "multi-nn": "Multi-NN", "multi-rnn": "Multi-RNN", "single-rnn": "Single-RNN",
+           FINE_TUNED: "MiniLM fine-tuned"}
 
 
 def check_model_name(name: str) -> None:
     """Raise ``ValueError`` for a name that is not a model (``ibm2``, ``single-rnn``, ``single-rnn+minilm``, ...)."""
+    if name == FINE_TUNED:
+        return
     base, suffix = _split(name)
     if base not in MODEL_NAMES or (base == "ibm2" and suffix) or (suffix == TOKENS_SUFFIX and not base.endswith("rnn")):
-        choices = ", ".join([*MODEL_NAMES, *(f"{m}{ENCODER_SUFFIX}" for m in ARCHITECTURES),
+        choices = ", ".join([*MODEL_NAMES, FINE_TUNED, *(f"{m}{ENCODER_SUFFIX}" for m in ARCHITECTURES),
                              *(f"{m}{TOKENS_SUFFIX}" for m in ARCHITECTURES if m.endswith("rnn"))])
         raise ValueError(f"unknown model {name!r}; choose one of {choices}")
 
@@ -48,6 +53,9 @@ def train_classifier(name: str, examples: Sequence[LiftedExample], labels: Label
     check_model_name(name)
     if name == "ibm2":
         return IBM2Grounder.fit(examples, labels)
+    if name == FINE_TUNED:
+        settings = FineTuneSettings(seed=seed, **({} if epochs is None else {"epochs": epochs}))
+        return FineTunedGrounder.fit(examples, labels, settings, on_epoch=on_epoch)
     architecture, suffix = _split(name)
     with_encoder = bool(suffix)
     settings = {"architecture": architecture, "sentence_encoder": with_encoder,
