@@ -27,6 +27,7 @@ from ..planning.domains import pick_place
 from ..planning.domains.corridor import ALL_BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
 from .tabletop_world import TabletopWorld, load_tabletop_world
+from .scenario_schema import check_budget
 from .world import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
                     resolve_embedded)
 
@@ -209,6 +210,10 @@ def validate(scenario: Scenario) -> None:
               **{"plant.time_step": scenario.plant.time_step})
     if scenario.planning_latency_s < 0:
         raise ScenarioError(f"{where}: planning_latency_s must not be negative")
+    try:
+        check_budget(scenario)
+    except ScenarioError as err:
+        raise ScenarioError(f"{where}: {err}") from None
     from ..robots import robot_module
 
     try:

@@ -20,19 +20,17 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import yaml
 from pydrake.common.yaml import yaml_load_typed
 from pydrake.systems.sensors import CameraConfig
 
 from ..planning.domains.corridor import Box, CorridorMap
 from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ConfigurationError, DoorSpec, RoomSpec
 from .cleanup_geometry import check_block_placement
+from .scenario_schema import ScenarioError, check_ranges, check_types, check_world_extent
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 WORLDS = MODELS / "worlds"
-
-
-class ScenarioError(ValueError):
-    """A scenario or world that cannot be used; the message names the file and the key or element."""
 
 
 def immutable(cls):
@@ -160,15 +158,25 @@ class World:
 
 
 def read_yaml(path: Path, schema, what: str):
-    """``path`` read into dataclass ``schema`` by Drake's typed YAML loader; errors name the file."""
+    """``path`` read into dataclass ``schema`` by Drake's typed YAML loader, its types checked before and its
+    ranges after (:mod:`.scenario_schema`); errors name the file and the key."""
     try:
         text = path.read_text()
     except OSError as err:
         raise ScenarioError(f"cannot read {what} {path}: {err.strerror}") from None
     try:
-        return yaml_load_typed(schema=schema, data=text)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        raise ScenarioError(f"cannot read {what} {path}: {err}") from None
+    try:
+        check_types(data, schema)
+        loaded = yaml_load_typed(schema=schema, data=text)
+        check_ranges(loaded)
+    except ScenarioError as err:
+        raise ScenarioError(f"{path}: {err}") from None
     except (RuntimeError, ValueError, TypeError) as err:
         raise ScenarioError(f"{path}: {err}") from None
+    return loaded
 
 
 def resolve_embedded(name_or_path: str | Path, folder: Path, what: str) -> Path:
@@ -217,6 +225,10 @@ def validate_world(world: World, where: str) -> None:
         return
     if not world.rooms:
         raise ScenarioError(f"{where}: rooms: a world needs at least one room (or corridors)")
+    try:
+        check_world_extent(world)
+    except ScenarioError as err:
+        raise ScenarioError(f"{where}: {err}") from None
     try:
         world.layout
     except ConfigurationError as err:

@@ -50,7 +50,7 @@ def test_doorways_are_gaps_in_the_walls():
 
 def test_unknown_key_is_named_with_the_file(tmp_path):
     path = _write(tmp_path, "s.yaml", (SCENARIOS / "cleanup-3room.yaml").read_text() + "colour_scheme: dark\n")
-    with pytest.raises(ScenarioError, match=r"s.yaml: .*\['colour_scheme'\] were unknown"):
+    with pytest.raises(ScenarioError, match=r"s.yaml: colour_scheme: unknown key"):
         load_scenario(path)
 
 
@@ -98,5 +98,5 @@ def test_task_needs_exactly_one_kind_and_a_valid_formula(tmp_path):
 
 def test_non_positive_time_step_is_refused(tmp_path):
     text = (SCENARIOS / "cleanup-3room.yaml").read_text().replace("time_step: 0.004", "time_step: -1")
-    with pytest.raises(ScenarioError, match="plant.time_step must be a positive number"):
+    with pytest.raises(ScenarioError, match=r"plant.time_step: -1.0 s is outside \[1e-05, 0.1\] s"):
         load_scenario(_write(tmp_path, "s.yaml", text))

@@ -41,7 +41,7 @@ def _replace_line(key: str, line: str) -> str:
     ("yellow: [12", "  yellow: [12, 13, 14, 3]", r"table.yaml: tags: yellow: id 3 is given twice"),
     ("yellow: [12", "  purple: [12]", r"table.yaml: tags: 'purple' is not one of the colours"),
     ("yellow: [12", "  yellow: [12, 99]", r"table.yaml: tags: yellow: tag36h11 id 99 has no texture"),
-    ("block_size:", "block_size: -0.04", r"table.yaml: block_size must be a positive number"),
+    ("block_size:", "block_size: -0.04", r"table.yaml: block_size: -0.04 m is outside"),
     ("red: [0.", "  red: [0.85, 0.15]", r"table.yaml: colours: red: needs three values"),
     ("camera:", "camera: {lens: wide, width: 640}", r"table.yaml: .*lens"),
     ("camera:", "camera: {mode: rendered}", r"table.yaml: camera: mode must be 'image' or 'geometric'"),
