@@ -29,6 +29,7 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
 from ..provenance import write_json
 from . import Apps
+from .options import output_dir_option, output_file_option, seed_option
 
 CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
 # The RSS 2017 corpus shipped in the package (datasets/README.md), unless the env var says otherwise.
@@ -66,13 +67,15 @@ def _corpus(corpus: Optional[Path]):
 
     path = corpus or DEFAULT_CORPUS
     if corpus is None and not path.exists():
-        _fail(f"no corpus at the default {path}: pass --corpus DIR (or set ${CORPUS_ENV})")
+        _fail(f"no corpus at the default {path}: pass --corpus DIR (or set ${CORPUS_ENV})", code=2)
     try:
         with corpus_warnings() as found:
             loaded = load_multilevel_corpus(path)
     except (CorpusError, BindingError) as err:
         _fail(str(err), code=2)
     print_blemishes(found)
+    if not loaded.examples:
+        _fail(f"{path}: the corpus has no commands", code=2)
     return path, list(loaded.examples), loaded.labels
 
 
@@ -113,9 +116,9 @@ def train_grounding(
     model: str = typer.Option("single-rnn", "--model", "-m", metavar="NAME",
                               help="ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder; "
                                    "minilm-ft fine-tunes MiniLM end to end (slow)."),
-    out: Path = typer.Option(DEFAULT_MODEL, "--out", "-o", metavar="FILE", help="Model file to write."),
+    out: Path = output_file_option(DEFAULT_MODEL, "--out", "-o", metavar="FILE", help="Model file to write."),
     epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed for initialisation, dropout and batches."),
+    seed: int = seed_option(0, help="Seed for initialisation, dropout and batches."),
     glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE",
                                          help="GloVe-format text vectors to start an RNN's word embeddings from."),
     threads: int = typer.Option(1, "--threads", min=1, metavar="N", help="torch CPU threads."),
@@ -218,6 +221,9 @@ def ground(
         _fail("--state is for a parser model (--model FILE of kind ccg-parser)", code=2)
     result = chosen.ground(text)
     print_grounding(result)
+    if plan and result.unsure:
+        _fail(f"the {chosen.kind} grounder is unsure of {text!r} ({result.unsure_reason}): nothing planned; "
+              "say it another way", code=1)
     if plan and chosen.kind == SYMBOLS:
         _fail("--plan: symbols are planned on a corridor map; run the sequence with groundplan demo --scenario "
               "corridor-unseen-1 --grounder symbols --model MODEL --command TEXT", code=2)
@@ -237,6 +243,8 @@ def ground(
             console.print(escape(line))
         verdict = "[green]goal reached[/green]" if episode.success else f"[red]failed[/red]: {escape(episode.reason)}"
         console.print(f"{verdict} in {episode.steps} steps")
+        if not episode.success:
+            raise typer.Exit(1)
 
 
 def print_grounding(grounding) -> None:
@@ -265,10 +273,10 @@ def eval_grounding(
                                help="models (table 1), levels (train on one level: IBM2 and Single-RNN, "
                                     "one run of folds), or both."),
     epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Run r uses folds from SEED + r."),
+    seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     workers: int = typer.Option(2, "--workers", "-w", min=1, metavar="N", help="Processes training folds in parallel."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write the tables here."),
-    confusion: Path = typer.Option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the tables here."),
+    confusion: Path = output_file_option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
                                    help="Per-class confusion counts of every model."),
     tune: Optional[str] = typer.Option(None, "--tune", metavar="RATES",
                                        help="Instead of cross validation, choose minilm-ft's learning rate (these, "
@@ -292,6 +300,8 @@ def eval_grounding(
         except ValueError as err:
             raise typer.BadParameter(str(err), param_hint="'--model'") from None
     path, examples, labels = _corpus(corpus)
+    if folds > len(examples):
+        _fail(f"--folds {folds}: the corpus {path} has only {len(examples)} commands", code=2)
     if tune is not None:
         _tune(tune, tune_epochs, examples, labels, folds, seed, json_path)
         return
@@ -450,9 +460,9 @@ def bench_response(
                                          help="Time only the commands this model grounds correctly, and add its "
                                               "inference time (default: every command, with its gold goal)."),
     repeats: int = typer.Option(3, "--repeats", "-n", min=1, metavar="N", help="Timings per goal and planner (median kept)."),
-    seed: int = typer.Option(0, "--seed", "-s", metavar="SEED", help="Seed of the BRTDP planners."),
-    out: Path = typer.Option(Path("out/bench"), "--out", "-o", metavar="DIR", help="Folder for the plot."),
-    json_path: Optional[Path] = typer.Option(None, "--json", metavar="PATH", help="Write every timing and the tests here."),
+    seed: int = seed_option(0, help="Seed of the BRTDP planners."),
+    out: Path = output_dir_option(Path("out/bench"), "--out", "-o", metavar="DIR", help="Folder for the plot."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every timing and the tests here."),
 ) -> None:
     """Command to policy ready to execute: BASE (flat BRTDP), AMDP and NH, on the corpus layout and one doubled.
 
