@@ -117,7 +117,7 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
     if encoder == "minilm":
         return {"embeddings": sentence_encoder_embeddings()}
     if encoder == "minilm-ft":
-        raise typer.BadParameter("minilm-ft is not built yet", param_hint="'--encoder'")
+        return {"encoder": "minilm-ft"}
     if encoder != "none":
         raise typer.BadParameter(f"{encoder!r}: choose one of {', '.join(ENCODERS)}", param_hint="'--encoder'")
     return {}

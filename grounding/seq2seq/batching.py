@@ -9,13 +9,16 @@ import torch
 from .vocabulary import EOS_ID, PAD_ID
 
 
-def source_batch(sequences: Sequence[Sequence[int]], max_length: int) -> tuple[torch.Tensor, torch.Tensor]:
-    """Each command's first ``max_length`` ids, reversed (Sutskever et al. 2014), padded; and the lengths.
+def source_batch(sequences: Sequence[Sequence[int]], max_length: int,
+                 reverse: bool = True) -> tuple[torch.Tensor, torch.Tensor]:
+    """Each command's first ``max_length`` ids, reversed (Sutskever et al. 2014) unless ``reverse`` is off,
+    padded; and the lengths.
 
     An empty command becomes the single padding id, so the encoder always
     sees at least one step.
     """
-    rows = [list(reversed(list(s)[:max_length])) or [PAD_ID] for s in sequences]
+    rows = [(list(reversed(list(s)[:max_length])) if reverse else list(s)[:max_length]) or [PAD_ID]
+            for s in sequences]
     lengths = torch.tensor([len(r) for r in rows], dtype=torch.long)
     batch = torch.full((len(rows), int(lengths.max())), PAD_ID, dtype=torch.long)
     for i, row in enumerate(rows):

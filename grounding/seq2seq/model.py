@@ -4,7 +4,9 @@ Embeddings of size 50, one GRU layer of 256 units on each side, dropout
 (keep probability 0.8) on the input and the output of both GRUs, and the
 source command fed in reverse (Sutskever et al. 2014). The decoder runs one
 token at a time from the encoder's final state, with no attention, Bahdanau
-attention or the encoder-agnostic attention (:mod:`.attention`).
+attention or the encoder-agnostic attention (:mod:`.attention`). With
+``encoder="minilm-ft"`` the GRU encoder is replaced by the fine-tuned MiniLM
+transformer (:mod:`.transformer_encoder`), which reads the command in order.
 """
 
 from __future__ import annotations
@@ -17,9 +19,11 @@ from torch import nn
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 
 from .attention import BahdanauAttention, EncoderAgnosticAttention
+from .batching import source_batch
 from .vocabulary import PAD_ID
 
 ATTENTIONS = ("none", "bahdanau", "agnostic")
+ENCODERS = ("gru", "minilm-ft")
 
 
 @dataclass(frozen=True)
@@ -34,10 +38,13 @@ class ModelConfig:
     keep_probability: float = 0.8
     max_source_length: int = 64
     frozen_embeddings: bool = False
+    encoder: str = "gru"
 
     def __post_init__(self) -> None:
         if self.attention not in ATTENTIONS:
             raise ValueError(f"attention must be one of {', '.join(ATTENTIONS)}, got {self.attention!r}")
+        if self.encoder not in ENCODERS:
+            raise ValueError(f"encoder must be one of {', '.join(ENCODERS)}, got {self.encoder!r}")
         if not 0.0 < self.keep_probability <= 1.0:
             raise ValueError(f"keep_probability must be in (0, 1], got {self.keep_probability}")
 
@@ -117,11 +124,23 @@ class Decoder(nn.Module):
 class Seq2Seq(nn.Module):
     """Encoder and decoder together; decoding loops live in :mod:`.decoding` and :mod:`.training`."""
 
-    def __init__(self, config: ModelConfig, pretrained: Optional[torch.Tensor] = None) -> None:
+    def __init__(self, config: ModelConfig, pretrained: Optional[torch.Tensor] = None,
+                 pretrained_transformer: bool = True) -> None:
+        """``pretrained``: word embeddings for the GRU encoder; ``pretrained_transformer``: start a
+        ``minilm-ft`` encoder from MiniLM's weights (``False`` when a model file brings its own)."""
         super().__init__()
         self.config = config
-        self.encoder = Encoder(config, pretrained)
+        if config.encoder == "minilm-ft":
+            from .transformer_encoder import TransformerEncoder
+
+            self.encoder = TransformerEncoder(config.hidden_size, config.keep_probability, pretrained_transformer)
+        else:
+            self.encoder = Encoder(config, pretrained)
         self.decoder = Decoder(config)
+
+    def sources(self, ids) -> tuple[torch.Tensor, torch.Tensor]:
+        """A padded source batch as this encoder reads it: reversed for the GRU, in order for the transformer."""
+        return source_batch(ids, self.config.max_source_length, reverse=self.config.encoder == "gru")
 
     def encode(self, source: torch.Tensor, lengths: torch.Tensor):
         """Encoder outputs, their attention keys, the padding mask and the decoder's start state."""

@@ -28,7 +28,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from .batching import source_batch, target_batch
+from .batching import target_batch
 from .decoding import decode
 from .model import Seq2Seq
 from .vocabulary import PAD_ID, SOS_ID
@@ -40,6 +40,7 @@ class TrainingConfig:
 
     ``patience`` 0 trains exactly ``epochs``; otherwise ``epochs`` is the
     ceiling of early stopping on a ``validation`` share of the pairs.
+    ``encoder_learning_rate`` is that of a fine-tuned transformer encoder.
     """
 
     epochs: int = 20
@@ -49,6 +50,7 @@ class TrainingConfig:
     seed: int = 0
     patience: int = 0
     validation: float = 0.1
+    encoder_learning_rate: float = 5e-5
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -122,7 +124,7 @@ def validation_split(count: int, config: TrainingConfig) -> tuple[np.ndarray, np
 def _score(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Sequence[Sequence[int]]) -> tuple[float, float]:
     """Exact match under greedy decoding and the teacher-forced loss on held-out pairs."""
     model.eval()
-    source, lengths = source_batch(sources, model.config.max_source_length)
+    source, lengths = model.sources(sources)
     target = target_batch(targets)
     predicted = decode(model, source, lengths, target.shape[1] + 4)
     accuracy = float(np.mean([p == list(t) for p, t in zip(predicted, targets)]))
@@ -140,8 +142,12 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
         raise ValueError(f"need equally many sources and targets, at least one; got {len(sources)}, {len(targets)}")
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
-    parameters = [p for p in model.parameters() if p.requires_grad]
-    optimiser = torch.optim.Adam(parameters, lr=config.learning_rate)
+    named = [(n, p) for n, p in model.named_parameters() if p.requires_grad]
+    transformer = [p for n, p in named if n.startswith("encoder.transformer.")]
+    groups = [{"params": [p for n, p in named if not n.startswith("encoder.transformer.")]}]
+    if transformer:
+        groups.append({"params": transformer, "lr": config.encoder_learning_rate})
+    optimiser = torch.optim.Adam(groups, lr=config.learning_rate)
     max_source = model.config.max_source_length
     train_rows, held_rows = validation_split(len(sources), config)
     held_sources, held_targets = [sources[i] for i in held_rows], [targets[i] for i in held_rows]
@@ -154,7 +160,7 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
         model.train()
         start, total, count = time.perf_counter(), 0.0, 0
         for rows in length_bucketed_batches(source_lengths, target_lengths, config.batch_size, rng):
-            source, lengths = source_batch([sources[i] for i in rows], max_source)
+            source, lengths = model.sources([sources[i] for i in rows])
             target = target_batch([targets[i] for i in rows])
             forced = torch.from_numpy(rng.random(len(rows)) < config.teacher_forcing)
             loss = batch_loss(model, source, lengths, target, forced)

@@ -18,7 +18,6 @@ import torch
 
 from ...planning.ltl.formula import FormulaError
 from ..model_file import FORMAT, FORMAT_VERSION, ModelFileError, read_model_file
-from .batching import source_batch
 from .decoding import decode_scored
 from .grammar import PrefixGrammar
 from .model import ModelConfig, Seq2Seq
@@ -46,6 +45,10 @@ class LtlTranslator:
     training: TrainingConfig
     declared: tuple[str, ...] = ()
     epochs_used: int = 0
+
+    def source_ids(self, commands: Sequence[str]) -> list[list[int]]:
+        """What the encoder reads: word ids of the source vocabulary, or MiniLM word pieces (``minilm-ft``)."""
+        return _source_ids(self.model.config.encoder, commands, self.source_vocabulary)
 
     @property
     def grammar(self) -> PrefixGrammar:
@@ -79,19 +82,19 @@ class LtlTranslator:
             except FormulaError as error:
                 raise TrainingDataError(f"formula {number} ({formula!r}): {error}") from None
         targets = [tokenize_formula(f) for f in formulas]
-        sources = [tokenize_command(c) for c in commands]
-        source_vocabulary, target_vocabulary = Vocabulary.build(sources), Vocabulary.build(targets)
+        words = [tokenize_command(c) for c in commands]
+        source_vocabulary, target_vocabulary = Vocabulary.build(words), Vocabulary.build(targets)
         if not PrefixGrammar(target_vocabulary, tuple(declared)).propositions:
             raise TrainingDataError("the formulas use no proposition")
         pretrained = embeddings(source_vocabulary) if embeddings is not None else None
+        sources = _source_ids(architecture.get("encoder", "gru"), commands, source_vocabulary)
         config = ModelConfig(len(source_vocabulary), len(target_vocabulary), attention=attention,
                              max_source_length=max(1, max(len(s) for s in sources)), **architecture)
         if pretrained is not None:
             config = replace(config, embedding_size=int(pretrained.shape[1]), frozen_embeddings=True)
         torch.manual_seed(training.seed)
         model = Seq2Seq(config, pretrained)
-        reports = train_model(model, [source_vocabulary.encode(s) for s in sources],
-                              [target_vocabulary.encode(t) for t in targets], training, on_epoch)
+        reports = train_model(model, sources, [target_vocabulary.encode(t) for t in targets], training, on_epoch)
         return cls(source_vocabulary, target_vocabulary, model,
                    max(len(t) for t in targets) + TARGET_LENGTH_MARGIN, training, tuple(declared),
                    epochs_used(reports))
@@ -106,8 +109,7 @@ class LtlTranslator:
         grammar = self.grammar if constrained else None
         out = []
         for begin in range(0, len(commands), batch_size):
-            ids = [self.source_vocabulary.encode(tokenize_command(c)) for c in commands[begin:begin + batch_size]]
-            source, lengths = source_batch(ids, self.model.config.max_source_length)
+            source, lengths = self.model.sources(self.source_ids(commands[begin:begin + batch_size]))
             for row, log_probability in decode_scored(self.model, source, lengths, self.max_target_length, grammar):
                 out.append((" ".join(self.target_vocabulary.decode(row)), math.exp(log_probability)))
         return out
@@ -138,7 +140,7 @@ class LtlTranslator:
         try:
             hyperparameters = payload["hyperparameters"]
             config = ModelConfig.from_dict(hyperparameters["model"])
-            model = Seq2Seq(config)
+            model = Seq2Seq(config, pretrained_transformer=False)
             model.load_state_dict(payload["weights"])
             model.eval()
             return cls(Vocabulary(tuple(payload["vocabulary"])), Vocabulary(tuple(payload["labels"])), model,
@@ -147,6 +149,18 @@ class LtlTranslator:
                        int(hyperparameters.get("epochs_used", 0)))
         except (KeyError, TypeError, ValueError, RuntimeError) as error:
             raise ModelFileError(f"{path}: inconsistent {KIND} model file ({type(error).__name__}: {error})") from None
+
+
+_WORD_PIECES: dict[str, object] = {}
+
+
+def _source_ids(encoder: str, commands: Sequence[str], vocabulary: Vocabulary) -> list[list[int]]:
+    if encoder == "minilm-ft":
+        from .transformer_encoder import WordPieces
+
+        pieces = _WORD_PIECES.setdefault("tokenizer", WordPieces())
+        return pieces.encode(list(commands))
+    return [vocabulary.encode(tokenize_command(c)) for c in commands]
 
 
 def save_translator(translator: LtlTranslator, path: str | Path, corpus: str = "") -> Path:

@@ -58,3 +58,21 @@ def test_the_name_is_known_but_not_a_default():
     assert "minilm-ft" not in MODEL_NAMES and display_name("minilm-ft") == "MiniLM fine-tuned"
     with pytest.raises(ValueError, match="minilm-ft"):
         check_model_name("minilm-tf")
+
+
+def test_the_translator_with_a_fine_tuned_minilm_encoder(tmp_path):
+    from groundplan.grounding.seq2seq.training import TrainingConfig
+    from groundplan.grounding.seq2seq.translator import LtlTranslator, load_translator, save_translator
+
+    commands = ["go to the red room", "go to the blue room", "go to the red room but avoid the blue room"] * 2
+    formulas = ["F R", "F B", "& F R G ! B"] * 2
+    translator = LtlTranslator.fit(commands, formulas, attention="bahdanau", encoder="minilm-ft", hidden_size=32,
+                                   embedding_size=16, training=TrainingConfig(epochs=1, batch_size=6))
+    pieces = translator.source_ids(["go to the red room"])[0]
+    assert translator.model.config.encoder == "minilm-ft" and len(pieces) == 7  # [CLS] go to the red room [SEP]
+    source, _ = translator.model.sources([pieces])
+    assert source[0].tolist() == pieces  # read in order, not reversed
+    before = load_transformer().state_dict()["encoder.layer.0.output.dense.weight"]
+    assert not torch.equal(before, translator.model.encoder.transformer.state_dict()["encoder.layer.0.output.dense.weight"])
+    loaded = load_translator(save_translator(translator, tmp_path / "t.pt"))
+    assert loaded.translate(commands[:3]) == translator.translate(commands[:3])

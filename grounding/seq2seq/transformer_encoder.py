@@ -1,0 +1,51 @@
+"""``--encoder minilm-ft``: the MiniLM transformer as the translator's encoder, fine-tuned with it.
+
+Instead of the GRU over learned word embeddings (dissertation ch. 5), the
+command's word pieces go through all-MiniLM-L6-v2 (Reimers and Gurevych
+2019; :mod:`groundplan.grounding.finetuned` loads it offline), whose last
+hidden states, projected to the decoder's size, are the encoder outputs the
+attention reads; their masked mean, projected, starts the decoder. Every
+transformer weight is trained with the translator, at the smaller
+``encoder_learning_rate`` of :class:`.training.TrainingConfig`. The
+transformer sees the command in order (no reversal: it attends both ways).
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from ..finetuned import load_tokenizer, load_transformer
+
+KIND = "minilm-ft"
+TRANSFORMER_PREFIX = "encoder.transformer."
+
+
+class TransformerEncoder(nn.Module):
+    """MiniLM over word-piece ids: outputs (batch x time x hidden) and a start state (batch x hidden)."""
+
+    def __init__(self, hidden_size: int, keep_probability: float, pretrained: bool = True) -> None:
+        super().__init__()
+        self.transformer = load_transformer(pretrained)
+        width = self.transformer.config.hidden_size
+        self.project = nn.Linear(width, hidden_size)
+        self.start = nn.Linear(width, hidden_size)
+        self.dropout = nn.Dropout(1.0 - keep_probability)
+
+    def forward(self, source: torch.Tensor, lengths: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mask = (torch.arange(source.shape[1])[None, :] < lengths[:, None]).long()
+        hidden = self.transformer(input_ids=source, attention_mask=mask).last_hidden_state
+        weights = mask.unsqueeze(-1).to(hidden.dtype)
+        pooled = (hidden * weights).sum(1) / weights.sum(1).clamp(min=1.0)
+        return self.dropout(torch.tanh(self.project(hidden))), self.dropout(torch.tanh(self.start(pooled)))
+
+
+class WordPieces:
+    """Commands as the transformer's word-piece ids ([CLS] ... [SEP]), cut at ``max_length``."""
+
+    def __init__(self, max_length: int = 64) -> None:
+        self.max_length = max_length
+        self.tokenizer = load_tokenizer()
+
+    def encode(self, commands: list[str]) -> list[list[int]]:
+        return [self.tokenizer(c, truncation=True, max_length=self.max_length)["input_ids"] for c in commands]
