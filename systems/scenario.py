@@ -175,7 +175,7 @@ def load_any_world(name_or_path: str | Path):
     path = resolve_embedded(name_or_path, WORLDS, "world")
     try:
         top = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as err:
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
         raise ScenarioError(f"cannot read world {path}: {err}") from None
     if isinstance(top, dict) and "table" in top:
         return load_tabletop_world(path)

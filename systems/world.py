@@ -164,6 +164,8 @@ def read_yaml(path: Path, schema, what: str):
         text = path.read_text()
     except OSError as err:
         raise ScenarioError(f"cannot read {what} {path}: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise ScenarioError(f"cannot read {what} {path}: not UTF-8 text (byte {err.start})") from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:

@@ -1,0 +1,217 @@
+"""The issue-17 probe classes as tests: bad input gets one clear line and exit 2, a failed task exit 1.
+
+Each class of the 254-input probe (seeds, output paths, exit codes of
+failed tasks, deep formulas, scenario files, corpora) is run through the
+real CLI (``typer.testing.CliRunner``); a test fails on a Python traceback,
+on the wrong exit code, on a message that does not name the bad key or
+token, and (through pytest's own timeout of the subprocess cases) on a hang.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from groundplan.cli import app
+from groundplan.systems.scenario import SCENARIOS, load_scenario
+from groundplan.systems.world import WORLDS, ScenarioError
+
+GRID = f"{Path(__file__).resolve().parent / 'planning' / 'test_benchmark.py'}:grid_scenario"
+runner = CliRunner()
+
+
+def invoke(*args: str):
+    result = runner.invoke(app, list(args), env={"COLUMNS": "200", "NO_COLOR": "1"})
+    assert result.exception is None or isinstance(result.exception, SystemExit), result.exception
+    assert "Traceback" not in result.output
+    return result
+
+
+# --------------------------------------------------------------------------- seeds and paths
+
+@pytest.mark.parametrize("args", [
+    ["plan", "-d", GRID], ["watch", "-d", GRID], ["plan", "-d", "cleanup-4room", "--ltl", "F B"],
+    ["bench", "planning", "-d", GRID, "-n", "2"], ["demo", "--headless"], ["bench", "ltl"],
+    ["train", "grounding"], ["eval", "grounding"], ["ltl-corpus", "--out", "x"],
+])
+@pytest.mark.parametrize("seed", ["-1", "4294967296", "three"])
+def test_bad_seeds_are_usage_errors(args, seed):
+    result = invoke(*args, "--seed", seed)
+    assert result.exit_code == 2, result.output
+    assert "--seed" in result.output
+
+
+@pytest.mark.parametrize("args", [["bench", "planning", "-d", GRID, "-n", "2"], ["bench", "ltl"],
+                                  ["eval", "grounding"], ["train", "grounding", "--out"]])
+def test_output_paths_are_checked_before_work_starts(tmp_path, args):
+    flag = [] if args[-1] == "--out" else ["--json"]
+    result = invoke(*args, *flag, str(tmp_path))  # a folder where a file is written
+    assert result.exit_code == 2 and "is a folder" in result.output, result.output
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    result = invoke(*args, *flag, str(blocker / "under" / "out.json"))  # under a file
+    assert result.exit_code == 2 and "is a file" in result.output, result.output
+
+
+def test_an_output_folder_that_is_a_file_is_refused(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    result = invoke("watch", "-d", GRID, "--out", str(blocker))
+    assert result.exit_code == 2 and "is a file, not a folder" in result.output
+
+
+# --------------------------------------------------------------------------- exit codes of failed tasks
+
+def test_plan_and_watch_exit_1_when_the_goal_is_not_reached(tmp_path):
+    assert invoke("plan", "-d", GRID).exit_code == 0
+    failed = invoke("plan", "-d", GRID, "--budget", "1")
+    assert failed.exit_code == 1 and "failed" in failed.output
+    assert invoke("watch", "-d", GRID, "--budget", "1", "--out", str(tmp_path)).exit_code == 1
+
+
+@pytest.mark.parametrize("extra", [[], ["--gltl", "0.99"]])
+@pytest.mark.parametrize("formula", ["& F R G ! R", "& G ! B F B", "& B ! B"])
+def test_unsatisfiable_formulas_exit_1(formula, extra):
+    result = invoke("plan", "-d", "cleanup-4room", "--ltl", formula, *extra)
+    assert result.exit_code == 1 and "unsatisfiable" in result.output, result.output
+
+
+def test_a_satisfied_formula_exits_0():
+    assert invoke("plan", "-d", "cleanup-4room", "--ltl", "F B", "--gltl", "0.99").exit_code == 0
+
+
+# --------------------------------------------------------------------------- formulas
+
+@pytest.mark.parametrize("formula", [
+    "F " * 10_000 + "B",                      # 10,000 nested unary operators, prefix
+    "(" * 250 + "B" + ")" * 250,              # 250 nested parentheses, infix
+    "& " * 5_000 + "B " * 5_001,              # a 10,001-token conjunction chain
+    " U ".join(["B"] * 3_000),                # right-nested until, infix
+    "F " * 127 + "B",                         # within the depth limit, but GLTL's product of it is too large
+])
+def test_deep_formulas_are_refused_or_planned_never_a_recursion_error(formula):
+    result = invoke("plan", "-d", "cleanup-4room", "--ltl", formula, "--gltl", "0.99")
+    assert result.exit_code == 2, result.output
+    assert "depth limit" in result.output or "MAX_OUTCOMES" in result.output
+    assert len(result.output) < 2_000  # the formula is not echoed whole
+
+
+def test_a_long_shallow_formula_plans():
+    # 10,239 tokens, depth 12: a balanced conjunction of eventualities plans exactly
+    leaves = ["F B", "F C", "F R", "F Y"] * 1024
+    while len(leaves) > 1:
+        leaves = [f"& {a} {b}" for a, b in zip(leaves[::2], leaves[1::2])]
+    result = invoke("plan", "-d", "cleanup-4room", "--ltl", leaves[0])
+    assert result.exit_code == 0 and "satisfies the formula" in result.output, result.output
+
+
+@pytest.mark.parametrize("formula, words", [("F &", "first operand"), ("B C", "'C'"), ("F Q", "unknown proposition 'Q'"),
+                                            ("", "empty"), ("F(B", "')'"), ("🤖", "'🤖'")])
+def test_malformed_formulas_name_the_token(formula, words):
+    result = invoke("plan", "-d", "cleanup-4room", "--ltl", formula)
+    assert result.exit_code == 2 and words in result.output, result.output
+
+
+# --------------------------------------------------------------------------- scenario and world files
+
+BASE = (SCENARIOS / "cleanup-3room.yaml").read_text()
+WORLD = (WORLDS / "cleanup-3room.yaml").read_text()
+
+SCENARIO_CASES = [
+    ("time_step: 0.004", "time_step: 1.0e-12", "plant.time_step"),
+    ("planner_rate_hz: 10", "planner_rate_hz: 1.0e+12", "planner_rate_hz"),
+    ("rate_hz: 30", "rate_hz: 1.0e+12", "lidar.rate_hz"),
+    ("time_step: 0.004}\nplanner_rate_hz: 10\nplanning_latency_s: 0.1\nmax_sim_s: 300",
+     "time_step: 1.0e-4}\nplanner_rate_hz: 10\nplanning_latency_s: 0.1\nmax_sim_s: 80000.0", "budget of 2e+08"),
+    ("enabled: true", 'enabled: "maybe"', "lidar.enabled: expected true or false"),
+    ("x: 2.06", 'x: "two"', "start.x: expected a number"),
+    ("max_sim_s: 300", "max_sim_s: 1e308", "YAML reads a number without a decimal point"),
+    ("{goal: blockInRoom block0 roomIsBlue}", "{goal: 42}", "task.goal: expected text"),
+    ("rays: 270", "rays: -5", "lidar.rays"),
+    ("rays: 270", "rays: 2.5", "lidar.rays: expected a whole number"),
+    ("noise_std: 0.01", "noise_std: .nan", "lidar.noise_std: expected a finite number"),
+    ("lidar:", "lidar: 5\nx_lidar:", "lidar: expected a mapping"),
+    ("robot: turtlebot", "robot: [turtlebot]", "robot: expected text"),
+    ("max_sim_s: 300", "max_sim_s: 300\nperturbation: {after_push_s: \"soon\"}", "perturbation.after_push_s"),
+    ("max_sim_s: 300", "max_sim_s: 300\ncolour_scheme: dark", "colour_scheme: unknown key"),
+]
+
+
+@pytest.mark.parametrize("old, new, named", SCENARIO_CASES)
+def test_bad_scenario_values_are_refused_at_load_with_the_key_named(tmp_path, old, new, named):
+    assert old in BASE
+    path = tmp_path / "bad.yaml"
+    path.write_text(BASE.replace(old, new, 1))
+    with pytest.raises(ScenarioError, match="bad.yaml: ") as err:
+        load_scenario(str(path))
+    assert named in str(err.value)
+
+
+@pytest.mark.parametrize("old, new, named", [
+    ("cell_size: 0.3429", "cell_size: 1000", "cell_size"),
+    ("cell_size: 0.3429", 'cell_size: "big"', "cell_size: expected a number"),
+    ("door_width: 0.45", "door_width: -1", "door_width"),
+    ("tag_id: 1", "tag_id: 100000", "blocks[0].tag_id"),
+    ("rooms:\n", "rooms: 5\nx_rooms:\n", "rooms: expected a list"),
+])
+def test_bad_world_values_are_refused_at_load(tmp_path, old, new, named):
+    assert old in WORLD
+    (tmp_path / "w.yaml").write_text(WORLD.replace(old, new, 1))
+    path = tmp_path / "s.yaml"
+    path.write_text(BASE.replace("world: cleanup-3room", "world: w.yaml"))
+    with pytest.raises(ScenarioError, match="w.yaml: ") as err:
+        load_scenario(str(path))
+    assert named in str(err.value)
+
+
+@pytest.mark.parametrize("content", [b"\x00\x01\xff garbage: [", b"- just\n- a list\n", b"", b"key: [unclosed"])
+def test_unreadable_scenario_files_are_refused(tmp_path, content):
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(content)
+    with pytest.raises(ScenarioError, match="bad.yaml"):
+        load_scenario(str(path))
+
+
+def test_an_unreadable_world_file_is_refused(tmp_path):
+    (tmp_path / "w.yaml").write_bytes(b"name: \xff\xfe\x00")
+    path = tmp_path / "s.yaml"
+    path.write_text(BASE.replace("world: cleanup-3room", "world: w.yaml"))
+    with pytest.raises(ScenarioError, match="w.yaml"):
+        load_scenario(str(path))
+
+
+def test_demo_refuses_a_bad_scenario_before_building_anything(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(BASE.replace("time_step: 0.004", "time_step: 1.0e-12"))
+    result = invoke("demo", "--headless", "--scenario", str(path))
+    assert result.exit_code == 2 and "plant.time_step" in result.output
+
+
+# --------------------------------------------------------------------------- corpora
+
+def test_empty_corpus_and_too_many_folds_are_clear_errors(tmp_path):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (empty / "L0.en").write_text("")
+    (empty / "L0.ml").write_text("")
+    result = invoke("eval", "grounding", "--corpus", str(empty))
+    assert result.exit_code == 2 and "no commands" in result.output, result.output
+    small = tmp_path / "small"
+    small.mkdir()
+    (small / "L0.en").write_text("go north\ngo south\n")
+    (small / "L0.ml").write_text("goNorth\ngoSouth\n")
+    result = invoke("eval", "grounding", "--corpus", str(small), "--folds", "5", "-m", "ibm2")
+    assert result.exit_code == 2 and "only 2 commands" in result.output, result.output
+
+
+# --------------------------------------------------------------------------- the installed command
+
+def test_the_console_script_exits_2_without_a_traceback():
+    """The entry point itself (not the test runner) on a bad seed: a usage error, not a traceback."""
+    done = subprocess.run([sys.executable, "-m", "groundplan.cli", "plan", "-d", "taxi", "--seed", "-1"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
