@@ -146,7 +146,9 @@ def demo(
     gltl: Optional[float] = typer.Option(None, "--gltl", metavar="MU", help="Plan --ltl as GLTL with this mu."),
     seed: Optional[int] = seed_option(None, help="Random robot start (and block placement) instead of the scenario's."),
     perturb: bool = typer.Option(False, "--perturb", help="Mid-push, lift the block out of the prongs and put it elsewhere."),
-    headless: bool = typer.Option(False, "--headless", help="No Meshcat; just simulate and report."),
+    headless: bool = typer.Option(False, "--headless", help="No live view (servers, CI): simulate, report, and still "
+                                                            "write the replay and the plot."),
+    replay: bool = typer.Option(True, "--replay/--no-replay", help="Write OUT/replay.html (--no-replay skips it)."),
     realtime: Optional[bool] = typer.Option(None, "--realtime/--fast",
                                             help="Pace the simulation to wall clock (default: on with Meshcat, off headless)."),
     meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", "--host", metavar="HOST",
@@ -176,7 +178,7 @@ def demo(
         if not (goal or ltl or command):
             command, grounder = [TABLE_COMMAND], grounder or "seq2seq"
         specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
-        run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out)
+        run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out, replay)
         return
     if scenario.world_data.corridor_map is not None and not (goal or ltl):
         command = command or ([CORRIDOR_COMMANDS[scenario.robot]] if scenario.robot in CORRIDOR_COMMANDS else [])
@@ -196,14 +198,15 @@ def demo(
         else:
             scenario = random_starts(scenario, seed)
     meshcat = None
-    if not headless:
+    if not headless or replay:  # a headless run records its replay in a Meshcat no one watches
         from ..systems.meshcat_server import start_meshcat
 
         meshcat = start_meshcat(meshcat_host)
         xmin, ymin, xmax, ymax = scenario.world_data.bounds
         cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
         meshcat.SetCameraPose([cx, cy - 1.6, 3.4], [cx, cy, 0.0])
-        console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
+        if not headless:
+            console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
     realtime = (not headless) if realtime is None else realtime
     s = scenario.start
     console.print(f"scenario {scenario.name}: {scenario.robot} in world {scenario.world_data.name}, "
@@ -218,7 +221,7 @@ def demo(
         console.print(f"  {t:6.2f} s  " + ("  >  ".join(stack) if stack else "(the task has ended)"))
 
     report = run_episode(scenario, seed=seed or 0, perturb=perturb, meshcat=meshcat, realtime=realtime, specs=specs,
-                         record_html=str(out / "replay.html") if meshcat is not None else None, on_stack=show,
+                         record_html=str(out / "replay.html") if replay else None, on_stack=show,
                          on_task=show_task)
     if report.perturbed_at is not None:
         console.print(f"  (the block was moved by hand at {report.perturbed_at:.2f} s)")
@@ -231,13 +234,13 @@ def demo(
     for failure in report.failures:
         console.print(f"  skill failure: {failure}")
     draw_episode(scenario, report, out / "trajectory.png")
-    console.print(f"saved {out / 'trajectory.png'}" + (f" and {out / 'replay.html'}" if meshcat is not None else ""))
+    console.print(f"saved {out / 'trajectory.png'}" + (f" and {out / 'replay.html'}" if replay else ""))
     if not report.success:
         raise typer.Exit(1)
 
 
 def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realtime, meshcat_host: str,
-                   out: Path) -> None:
+                   out: Path, replay: bool = True) -> None:
     """Run ``spec`` at the table (:func:`groundplan.systems.table_episode.run_table_episode`), print what
     happens, write OUT/replay.html; exit 1 unless every block ended off the table, none red in the bin
     where the formula keeps red out of it."""
@@ -247,13 +250,14 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
     from ..systems.table_episode import run_table_episode
 
     meshcat = None
-    if not headless:
+    if not headless or replay:
         from ..systems.meshcat_server import start_meshcat
 
         meshcat = start_meshcat(meshcat_host)
         table = scenario.world_data.table
         meshcat.SetCameraPose([1.9, table.y - 1.1, 1.8], [table.x, table.y, table.z])
-        console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
+        if not headless:
+            console.print(f"Meshcat: [bold]{meshcat.web_url()}[/bold]  (open it in a browser to watch)")
     realtime = (not headless) if realtime is None else realtime
     out.mkdir(parents=True, exist_ok=True)
     console.print(f"scenario {scenario.name}: {scenario.robot} at {scenario.world_data.name}; task: "
@@ -264,7 +268,7 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
         fail(str(err), 2)
     episode = run_table_episode(
         station, spec, seed=seed, blocks=blocks, realtime=realtime,
-        record_html=str(out / "replay.html") if meshcat is not None else None,
+        record_html=str(out / "replay.html") if replay else None,
         on_place=lambda t, name, colour: console.print(f"  {t:6.1f} s  a person puts down {name} ({colour})"),
         on_stack=lambda t, stack: console.print(f"  {t:6.1f} s  " + ("  >  ".join(stack) or "(idle)")))
     for failure in sorted(set(episode.failures)):
@@ -274,7 +278,7 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
         console.print(f"  {block} ({episode.colours[block]}): {where[block]}")
     console.print(f"{episode.sim_s:.1f} s of sim time in {episode.wall_s:.1f} s wall (real-time factor "
                   f"{episode.realtime_factor:.2f}); grasps {episode.grasp_successes}/{episode.grasp_attempts}")
-    if meshcat is not None:
+    if replay:
         console.print(f"saved {out / 'replay.html'}")
     red_kept_out = bool({"N_red", "binned_red"} & atoms(from_corpus_letters(spec.formula)))
     if not episode.finished or (red_kept_out and episode.binned("red")):
