@@ -51,6 +51,12 @@ class SymbolModel:
     """Scoring only: per labelled behaviour, the symbol sequence most of its training demonstrations reached."""
     kind = KIND
 
+    def __deepcopy__(self, memo) -> "SymbolModel":
+        """A trained model is not changed once made: share it (a symbol-sequence spec carries it, and Drake copies
+        the planner's state, spec included, at every update; copying the translator's weights cost a third of a
+        Drake run's wall time)."""
+        return self
+
     def symbol(self, symbol_id: str) -> Symbol:
         for s in self.symbols:
             if s.id == symbol_id:
