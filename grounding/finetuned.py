@@ -186,7 +186,7 @@ class FineTunedGrounder:
             return np.zeros((0, len(self.labels)))
         self.network.eval()
         out = []
-        with torch.no_grad():
+        with torch.inference_mode():
             for start in range(0, len(texts), 64):
                 ids, mask = self._encode(texts[start:start + 64])
                 out.append(self.network(ids, mask).numpy())

@@ -1,0 +1,226 @@
+"""``groundplan eval grounding``: the cross-validated tables of Arumugam et al. (RSS 2017), what is left.
+
+Level selection and reward grounding accuracy per model under k-fold cross
+validation, beside the ceiling no model of the command text can pass and
+the errors by kind (:mod:`groundplan.grounding.error_analysis`); the
+train-on-one-level table; and ``--tune``, which chooses ``minilm-ft``'s
+learning rate and epochs on a validation split of one training fold
+(:mod:`groundplan.grounding.finetune_selection`).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich import box
+from rich.markup import escape
+from rich.table import Table
+
+from ..console import console, fail as _fail, format_seconds as _fmt_seconds
+from ..provenance import write_json
+from . import Apps
+from .grounding import CORPUS_HELP, _corpus, _threads
+from .options import output_file_option, seed_option
+
+
+def register(apps: Apps) -> None:
+    apps.evaluate.command("grounding", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan eval grounding --folds 10 --runs 3 --json out/grounding/eval.json[/cyan]\n\n"
+        "  [cyan]groundplan eval grounding --model single-rnn --runs 1 --tables models[/cyan]"))(eval_grounding)
+
+
+def eval_grounding(
+    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
+    folds: int = typer.Option(10, "--folds", "-k", min=2, metavar="K", help="Cross-validation folds."),
+    runs: int = typer.Option(3, "--runs", "-r", min=1, metavar="N", help="Runs with different fold assignments."),
+    model: Optional[List[str]] = typer.Option(None, "--model", "-m", metavar="NAME",
+                                              help="Model to evaluate; repeat for several (default: the four "
+                                                   "published ones and single-rnn+minilm when its package is installed; "
+                                                   "minilm-ft, fine-tuned end to end, only when named)."),
+    tables: str = typer.Option("both", "--tables", "-t", metavar="WHICH",
+                               help="models (table 1), levels (train on one level: IBM2 and Single-RNN, "
+                                    "one run of folds), or both."),
+    epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
+    seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
+    workers: int = typer.Option(2, "--workers", "-w", min=1, metavar="N", help="Processes training folds in parallel."),
+    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the tables here."),
+    confusion: Path = output_file_option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
+                                   help="Per-class confusion counts of every model."),
+    tune: Optional[str] = typer.Option(None, "--tune", metavar="RATES",
+                                       help="Instead of cross validation, choose minilm-ft's learning rate (these, "
+                                            "comma-separated) and epochs on a validation split of one training fold."),
+    tune_epochs: int = typer.Option(4, "--tune-epochs", min=1, metavar="N", help="With --tune: most epochs tried."),
+) -> None:
+    """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017)."""
+    import time
+
+    from ..grounding.embeddings import SentenceEncoder
+    from ..grounding.error_analysis import ceiling, error_table
+    from ..grounding.evaluation import cross_level, cross_validate, label_text
+    from ..grounding.training import MODEL_NAMES, check_model_name
+
+    if tables not in ("both", "models", "levels"):
+        raise typer.BadParameter(f"{tables!r}: choose models, levels or both", param_hint="'--tables'")
+    names = list(model) if model else [*MODEL_NAMES, *(["single-rnn+minilm"] if SentenceEncoder.available() else [])]
+    for name in names:
+        try:
+            check_model_name(name)
+        except ValueError as err:
+            raise typer.BadParameter(str(err), param_hint="'--model'") from None
+    path, examples, labels = _corpus(corpus)
+    if folds > len(examples):
+        _fail(f"--folds {folds}: the corpus {path} has only {len(examples)} commands", code=2)
+    if tune is not None:
+        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path)
+        return
+    bound = ceiling(examples)
+    console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
+                  f"{workers} workers")
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    scores, cv_wall, level_table = {}, None, None
+    if tables != "levels":
+        t0 = time.perf_counter()
+        with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      console=console) as progress:
+            task = progress.add_task("folds", total=folds * runs * len(names))
+            scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
+                                    on_done=lambda job: progress.advance(task))
+        cv_wall = time.perf_counter() - t0
+        _print_scores(scores, folds, runs, cv_wall, bound)
+        _print_errors(scores)
+    level_names = [n for n in ("ibm2", "single-rnn") if n in names]
+    if tables != "models" and level_names:
+        with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      console=console) as progress:
+            task = progress.add_task("per-level", total=len(labels.levels) * (folds + 1) * len(level_names))
+            level_table = cross_level(examples, labels, level_names, folds, seed, epochs, workers,
+                                      on_done=lambda job: progress.advance(task))
+        _print_levels(level_table, labels.levels, folds)
+    if scores:
+        confusion.parent.mkdir(parents=True, exist_ok=True)
+        counts = {n: [{"gold": label_text(*g), "predicted": label_text(*p), "count": c}
+                      for (g, p), c in sorted(s.confusion.items())]
+                  for n, s in scores.items()}
+        confusion.write_text(json.dumps(counts, indent=1))
+        console.print(f"confusion: {confusion}")
+    if json_path is not None:
+        data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, "workers": workers,
+                "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
+                "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)]}
+                           for n, s in scores.items()}}
+        if level_table is not None:
+            data["train_on_one_level"] = {n: {f"L{i}->L{j}": c.to_dict() for (i, j), c in cells.items()}
+                                          for n, cells in level_table.items()}
+        write_json(json_path, data, seeds={"seed": seed}, indent=1)
+        console.print(f"json: {json_path}")
+
+
+def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path) -> None:
+    """``eval grounding --tune``: minilm-ft's learning rate and epochs from one training fold's validation split."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from ..grounding.finetune_selection import select_settings, selection_split
+
+    try:
+        rates = [float(r) for r in rates_text.split(",") if r.strip()]
+    except ValueError:
+        raise typer.BadParameter(f"{rates_text!r} is not a comma-separated list of numbers", param_hint="'--tune'") from None
+    if not rates or any(r <= 0 for r in rates):
+        raise typer.BadParameter("learning rates must be positive", param_hint="'--tune'")
+    train, held = selection_split(examples, folds, seed, 0.1)
+    console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out")
+    _threads(2)
+    table = Table(title="held-out accuracy by learning rate and epochs", title_justify="left", box=box.SIMPLE_HEAD)
+    for name in ("learning rate", "epochs", "train loss", "level", "reward"):
+        table.add_column(name, justify="right")
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=console) as progress:
+        task = progress.add_task("batches", total=len(rates) * max_epochs * -(-len(train) // 32))
+
+        def shown(trial) -> None:
+            progress.console.print(f"  lr {trial.learning_rate:g} epoch {trial.epoch}: reward "
+                                   f"{100 * trial.reward_accuracy:.2f}%, level {100 * trial.level_accuracy:.2f}%")
+
+        chosen, trials = select_settings(examples, labels, rates, max_epochs, folds, seed, on_trial=shown,
+                                         on_step=lambda: progress.advance(task))
+    for t in trials:
+        table.add_row(f"{t.learning_rate:g}", str(t.epoch), f"{t.train_loss:.3f}", f"{100 * t.level_accuracy:.2f}%",
+                      f"{100 * t.reward_accuracy:.2f}%")
+    console.print(table)
+    console.print(f"chosen: learning rate {chosen.learning_rate:g}, {chosen.epochs} epochs")
+    if json_path is not None:
+        write_json(json_path, {"selection": [t.to_dict() for t in trials], "chosen": chosen.to_dict(),
+                               "train": len(train), "held_out": len(held), "folds": folds},
+                   seeds={"seed": seed}, indent=1)
+        console.print(f"json: {json_path}")
+
+
+def _print_scores(scores, folds: int, runs: int, wall_s: float, bound) -> None:
+    from ..grounding.training import display_name
+
+    table = Table(title=f"{folds}-fold cross validation, {runs} runs (mean ± std over runs)", title_justify="left",
+                  box=box.SIMPLE_HEAD)
+    for name, justify in (("model", "left"), ("level selection", "right"), ("reward grounding", "right"),
+                          ("training wall", "right"), ("training CPU", "right")):
+        table.add_column(name, justify=justify)
+    for name, s in scores.items():
+        table.add_row(display_name(name), f"{100 * s.level_accuracy:.2f}% ± {100 * s.level_std:.2f}",
+                      f"{100 * s.reward_accuracy:.2f}% ± {100 * s.reward_std:.2f}", _fmt_seconds(s.train_s),
+                      _fmt_seconds(s.train_cpu_s))
+    table.add_section()
+    table.add_row("[italic]ceiling[/italic] (best any model of the text can do)", f"{100 * bound.level_accuracy:.2f}%",
+                  f"{100 * bound.accuracy:.2f}%", "", "")
+    console.print(table)
+    console.print(f"ceiling: {bound.ambiguous_texts} texts have several gold labels; {bound.unreachable} of "
+                  f"{bound.commands} commands ({100 * (1 - bound.accuracy):.2f}%) cannot be right for any model")
+    console.print(f"cross-validation wall time {_fmt_seconds(wall_s)}")
+
+
+def _print_errors(scores) -> None:
+    """Reward-grounding errors of every model by kind, as shares of the commands it grounded."""
+    from ..grounding.error_analysis import KINDS, error_table
+    from ..grounding.training import display_name
+
+    table = Table(title="reward-grounding errors by kind (share of all commands, over every run)",
+                  title_justify="left", box=box.SIMPLE_HEAD)
+    table.add_column("kind")
+    rows = {name: {r.kind: r for r in error_table(s.confusion)} for name, s in scores.items()}
+    for name in scores:
+        table.add_column(display_name(name), justify="right")
+    for kind in KINDS:
+        cells = []
+        for name, s in scores.items():
+            n = sum(s.confusion.values())
+            cells.append(f"{100 * rows[name][kind].count / n:.2f}%" if n else "—")
+        table.add_row(kind, *cells)
+    console.print(table)
+    best = max(scores, key=lambda name: scores[name].reward_accuracy, default=None)
+    if best is not None:
+        for kind in KINDS:
+            example = rows[best][kind].example
+            if example is not None:
+                console.print(f"  {kind} ({display_name(best)}), most often: {escape(example[0])} "
+                              f"-> {escape(example[1])}", soft_wrap=True)
+
+
+def _print_levels(level_table, levels, folds: int) -> None:
+    from ..grounding.training import display_name
+
+    table = Table(title=f"train on one level (rows), evaluate on another (columns); diagonal: {folds}-fold CV",
+                  title_justify="left", box=box.SIMPLE_HEAD)
+    table.add_column("model / trained on")
+    for lv in levels:
+        table.add_column(f"L{lv}", justify="right")
+    for name, cells in level_table.items():
+        for train_level in levels:
+            row = []
+            for test_level in levels:
+                cell = cells.get((train_level, test_level))
+                row.append("—" if cell is None or cell.accuracy is None else f"{100 * cell.accuracy:.2f}% (n={cell.n})")
+            table.add_row(f"{display_name(name)} L{train_level}", *row)
+    console.print(table)
