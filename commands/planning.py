@@ -257,7 +257,7 @@ def bench_planning(
     method with its median wall time, and each flat method's wall time over
     AMDP's at the same completion; saves the curves to PLOTS.
     """
-    from ..planning.benchmark import UnknownMethod, run_planning_benchmark
+    from ..planning.benchmark import BenchmarkInterrupted, UnknownMethod, run_planning_benchmark
     from ..planning.benchmark_summary import summarise, write_json
     from ..planning.domains import SCENARIOS, UnknownDomain
 
@@ -274,6 +274,14 @@ def bench_planning(
         raise typer.BadParameter(str(unknown), param_hint=f"'{unknown.option}'") from None
     except ImportError as missing:
         fail(f"a domain could not be loaded: {missing}")
+    except BenchmarkInterrupted as stop:
+        console.print(f"[yellow]interrupted[/yellow]: {len(stop.records)} of {stop.cells} cells (domain, method, "
+                      "budget) finished")
+        if json_path is not None:
+            write_json(json_path, stop.records, None, trials=trials, method_trials=method_trials, seed=seed,
+                       workers=workers, domains=domains, interrupted=True)
+            console.print(f"json (the finished cells): {json_path}")
+        raise typer.Exit(130) from None
     summary = summarise(records)
     _print_records(records)
     _print_summary(summary)

@@ -216,23 +216,45 @@ def run_planning_benchmark(
         left[cell] -= 1
         return None if left[cell] else f"{scenarios[cell[0]].name} {cell[1]} @ {format_budget(cell[2])}"
 
-    with _Progress(progress, len(jobs)) as bar:
-        if workers == 1:
-            for spec, m, b, s in jobs:
-                bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
-                results[(spec, m, b)][s - seed] = _run_trial(scenarios[spec], m, b, s)
-                bar.advance(finished((spec, m, b)))
-        else:
-            import multiprocessing
-
-            with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs)) or 1) as pool:
-                bar.describe(f"{len(jobs)} episodes on {workers} workers")
-                for (spec, m, b, s), trial in pool.imap_unordered(_pool_trial, jobs):
-                    results[(spec, m, b)][s - seed] = trial
+    try:
+        with _Progress(progress, len(jobs)) as bar:
+            if workers == 1:
+                for spec, m, b, s in jobs:
                     bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
+                    results[(spec, m, b)][s - seed] = _run_trial(scenarios[spec], m, b, s)
                     bar.advance(finished((spec, m, b)))
+            else:
+                import multiprocessing
+
+                with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs)) or 1,
+                                                               initializer=_ignore_interrupts) as pool:
+                    bar.describe(f"{len(jobs)} episodes on {workers} workers")
+                    for (spec, m, b, s), trial in pool.imap_unordered(_pool_trial, jobs):
+                        results[(spec, m, b)][s - seed] = trial
+                        bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
+                        bar.advance(finished((spec, m, b)))
+    except KeyboardInterrupt:
+        done = [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells
+                if not left[(spec, m, b)]]
+        raise BenchmarkInterrupted(done, len(cells)) from None
 
     return [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells]
+
+
+class BenchmarkInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a benchmark: ``records`` of the cells (domain, method, budget) finished, of ``cells``."""
+
+    def __init__(self, records: list[Record], cells: int):
+        super().__init__(f"interrupted after {len(records)} of {cells} cells")
+        self.records = records
+        self.cells = cells
+
+
+def _ignore_interrupts() -> None:
+    """Pool workers leave Ctrl-C to the parent, which stops the pool and keeps the finished cells."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 _WORKER_SCENARIOS: dict[str, PlanningScenario] = {}

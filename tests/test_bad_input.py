@@ -215,3 +215,23 @@ def test_the_console_script_exits_2_without_a_traceback():
     done = subprocess.run([sys.executable, "-m", "groundplan.cli", "plan", "-d", "taxi", "--seed", "-1"],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and "Traceback" not in done.stderr
+
+
+def test_ctrl_c_ends_bench_planning_keeping_the_finished_cells(tmp_path):
+    import json
+    import os
+    import signal
+    import time
+
+    out = tmp_path / "partial.json"
+    process = subprocess.Popen([sys.executable, "-m", "groundplan.cli", "bench", "planning", "-d", GRID, "-w", "1",
+                                "-n", "3000", "--json", str(out), "--no-progress", "--plots", str(tmp_path)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    time.sleep(5)
+    os.killpg(process.pid, signal.SIGINT)
+    stdout, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130, stderr
+    assert "interrupted" in stdout and "Traceback" not in stderr
+    data = json.loads(out.read_text())
+    assert data["meta"]["interrupted"] is True
+    assert all(r["trials"] == 3000 for r in data["records"])  # only finished cells are kept
