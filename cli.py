@@ -28,7 +28,11 @@ app = typer.Typer(
         "  [cyan]groundplan watch --domain taxi --seed 3[/cyan]      the AMDP task stack in Taxi\n\n"
         "  [cyan]groundplan plan --domain taxi -m brtdp[/cyan]       one episode, flat BRTDP\n\n"
         "  [cyan]groundplan bench planning -d cleanup-3rm[/cyan]     completion vs backup budget\n\n"
-        "Run [cyan]groundplan COMMAND --help[/cyan] for a command's options."
+        "Run [cyan]groundplan COMMAND --help[/cyan] for a command's options.\n\n"
+        "Exit codes (every command): 0 success; 1 the task failed (no plan, unsatisfiable, goal not reached, a "
+        "command not understood, interrupted by Ctrl-C); 2 bad input (an option, a file, a formula, a scenario), "
+        "named in one line. A benchmark reports failed trials as data and exits 0; interrupted, bench planning "
+        "first writes the cells that finished to --json."
     ),
     no_args_is_help=True,
     add_completion=False,

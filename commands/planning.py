@@ -281,7 +281,7 @@ def bench_planning(
             write_json(json_path, stop.records, None, trials=trials, method_trials=method_trials, seed=seed,
                        workers=workers, domains=domains, interrupted=True)
             console.print(f"json (the finished cells): {json_path}")
-        raise typer.Exit(130) from None
+        raise typer.Exit(1) from None
     summary = summarise(records)
     _print_records(records)
     _print_summary(summary)

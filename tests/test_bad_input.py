@@ -230,7 +230,7 @@ def test_ctrl_c_ends_bench_planning_keeping_the_finished_cells(tmp_path):
     time.sleep(5)
     os.killpg(process.pid, signal.SIGINT)
     stdout, stderr = process.communicate(timeout=60)
-    assert process.returncode == 130, stderr
+    assert process.returncode == 1, stderr
     assert "interrupted" in stdout and "Traceback" not in stderr
     data = json.loads(out.read_text())
     assert data["meta"]["interrupted"] is True
