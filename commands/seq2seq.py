@@ -1,9 +1,10 @@
-"""``groundplan train seq2seq``, ``eval seq2seq``, ``eval seq2seq-unseen`` and ``ltl-corpus`` (dissertation ch. 5).
+"""``groundplan train seq2seq`` and ``ltl-corpus`` (dissertation ch. 5), and the options they share with
+:mod:`.seq2seq_eval`.
 
 Commands are translated into prefix LTL formulas by a GRU encoder-decoder
-(Gopalan et al., RSS 2018): generate a synthetic corpus (or bring a parallel
-one), train on it, cross-validate exact-match accuracy with an error report,
-and test generalisation to formulas never seen in training.
+(Gopalan et al., RSS 2018): generate a synthetic corpus, derive the real one
+from the RSS 2017 commands (or bring a parallel corpus as it comes), and
+train on it.
 ``groundplan ground --model F`` (or ``--grounder seq2seq``, the default model) grounds with them.
 """
 
@@ -14,12 +15,9 @@ from pathlib import Path
 from typing import List, Optional
 
 import typer
-from rich import box
 from rich.markup import escape
-from rich.table import Table
 
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
-from ..provenance import write_json
 from . import Apps
 from .options import output_dir_option, output_file_option, seed_option
 
@@ -33,14 +31,6 @@ def register(apps: Apps) -> None:
         "  [cyan]groundplan ltl-corpus --domain cleanup-4room --out data/ltl/cleanup[/cyan]\n\n"
         "  [cyan]groundplan train seq2seq --corpus data/ltl/cleanup --attention agnostic --out out/seq2seq/cleanup.pt[/cyan]"))(
         train_seq2seq)
-    apps.evaluate.command("seq2seq", epilog=(
-        "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan eval seq2seq --corpus data/ltl/cleanup --folds 5 --runs 3 --attention bahdanau "
-        "--json out/seq2seq/cleanup.json[/cyan]"))(eval_seq2seq)
-    apps.evaluate.command("seq2seq-unseen", epilog=(
-        "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan eval seq2seq-unseen --corpus data/ltl/cleanup -a none -a agnostic --trials 10[/cyan]"))(
-        eval_seq2seq_unseen)
     apps.root.command("ltl-corpus", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan ltl-corpus --domain pick-place --count 1000 --out data/ltl/pick-place[/cyan]\n\n"
@@ -178,199 +168,6 @@ def train_seq2seq(
     save_translator(translator, out, corpus=str(corpus))
     console.print(f"propositions: {' '.join(translator.propositions)}")
     console.print(f"model: {out}")
-
-
-def eval_seq2seq(
-    corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    folds: int = typer.Option(5, "--folds", "-k", min=2, metavar="K", help="Cross-validation folds."),
-    runs: int = typer.Option(3, "--runs", "-r", min=1, metavar="N", help="Runs with different fold assignments."),
-    attention: str = typer.Option("none", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
-    decoding: str = typer.Option("constrained", "--decoding", "-d", metavar="HOW",
-                                 help="Decoding --json reports first: constrained or greedy (both are measured)."),
-    epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
-    seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
-    encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
-    propositions: Optional[str] = PROPOSITIONS,
-    model: Optional[Path] = typer.Option(None, "--model", metavar="FILE",
-                                         help="Score this trained translator on the whole corpus instead of "
-                                              "cross-validating (zero-shot: a corpus it never saw)."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
-) -> None:
-    """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report;
-    with --model, one trained translator's accuracy on the whole corpus."""
-    import numpy as np
-
-    from ..grounding.seq2seq.errors import error_report
-    from ..grounding.seq2seq.evaluation import DECODINGS, cross_validate
-
-    _check_attention(attention)
-    if decoding not in DECODINGS:
-        raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
-    commands, formulas, declared = _load_corpus(corpus, propositions)
-    if model is not None:
-        _eval_model(model, corpus, commands, formulas, decoding, json_path)
-        return
-    if folds > len(commands):
-        raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
-    options = _encoder_options(encoder, glove, seed)
-    _threads(threads)
-    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
-    console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{folds}-fold CV x {_runs_text(runs)}, {attention} attention, encoder {encoder}, {stopping}")
-    start = time.perf_counter()
-
-    def progress(fold, result) -> None:
-        console.print(f"  run {fold.run + 1} fold {fold.fold + 1}: constrained "
-                      f"{100 * fold.accuracy(result.references, 'constrained'):.2f}%, greedy "
-                      f"{100 * fold.accuracy(result.references, 'greedy'):.2f}% "
-                      f"(epoch {fold.epochs_used} kept; trained in {_fmt_seconds(fold.train_seconds)}, "
-                      f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
-
-    result = cross_validate(commands, formulas, folds, runs, attention,
-                            _training(epochs, batch_size, seed, patience, validation), seed,
-                            on_fold=progress, declared=declared, **options)
-    wall = time.perf_counter() - start
-    table = Table(title=f"exact match, {folds}-fold CV x {_runs_text(runs)} ({attention} attention)",
-                  title_justify="left", box=box.SIMPLE_HEAD)
-    for name, justify in (("decoding", "left"), ("accuracy", "right"), ("std", "right"), ("invalid", "right")):
-        table.add_column(name, justify=justify)
-    summaries = {d: result.summary(d) for d in DECODINGS}
-    for d, s in summaries.items():
-        table.add_row(d, f"{100 * s['accuracy_mean']:.2f}%", f"{100 * s['accuracy_std']:.2f}",
-                      f"{100 * s['invalid_rate']:.2f}%")
-    console.print(table)
-    train_times = [f.train_seconds for f in result.folds]
-    cpu_times = [f.train_cpu_seconds for f in result.folds]
-    used = [f.epochs_used for f in result.folds]
-    console.print(f"training per fold: median {_fmt_seconds(float(np.median(train_times)))} wall, "
-                  f"{_fmt_seconds(float(np.median(cpu_times)))} CPU; max {_fmt_seconds(max(train_times))} wall; "
-                  f"total {_fmt_seconds(wall)}; epochs used: median {float(np.median(used)):g}, "
-                  f"range {min(used)}-{max(used)}", soft_wrap=True)
-    reports = {}
-    for d in DECODINGS:
-        indices, predictions = zip(*result.predictions(d))
-        reports[d] = error_report([commands[i] for i in indices], [formulas[i] for i in indices], predictions,
-                                  declared=declared)
-    _print_errors(reports[decoding], decoding)
-    if json_path is not None:
-        data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
-                "patience": patience, "validation": validation, "encoder": encoder, "epochs_used": used,
-                "seed": seed, "commands": len(commands), "distinct_formulas": len(set(formulas)), "decoding": decoding,
-                "declared_propositions": list(declared),
-                **summaries[decoding],
-                "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
-                "errors": {d: r.to_dict() for d, r in reports.items()}}
-        write_json(json_path, data, seeds={"seed": seed}, indent=1)
-        console.print(f"json: {json_path}")
-
-
-def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:
-    """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings."""
-    from ..grounding.model_file import ModelFileError
-    from ..grounding.seq2seq.errors import error_report
-    from ..grounding.seq2seq.evaluation import DECODINGS, is_valid_formula
-    from ..grounding.seq2seq.translator import load_translator
-
-    try:
-        translator = load_translator(path)
-    except ModelFileError as err:
-        _fail(str(err), code=2)
-    _threads(1)
-    unknown = sorted({t for f in formulas for t in f.split()} - set(translator.target_vocabulary.tokens))
-    if unknown:
-        console.print(f"[yellow]warning[/yellow]: the model never saw {', '.join(unknown)}: those commands "
-                      "cannot be right", soft_wrap=True)
-    table = Table(title=f"exact match of {path} on all {len(commands)} commands of {corpus}", title_justify="left",
-                  box=box.SIMPLE_HEAD)
-    for name, justify in (("decoding", "left"), ("accuracy", "right"), ("invalid", "right")):
-        table.add_column(name, justify=justify)
-    summaries, reports = {}, {}
-    for d in DECODINGS:
-        predictions = translator.translate(commands, constrained=d == "constrained")
-        accuracy = sum(p == f for p, f in zip(predictions, formulas)) / len(formulas)
-        invalid = sum(not is_valid_formula(p, translator.declared) for p in predictions) / len(formulas)
-        summaries[d] = {"accuracy": accuracy, "invalid_rate": invalid}
-        reports[d] = error_report(commands, formulas, predictions, declared=translator.declared)
-        table.add_row(d, f"{100 * accuracy:.2f}%", f"{100 * invalid:.2f}%")
-    console.print(table)
-    _print_errors(reports[decoding], decoding)
-    if json_path is not None:
-        write_json(json_path, {"corpus": str(corpus), "model": str(path), "commands": len(commands),
-                               "decoding": decoding, **summaries[decoding], "decodings": summaries,
-                               "unknown_target_tokens": unknown,
-                               "errors": {d: r.to_dict() for d, r in reports.items()}}, seeds={}, indent=1)
-        console.print(f"json: {json_path}")
-
-
-def _runs_text(runs: int) -> str:
-    return f"{runs} run" if runs == 1 else f"{runs} runs"
-
-
-def _print_errors(report, decoding: str) -> None:
-    console.print(f"[bold]errors ({decoding} decoding)[/bold]: {report.total - report.correct} of {report.total}: " +
-                  ", ".join(f"{k} {v}" for k, v in report.by_class.items()))
-    for kind, examples in report.examples.items():
-        for command, reference, prediction in examples[:2]:
-            console.print(f"  {kind}: {escape(command)!s} -> {escape(prediction)} (reference {escape(reference)})",
-                          soft_wrap=True)
-    for title, rows in (("command words", report.by_command_length), ("formula tokens", report.by_formula_length)):
-        console.print(f"  accuracy by {title}: " +
-                      ", ".join(f"{r.label}: {100 * r.accuracy:.1f}% (n={r.count})" for r in rows), soft_wrap=True)
-
-
-def eval_seq2seq_unseen(
-    corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    attention: Optional[List[str]] = typer.Option(None, "--attention", "-a", metavar="KIND",
-                                                  help=ATTENTION_HELP + " Repeat for several (default: all three)."),
-    fractions: str = typer.Option("0.2,0.4,0.6,0.8", "--fractions", metavar="LIST",
-                                  help="Comma-separated fractions of the distinct formulas kept for training."),
-    trials: int = typer.Option(10, "--trials", "-n", min=1, metavar="N", help="Random splits per fraction."),
-    epochs: int = EPOCHS, batch_size: int = BATCH,
-    seed: int = seed_option(0, help="Seed of the splits and the training."),
-    threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
-    plot: Path = typer.Option(Path("out/seq2seq/unseen.png"), "--plot", metavar="PATH", help="Where to save the plot."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every trial's accuracy here."),
-) -> None:
-    """Accuracy on formulas never seen in training, against the fraction of formulas trained on (95% CI)."""
-    from ..grounding.seq2seq.model import ATTENTIONS
-    from ..grounding.seq2seq.unseen import plot_unseen, unseen_formula_experiment
-
-    kinds = list(attention) if attention else list(ATTENTIONS)
-    for kind in kinds:
-        _check_attention(kind)
-    try:
-        values = [float(f) for f in fractions.split(",") if f.strip()]
-    except ValueError:
-        raise typer.BadParameter(f"{fractions!r} is not a comma-separated list of numbers", param_hint="'--fractions'") from None
-    if not values or any(not 0.0 < v < 1.0 for v in values):
-        raise typer.BadParameter(f"fractions must lie strictly between 0 and 1, got {fractions!r}",
-                                 param_hint="'--fractions'")
-    commands, formulas, declared = _load_corpus(corpus, propositions)
-    if len(set(formulas)) < 2:
-        _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
-    _threads(threads)
-    curves = {}
-    for kind in kinds:
-        console.print(f"[bold]{kind}[/bold] attention")
-        curves[kind] = unseen_formula_experiment(
-            commands, formulas, values, trials, kind, _training(epochs, batch_size, seed), seed,
-            on_trial=lambda f, t, a: console.print(f"  fraction {f:g} trial {t + 1}: {100 * a:.1f}%"),
-            declared=declared)
-    table = Table(title=f"exact match on unseen formulas ({trials} trials, mean ± 95% CI)", title_justify="left",
-                  box=box.SIMPLE_HEAD)
-    table.add_column("fraction seen", justify="right")
-    for kind in kinds:
-        table.add_column(kind, justify="right")
-    for i, fraction in enumerate(values):
-        table.add_row(f"{fraction:g}", *(f"{100 * curves[k][i].mean:.1f}% ± {100 * curves[k][i].ci95:.1f}"
-                                         for k in kinds))
-    console.print(table)
-    console.print(f"plot: {plot_unseen(curves, plot)}")
-    if json_path is not None:
-        write_json(json_path, {"corpus": str(corpus), "trials": trials, "epochs": epochs, "seed": seed,
-                               "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()}},
-                   seeds={"seed": seed}, indent=1)
-        console.print(f"json: {json_path}")
 
 
 def ltl_corpus(

@@ -101,7 +101,9 @@ def test_cli_corpus_train_eval_and_ground_with_plan(tmp_path: Path):
     model = tmp_path / "model.pt"
     result = invoke("train", "seq2seq", "--corpus", str(data), "--epochs", "1", "--out", str(model))
     assert result.exit_code == 0, result.output
-    result = invoke("ground", "--model", str(model), "--plan", "go to the blue room but avoid the red room")
+    # One epoch on 60 commands is not sure of anything: plan whatever it grounds.
+    result = invoke("ground", "--model", str(model), "--threshold", "0", "--plan",
+                    "go to the blue room but avoid the red room")
     assert result.exit_code == 0, result.output
     assert "formula" in result.output and "the trace" in result.output
 
