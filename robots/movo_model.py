@@ -48,7 +48,7 @@ from .turtlebot import groundplan_parser
 
 PACKAGE = "example-robot-data"
 DESCRIPTION = Path("robots") / "kinova_description"
-MODEL_VERSION = 4
+MODEL_VERSION = 5
 """Bump when the rewriting below changes, so a cached model is rebuilt."""
 MOVO_URL = "package://groundplan/movo/movo.sdf"
 BASE_BODY = "base_link"
@@ -99,7 +99,7 @@ def kinova_urdf() -> Path:
     parser.package_map().Add(PACKAGE, str(staging / PACKAGE))
     with contextlib.redirect_stdout(io.StringIO()):  # it prints a line per converted mesh
         MakeDrakeCompatibleModel(str(converted.with_name("kinova.urdf")), str(converted), parser.package_map())
-    for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_DAE.obj"):
+    for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_dae.obj"):  # Kinova's are .dae
         _lighten(mesh)
     tree = ET.parse(converted)
     robot = tree.getroot()
