@@ -298,16 +298,19 @@ def symbol_rate_test(scenario, model, pairs, seconds: float, seed: int) -> dict:
     specs = [model.ground(command).spec for command, _ in pairs]
     specs = [s for s in specs if s.symbols]
     queue = list(specs)
-    paced.GetInputPort("task").FixValue(context, queue.pop(0))
+    given = [queue.pop(0), 0.0]
+    paced.GetInputPort("task").FixValue(context, given[0])
     station.set_blocking(context, False)
     done = []
 
     def next_task(root) -> None:
+        """Once the planner has taken the last task (half a second on) and ended it, give it the next."""
         memory = station.planner.memory(root)
-        if memory.done and memory.spec is not None and queue:
+        settled = memory.spec == given[0] and root.get_time() > given[1] + 0.5
+        if settled and (memory.done or memory.error) and queue:
             done.append(memory.success)
-            station.set_blocking(root, False)
-            paced.GetInputPort("task").FixValue(root, queue.pop(0))
+            given[:] = [queue.pop(0), root.get_time()]
+            paced.GetInputPort("task").FixValue(root, given[0])
 
     report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=next_task)
     jitter = report.jitter_ms()
