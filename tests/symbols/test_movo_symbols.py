@@ -118,3 +118,21 @@ def test_the_movo_demo_follows_its_default_instruction_and_writes_a_replay(tmp_p
                                 env={"COLUMNS": "200", "NO_COLOR": "1"})
     assert result.exit_code == 0, result.output
     assert "success" in result.output and (tmp_path / "demo" / "replay.html").stat().st_size > 100_000
+
+
+@pytest.mark.slow
+def test_bench_symbols_on_the_movo_reports_localisation_and_the_paced_45_hz_test(tmp_path):
+    import json
+
+    out = tmp_path / "bench.json"
+    result = CliRunner().invoke(app, ["bench", "symbols", "--robot", "movo", "--sizes", "25", "--folds", "2", "--runs",
+                                      "1", "--drake", "2", "--rate-seconds", "5", "--out", str(tmp_path / "b"),
+                                      "--json", str(out)], env={"COLUMNS": "200", "NO_COLOR": "1"})
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    unseen = data["sizes"]["25"]["unseen_maps"]
+    assert data["robot"] == "movo" and unseen["drake_runs"] == 2
+    assert unseen["localisation_error_m_median"] < 0.05
+    rate = data["rate_test"]
+    assert rate["control_rate_hz"] == 45.0 and rate["lidar_rate_hz"] == 15.0
+    assert rate["commands"] == pytest.approx(5 * 45, abs=2) and "deadline_misses" in rate
