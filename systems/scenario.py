@@ -196,7 +196,10 @@ def load_scenario(name_or_path: str | Path | None = None, robot: str | None = No
     world_ref = scenario.world
     if not Path(world_ref).is_absolute() and (path.parent / world_ref).exists():
         world_ref = str(path.parent / world_ref)
-    scenario.world_data = load_any_world(world_ref)
+    try:
+        scenario.world_data = load_any_world(world_ref)
+    except ScenarioError as err:
+        raise ScenarioError(f"{path}: world: {err}") from None
     if robot is not None:
         scenario.robot = robot
     validate(scenario)

@@ -21,8 +21,14 @@ from typing import Collection, Iterable
 import numpy as np
 
 from .formula import Atom, Binary, Constant, Formula, Unary, atoms
+from .progression import holds_at_end, progress, satisfies
 
 MAX_PROPOSITIONS = 12
+SHORT_TRACE_CHECK = 3
+"""Up to this many propositions, Spot's DFA is checked against progression on every trace of at most three
+letters, and replaced by the progression DFA where they differ: Spot's translation applies identities of
+infinite traces to subformulas that speak of the trace's end (``! X true``, "this is the last state": its DFA
+came out accepting only the empty word)."""
 
 
 class LTLfTranslationError(ValueError):
@@ -122,4 +128,49 @@ def translate(f: Formula) -> FiniteAutomaton:
                 if (edge.cond & term) != buddy.bddfalse:
                     delta[q, letter] = edge.dst
     accepting = np.array([bool(dfa.state_is_accepting(q)) for q in range(n)] + [False])
-    return FiniteAutomaton(propositions, int(dfa.get_init_state_number()), accepting, delta)
+    automaton = FiniteAutomaton(propositions, int(dfa.get_init_state_number()), accepting, delta)
+    if len(propositions) <= SHORT_TRACE_CHECK and not _agrees_on_short_traces(automaton, f):
+        return _progression_automaton(f, propositions)
+    return automaton
+
+
+
+def _progression_automaton(f: Formula, propositions: tuple[str, ...]) -> FiniteAutomaton:
+    """The DFA of ``f`` built by progression (:mod:`.progression`), over letters of ``propositions``.
+
+    A state is the pair (what the rest of the trace must satisfy, whether the
+    trace may end here); reading letter ``l`` from ``(g, _)`` leads to
+    ``(progress(g, l), holds_at_end(g, l))``; the start ``(f, False)`` (a
+    trace is non-empty).
+    """
+    letters = [frozenset(p for i, p in enumerate(propositions) if mask >> i & 1)
+               for mask in range(1 << len(propositions))]
+    states = [(f, False)]
+    index = {states[0]: 0}
+    delta = []
+    frontier = 0
+    while frontier < len(states):
+        g, _ = states[frontier]
+        frontier += 1
+        row = []
+        for letter in letters:
+            nxt = (progress(g, letter), holds_at_end(g, letter))
+            if nxt not in index:
+                index[nxt] = len(states)
+                states.append(nxt)
+            row.append(index[nxt])
+        delta.append(row)
+    return FiniteAutomaton(propositions, 0, np.array([ok for _, ok in states]), np.array(delta, dtype=np.int64))
+
+
+def _agrees_on_short_traces(dfa: FiniteAutomaton, f: Formula, length: int = 3) -> bool:
+    """Whether ``dfa`` and progression judge every trace of at most ``length`` letters alike."""
+    letters = [frozenset(p for i, p in enumerate(dfa.propositions) if mask >> i & 1)
+               for mask in range(1 << len(dfa.propositions))]
+    traces = [[letter] for letter in letters]
+    for _ in range(length):
+        for trace in traces:
+            if dfa.accepts(trace) != satisfies(trace, f):
+                return False
+        traces = [trace + [letter] for trace in traces for letter in letters]
+    return True
