@@ -1,9 +1,10 @@
 """CLI options every verb shares, validated where they are read (before any work starts).
 
-Exit codes, the same for every verb (:data:`EXIT_CODES`): 0 success, 1 the
-task failed (no plan, unsatisfiable, goal not reached, a command not
-understood), 2 bad input (an option, a file, a formula, a scenario). A
-benchmark reports failed trials as data and exits 0 unless it could not run.
+Exit codes, the same for every verb (``groundplan --help``, README): 0
+success, 1 the task failed (no plan, unsatisfiable, goal not reached, a
+command not understood, Ctrl-C), 2 bad input (an option, a file, a formula,
+a scenario). A benchmark reports failed trials as data and exits 0 unless it
+could not run.
 
 - :func:`seed_option`: ``--seed`` in ``[0, 2**32 - 1]`` (every generator the
   project seeds accepts it, ``numpy.random.RandomState`` included), so
@@ -23,7 +24,6 @@ from typing import Any, Optional
 import typer
 
 SEED_MAX = 2**32 - 1
-EXIT_CODES = "Exit codes: 0 success, 1 the task failed (no plan, unsatisfiable, goal not reached), 2 bad input."
 
 
 def seed_option(default: Optional[int] = 0, help: str = "Random seed.", metavar: str = "SEED") -> Any:
