@@ -120,11 +120,16 @@ def eval_grounding(
         console.print(f"json: {json_path}")
 
 
+# Trained on the same split as minilm-ft's selection: the frozen-encoder row and the published best.
+TUNE_BASELINES = ("single-rnn+minilm", "single-rnn")
+
+
 def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path) -> None:
     """``eval grounding --tune``: minilm-ft's learning rate and epochs from one training fold's validation split."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from ..grounding.finetune_selection import select_settings, selection_split
+    from ..grounding.finetune_selection import held_out_scores, select_settings, selection_split
+    from ..grounding.training import display_name
 
     try:
         rates = [float(r) for r in rates_text.split(",") if r.strip()]
@@ -148,13 +153,19 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
 
         chosen, trials = select_settings(examples, labels, rates, max_epochs, folds, seed, on_trial=shown,
                                          on_step=lambda: progress.advance(task))
+    baselines = held_out_scores(TUNE_BASELINES, train, held, labels, seed)
     for t in trials:
         table.add_row(f"{t.learning_rate:g}", str(t.epoch), f"{t.train_loss:.3f}", f"{100 * t.level_accuracy:.2f}%",
                       f"{100 * t.reward_accuracy:.2f}%")
+    table.add_section()
+    for name, (reward, level) in baselines.items():
+        table.add_row(display_name(name), "", "", f"{100 * level:.2f}%", f"{100 * reward:.2f}%")
     console.print(table)
     console.print(f"chosen: learning rate {chosen.learning_rate:g}, {chosen.epochs} epochs")
     if json_path is not None:
         write_json(json_path, {"selection": [t.to_dict() for t in trials], "chosen": chosen.to_dict(),
+                               "same_split": {n: {"reward_accuracy": r, "level_accuracy": lv}
+                                              for n, (r, lv) in baselines.items()},
                                "train": len(train), "held_out": len(held), "folds": folds},
                    seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")

@@ -8,6 +8,8 @@ and level accuracy on the held-out share are recorded (the schedule is
 constant after its warm-up, so the score after epoch k is that of a k-epoch
 run). The best (learning rate, epochs) is then fixed for every fold
 (:class:`.finetuned.FineTuneSettings`); the test folds are never looked at.
+:func:`held_out_scores` trains other models (the frozen-encoder rows) on the
+same split, so the gain of fine-tuning is measured in the same run.
 """
 
 from __future__ import annotations
@@ -46,6 +48,19 @@ def selection_split(examples: Sequence[LiftedExample], folds: int, seed: int,
     order = np.random.default_rng([seed, 2]).permutation(len(training))
     held = int(round(validation * len(training)))
     return [training[i] for i in sorted(order[held:])], [training[i] for i in sorted(order[:held])]
+
+
+def held_out_scores(names: Sequence[str], train: Sequence[LiftedExample], held: Sequence[LiftedExample],
+                    labels: LabelSpace, seed: int = 0) -> dict[str, tuple[float, float]]:
+    """(reward, level) accuracy on ``held`` of each named model trained on ``train``."""
+    from .training import train_classifier
+
+    out = {}
+    for name in names:
+        predicted = train_classifier(name, train, labels, seed=seed).predict([e.text for e in held])
+        out[name] = (float(np.mean([p.level == e.level and p.lifted == e.lifted for p, e in zip(predicted, held)])),
+                     float(np.mean([p.level == e.level for p, e in zip(predicted, held)])))
+    return out
 
 
 def select_settings(examples: Sequence[LiftedExample], labels: LabelSpace, learning_rates: Sequence[float],
