@@ -9,6 +9,7 @@ from typing import Optional
 import typer
 from rich import box
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.markup import escape
 from rich.table import Table
 
 from ..console import console, err_console
@@ -80,7 +81,7 @@ def _print(report) -> None:
                   f"{mem[-1][2]:.0f} MB", f"{report.growth_mb:+.1f} MB")
     console.print(table)
     for reason, count in Counter(g.reason for g in failures).most_common():
-        console.print(f"  failed {count}x: {reason}", soft_wrap=True)
+        console.print(f"  failed {count}x: {escape(reason)}", soft_wrap=True)
     mark = "[green]✓[/green]" if report.growth_mb < GROWTH_TARGET_MB else "[yellow]✗[/yellow]"
     console.print(f"  {mark} memory growth {report.growth_mb:+.1f} MB after the first goal (target < "
                   f"{GROWTH_TARGET_MB:g} MB)")

@@ -91,12 +91,12 @@ def run_soak(scenario: Scenario, sim_s: float, goal_every_s: float = 180.0, push
     simulator.set_target_realtime_rate(0.0)
     simulator.Initialize()
     report.memory.append((0.0, 0.0, resident_mb()))
-    while context.get_time() < sim_s - 1e-9:
+    while sim_s - context.get_time() > period / 2:
         given = context.get_time()
         window_end = min(given + goal_every_s, sim_s)
         push = bool(rng.random() < push_chance)
         pushed_at, outcome = None, None
-        while context.get_time() < window_end - 1e-9:
+        while window_end - context.get_time() > period / 2:
             simulator.AdvanceTo(min(context.get_time() + period, window_end))
             memory = station.planner.memory(context)
             if outcome is None and memory.spec == spec and (memory.error or memory.done):
@@ -105,8 +105,11 @@ def run_soak(scenario: Scenario, sim_s: float, goal_every_s: float = 180.0, push
             if push and pushed_at is None and outcome is None:
                 pushed_at = move_block_if_due(station, context)
         if outcome is None:
+            memory = station.planner.memory(context)
+            doing = " > ".join(memory.history.last()[1]) if memory.history else "no subtask"
             outcome = SoakGoal(goal, given, context.get_time(), False,
-                               f"not reached within {goal_every_s:g} s of sim time", pushed_at is not None)
+                               f"not reached within {goal_every_s:g} s of sim time (then: {doing})",
+                               pushed_at is not None)
         report.goals.append(outcome)
         report.memory.append((context.get_time(), time.perf_counter() - wall0, resident_mb()))
         if on_goal is not None:
