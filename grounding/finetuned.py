@@ -13,7 +13,12 @@ larger rate for the new head). On the CPU, with commands bucketed by length.
 
 Its settings (:class:`FineTuneSettings`) were chosen once, on a validation
 split of one training fold (:mod:`.finetune_selection`), and are fixed for
-every fold.
+every fold: ``groundplan eval grounding --tune 1e-4 --tune-epochs 4`` (2468
+commands to train, 274 held out) gave held-out reward grounding of 60.2%,
+61.7%, 65.0% and 75.9% after epochs 1-4 (level 94.5% to 96.7%), against
+79.6% for the frozen-encoder ``single-rnn+minilm`` and 78.8% for Single-RNN
+on the same split: still rising at the grid's last epoch, so more epochs (at
+about 5 CPU-minutes each on this machine) are the next thing to try.
 """
 
 from __future__ import annotations
