@@ -1,7 +1,10 @@
 """A planner process: runs pure plan functions sent by its parent over a pipe (``python -m`` this module).
 
 The parent (:class:`PlanProcess`) writes length-prefixed pickles of
-``(job id, function, args, kwargs)`` to the child's stdin; the child answers
+``(job id, function, args, kwargs)`` to the child's stdin from a writer
+thread (a request with an occupancy map is megabytes, and a pipe blocks
+until the child reads it: the control loop that submits it must not wait
+for that); the child answers
 ``(job id, ok, result or exception)`` on stdout, one job at a time, in order.
 Functions travel by reference (module and name), so the child imports only
 what the jobs need, never the parent's ``__main__`` (unlike multiprocessing's
@@ -13,6 +16,7 @@ from __future__ import annotations
 
 import os
 import pickle
+import queue
 import struct
 import subprocess
 import sys
@@ -46,15 +50,32 @@ class PlanProcess:
         self._futures: dict[int, Future] = {}
         self._lock = threading.Lock()
         self._next = 0
+        self._outbox: queue.SimpleQueue = queue.SimpleQueue()
         threading.Thread(target=self._read, name="groundplan-plan-results", daemon=True).start()
+        threading.Thread(target=self._write, name="groundplan-plan-requests", daemon=True).start()
 
     def submit(self, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Future:
         future: Future = Future()
         with self._lock:
             job, self._next = self._next, self._next + 1
             self._futures[job] = future
-            _send(self._child.stdin, (job, fn, args, kwargs))
+        self._outbox.put((job, fn, args, kwargs))
         return future
+
+    def _write(self) -> None:
+        """Send the requests in submission order (pickled and written here, off the submitting thread); a
+        request that cannot be pickled fails its future."""
+        while True:
+            message = self._outbox.get()
+            try:
+                _send(self._child.stdin, message)
+            except (OSError, ValueError):
+                return  # the child is gone: _read fails the futures
+            except Exception as err:
+                with self._lock:
+                    future = self._futures.pop(message[0], None)
+                if future is not None:
+                    future.set_exception(err)
 
     def _read(self) -> None:
         try:

@@ -1,5 +1,6 @@
 """The planner process: plans run in a child process, failures come back as exceptions, scripts need no guard."""
 
+import pickle
 import subprocess
 import sys
 import textwrap
@@ -27,3 +28,12 @@ def test_an_unguarded_script_can_plan_off_the_tick(tmp_path):
     done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "6"
+
+
+def test_a_request_that_cannot_be_pickled_fails_its_future_and_the_next_still_runs():
+    process = PlanProcess()
+    bad = process.submit(pow, lambda: 0, 2)
+    good = process.submit(pow, 3, 2)
+    with pytest.raises((pickle.PicklingError, AttributeError, TypeError)):
+        bad.result(timeout=60)
+    assert good.result(timeout=60) == 9
