@@ -288,10 +288,12 @@ def bench_symbols(
 def symbol_rate_test(scenario, model, pairs, seconds: float, seed: int) -> dict:
     """The robot's whole station paced at real-time rate 1.0 for ``seconds`` while it follows instructions (the
     scenario's behaviours' commands in turn): every command timed at the robot's control rate."""
+    from ..planning.deferred import plan_worker
     from ..systems.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
 
     station = build_station(scenario, seed=seed)
+    plan_worker().submit_to_process(abs, 0).result(timeout=60)  # the planner process runs before the loop starts
     rate_hz = station.robot.control_rate_hz
     paced, logger = with_command_logger(station.diagram, "command", 1.0 / rate_hz)
     context = paced.CreateDefaultContext()
