@@ -62,9 +62,11 @@ class SkillTargets:
             return poses
         if coming_from in doors:
             x, y, yaw = door_crossing(w, coming_from, region)
-            step = 0.6 * w.cell_size
-            x, y = x + step * math.cos(yaw), y + step * math.sin(yaw)
-            return [(x, y, a) for a in _yaw_candidates(yaw, 2)]
+            step, side = 0.6 * w.cell_size, 0.7 * w.cell_size
+            c, s = math.cos(yaw), math.sin(yaw)
+            # straight ahead first, then to either side (a block pushed in through this doorway stands ahead)
+            return [(x + step * c - lateral * s, y + step * s + lateral * c, a)
+                    for lateral in (0.0, side, -side) for a in _yaw_candidates(yaw, 2)]
         x, y = region_centre(w, region)
         return [(x, y, k * math.pi / 4) for k in range(8)]
 

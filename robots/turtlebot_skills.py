@@ -8,7 +8,8 @@
   prongs, a forward-only (Dubins) path for the robot-with-block footprint that
   brings the block into the target region, and a straight reverse move that
   releases it. If the block leaves the prongs (it slipped, or a person moved
-  it) the skill plans again from where things are.
+  it) the skill plans again from where things are. A push under way when the
+  goal comes to hold runs to its end, so a block is not left in a doorway.
 
 Each skill is stepped at the control rate with an :class:`Observation` and
 returns a (v, omega) command and its status; it holds still
@@ -335,6 +336,12 @@ class PushBlock(MotionSkill):
     def _start_push(self, obs: Observation) -> None:
         self.phase, self._push_started = "push", obs.time
         self._follow = _Follow(self._timed(self._push_path, self.config.push_v_max), obs.time, self.tracker, self.config)
+
+    @property
+    def completes_after_goal(self) -> bool:
+        """A push under way finishes (block to its target, prongs backed off it) once the goal holds: the
+        goal holds as soon as the block's centre crosses into the room, which leaves it in the doorway."""
+        return self.phase in ("push", "release")
 
     def pushed_for(self, now: float) -> float:
         """Seconds the current push phase has been running (0 outside it)."""
