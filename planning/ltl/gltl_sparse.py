@@ -11,16 +11,22 @@ specification step: ``Q_a[s, i] = sum_j P(j | i, letter(s)) (r_j + gamma
 (P_a V)[s, j])`` with ``r_j = 1`` when ``j`` accepts. No product state is
 ever a Python object.
 
-:func:`solve_gltl` does what the planning core's
-:class:`~groundplan.planning.planners.ValueIteration` does on the
+:func:`solve_gltl` gives what the planning core's
+:class:`~groundplan.planning.planners.ValueIteration` gives on the
 :class:`~.gltl.GLTLProduct` domain (the reference path, ``plan_ltl(...,
-planner="vi")``): the product states reachable from the start (breadth
-first, one layer per matrix product), values from the upper bound 1, reward
-1 on entering acceptance, synchronous sweeps over the reachable
-non-terminal states to a max residual of ``epsilon``, and the greedy policy
-keeping the first action of a tie. The iterates are the reference's up to
-rounding; the Cleanup formulas plan in milliseconds instead of seconds
-(``groundplan bench ltl``).
+planner="vi")``): values over the product states reachable from the start
+(breadth first, one layer per matrix product), reward 1 on entering
+acceptance, and the greedy policy keeping the first action of a tie. It
+solves the specification's states in layers (:func:`spec_layers`: an
+obligation only moves on to later ones or stays), each after the layers it
+leads to, by value iteration from the upper bound 1, which in a layer of
+``F`` obligations ends within the sweeps its longest path needs; a layer
+still changing after ``vi_sweeps`` (a ``G`` obligation's values are
+geometric series that sweeps approach at the rate ``gamma * mu``) finishes
+by policy iteration, every policy evaluated exactly by a sparse LU solve of
+``(I - gamma P_pi) v = r`` (``scipy.sparse.linalg.splu``). Its values are
+the reference's within the reference's own tolerance, its actions the
+same; the Cleanup formulas plan in milliseconds (``groundplan bench ltl``).
 """
 
 from __future__ import annotations
@@ -29,11 +35,17 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import sparse
+from scipy.sparse import csgraph
+from scipy.sparse.linalg import splu
 from threadpoolctl import threadpool_limits
 
 from ..mdp import Action
 from .gltl import GLTLState, SpecificationMDP
 from .labelled import CompiledDomain
+
+
+MAX_POLICY_ITERATIONS = 100
+"""Policy iteration's bound per layer (it ends in a handful: each step improves the policy strictly)."""
 
 
 @dataclass
@@ -107,16 +119,50 @@ def _reachable(moves: sparse.csr_matrix, groups, shape: tuple[int, int], start: 
     return seen
 
 
+def spec_layers(spec: SpecificationMDP) -> list[np.ndarray]:
+    """The specification's states in strongly connected components, each after every component it can reach.
+
+    Obligations only move on (``F B`` to ``true``) or come back to themselves,
+    so the components are mostly single states; the terminal ones come first."""
+    edges = np.zeros((len(spec), len(spec)), dtype=bool)
+    for i, row in enumerate(spec.step):
+        for outs in row:
+            for _, j in outs:
+                edges[i, j] = True
+    count, label = csgraph.connected_components(sparse.csr_matrix(edges), directed=True, connection="strong")
+    later = np.zeros((count, count), dtype=bool)  # later[c, d]: component c has an edge into d != c
+    later[label[:, None].repeat(len(spec), 1)[edges], label[None, :].repeat(len(spec), 0)[edges]] = True
+    np.fill_diagonal(later, False)
+    order, waiting = [], later.sum(axis=1)
+    ready = list(np.flatnonzero(waiting == 0))
+    while ready:  # Kahn's algorithm on the reversed condensation: sinks first
+        c = ready.pop()
+        order.append(c)
+        for d in np.flatnonzero(later[:, c]):
+            waiting[d] -= 1
+            if waiting[d] == 0:
+                ready.append(d)
+    return [np.flatnonzero(label == c) for c in order]
+
+
 def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start: GLTLState = (0, 0),
-               epsilon: float = 1e-6, max_sweeps: int = 100_000) -> GLTLSolution:
-    """Value iteration on the product over the states reachable from ``start`` (see the module docstring)."""
+               epsilon: float = 1e-6, vi_sweeps: int = 64) -> GLTLSolution:
+    """Values and the greedy policy on the product over the states reachable from ``start``, layer by layer.
+
+    The layers are :func:`spec_layers`, solved sinks first, so the values a
+    layer reads from later ones are final. In a layer, synchronous sweeps
+    from the upper bound 1 run to a max residual of ``epsilon`` (the
+    reference's stopping rule), at most ``vi_sweeps`` of them; a layer still
+    changing then finishes by policy iteration (:func:`_policy_iteration`).
+    The greedy policy keeps the first action within 1e-12 of the best, as
+    the reference does. ``sweeps`` counts the sweeps of every layer.
+    """
     n, m = len(env), len(spec)
     order, groups = letter_groups(env, spec)
     rank = np.empty(n, dtype=np.int64)
     rank[order] = np.arange(n)
     matrices = [matrix[order][:, order] for matrix in env.transition_matrices()]
     k = len(matrices)
-    # per letter: every action's rows of the states with that letter, stacked (action-major)
     blocks = [(rows, step.T.copy(), sparse.vstack([matrix[rows] for matrix in matrices]).tocsr())
               for rows, step in groups]
     terminal = np.zeros(m, dtype=bool)
@@ -124,25 +170,75 @@ def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start:
     reachable = _reachable(sum(matrices).tocsr(), groups, (n, m), (int(rank[start[0]]), start[1]))
     live = reachable & ~terminal[None, :]
     entering = np.where(np.arange(m) == spec.accept, 1.0, 0.0)[None, :]
-    values = np.where(terminal[None, :], 0.0, np.ones((n, m)))
-    q = np.empty((k, n, m))
-
-    def backups(v: np.ndarray) -> np.ndarray:
-        target = entering + gamma * v
-        for rows, step_t, moves in blocks:  # Q_a[rows] = P_a[rows] (target S_l^T)
-            q[:, rows] = (moves @ (target @ step_t)).reshape(k, -1, m)
-        return q
-
-    sweeps = 0
+    values = np.zeros((n, m))
+    sweeps = backups = 0
     with threadpool_limits(1):  # products this small run slower on several BLAS threads, much slower on busy cores
-        for sweeps in range(1, max_sweeps + 1):
-            new = np.where(live, backups(values).max(axis=0), values)
-            residual = float(np.max(np.abs(new - values)))
-            values = new
-            if residual < epsilon:
-                break
-        q = backups(values)
+        for layer in spec_layers(spec):
+            if not live[:, layer].any():
+                continue
+            layer_sweeps = _solve_layer(blocks, matrices, layer, live, values, entering, gamma, epsilon, vi_sweeps)
+            sweeps += layer_sweeps
+            backups += layer_sweeps * int(live[:, layer].sum())
+        q = np.empty((k, n, m))
+        target = entering + gamma * values
+        for rows, step_t, moves in blocks:
+            q[:, rows] = (moves @ (target @ step_t)).reshape(k, -1, m)
     greedy = np.argmax(q >= q.max(axis=0) - 1e-12, axis=0)  # the first action within 1e-12 of the best
     greedy[~live] = -1
-    return GLTLSolution(spec, reachable[rank], values[rank], greedy[rank], env.action_names, sweeps,
-                        sweeps * int(live.sum()))
+    return GLTLSolution(spec, reachable[rank], values[rank], greedy[rank], env.action_names, sweeps, backups)
+
+
+def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: np.ndarray, entering: np.ndarray,
+                 gamma: float, epsilon: float, vi_sweeps: int) -> int:
+    """Solve the product states of spec states ``layer`` in place in ``values`` (later layers final); sweeps done.
+
+    Within the layer ``Q_a[s, i] = fixed_a[s, i] + gamma sum_j S_l(s)[i, j] (P_a v)[s, j]`` over the layer's
+    ``c`` spec states, ``fixed_a`` what acceptance and the later layers give."""
+    k, n, c = len(matrices), values.shape[0], len(layer)
+    outside = entering + gamma * values
+    outside[:, layer] = 0.0
+    parts = [(rows, step_t[layer][:, layer].copy(), moves, (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
+             for rows, step_t, moves in blocks]
+    here = live[:, layer]
+    q = np.empty((k, n, c))
+
+    def backup(v: np.ndarray) -> np.ndarray:
+        for rows, inner_t, moves, fixed in parts:
+            np.add(fixed, gamma * (moves @ (v @ inner_t)).reshape(k, -1, c), out=q[:, rows])
+        return q
+
+    v = here.astype(np.float64)  # the upper bound 1 on the layer's live states, as the reference starts
+    for sweep in range(1, vi_sweeps + 1):
+        new = np.where(here, backup(v).max(axis=0), 0.0)
+        residual = float(np.max(np.abs(new - v)))
+        v = new
+        if residual < epsilon:
+            values[:, layer] = v
+            return sweep
+    values[:, layer] = _policy_iteration(parts, matrices, here, backup, v, gamma)
+    return vi_sweeps
+
+
+def _policy_iteration(parts, matrices, here: np.ndarray, backup, v: np.ndarray, gamma: float) -> np.ndarray:
+    """A layer's values by policy iteration from the greedy policy of ``v``: each policy evaluated exactly by a
+    sparse LU solve of ``(I - gamma P_pi) v = r`` on the layer's live states, improved where an action is better
+    by more than 1e-12, until none is."""
+    k, (n, c) = len(matrices), here.shape
+    fixed = np.concatenate([part[3] for part in parts], axis=1).reshape(k, n * c)
+    stacked = sparse.vstack([sparse.vstack([sparse.kron(matrix[rows], sparse.csr_matrix(inner_t.T))
+                                            for rows, inner_t, _, _ in parts]) for matrix in matrices]).tocsr()
+    index = np.flatnonzero(here.ravel())  # product state (s, layer[i]) is x = s * c + i; Q_a's row a * n * c + x
+    live = here.ravel()
+    policy = np.argmax(backup(v), axis=0).ravel()
+    for _ in range(MAX_POLICY_ITERATIONS):
+        chosen = policy[index]
+        system = sparse.identity(len(index), format="csc") - gamma * stacked[chosen * n * c + index][:, index].tocsc()
+        flat = np.zeros(n * c)
+        flat[index] = splu(system).solve(fixed[chosen, index])
+        v = flat.reshape(n, c)
+        q = backup(v).reshape(k, n * c)
+        better = live & (q.max(axis=0) > q[policy, np.arange(n * c)] + 1e-12)
+        if not better.any():
+            break
+        policy = np.where(better, np.argmax(q, axis=0), policy)
+    return v

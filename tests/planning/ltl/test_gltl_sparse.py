@@ -5,7 +5,7 @@ import pytest
 
 from groundplan.planning.ltl import plan_ltl
 from groundplan.planning.ltl.gltl import GLTLProduct, SpecificationMDP, SpecificationTask
-from groundplan.planning.ltl.gltl_sparse import solve_gltl
+from groundplan.planning.ltl.gltl_sparse import solve_gltl, spec_layers
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.scenarios import labelled_scenario
 from groundplan.planning.mdp import Problem
@@ -19,6 +19,11 @@ def cleanup():
     return scenario
 
 
+REFERENCE_TOLERANCE = 1e-4
+"""The reference stops at a max residual of 1e-6, so its values are within 1e-6 * gamma / (1 - gamma) ~ 1e-4 of
+the fixpoint; the layered solver's are as close to it (or, by policy iteration, exact)."""
+
+
 @pytest.mark.parametrize("text", ["F B", "& U ! B C F B", "F chair_in_blue", "& F B G ! R"])
 def test_values_and_actions_match_value_iteration_on_the_product(cleanup, text):
     env = cleanup.compiled()
@@ -30,9 +35,36 @@ def test_values_and_actions_match_value_iteration_on_the_product(cleanup, text):
     assert len(states) > len(env)  # the product, not the environment alone
     ours = np.array([solution.value(x) for x in states])
     theirs = np.array([reference.value(x) for x in states])
-    np.testing.assert_allclose(ours, theirs, atol=1e-9)
+    np.testing.assert_allclose(ours, theirs, rtol=0, atol=REFERENCE_TOLERANCE)
     live = [x for x in states if not problem.is_terminal(x)]
-    assert [solution.action(x) for x in live[:300]] == [reference.action(x) for x in live[:300]]
+    assert [solution.action(x) for x in live] == [reference.action(x) for x in live]
+
+
+@pytest.mark.parametrize("text", ["& F B G ! R", "F & B F C"])
+def test_policy_iteration_gives_the_fixpoint_and_the_same_actions(cleanup, text):
+    """With too few sweeps every layer finishes by policy iteration (exact evaluation by a sparse LU solve):
+    the values are the fixpoint's (value iteration to a residual of 1e-13), the actions value iteration's."""
+    env = cleanup.compiled()
+    spec = SpecificationMDP(parse_formula(text, cleanup.propositions), 0.99)
+    tight = solve_gltl(env, spec, 0.99, epsilon=1e-13, vi_sweeps=100_000)
+    fast = solve_gltl(env, spec, 0.99, vi_sweeps=2)
+    usual = solve_gltl(env, spec, 0.99)
+    reach = tight.reachable
+    assert fast.sweeps < tight.sweeps
+    np.testing.assert_allclose(fast.values[reach], tight.values[reach], rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(fast.greedy, usual.greedy)
+    np.testing.assert_array_equal(fast.greedy, tight.greedy)
+
+
+def test_layers_put_every_specification_state_after_the_states_it_leads_to(cleanup):
+    spec = SpecificationMDP(parse_formula("F & B F & C F & B F C", cleanup.propositions), 0.99)
+    layers = spec_layers(spec)
+    position = {int(i): depth for depth, layer in enumerate(layers) for i in layer}
+    assert sorted(position) == list(range(len(spec)))
+    for i, row in enumerate(spec.step):
+        for outs in row:
+            for _, j in outs:
+                assert position[j] <= position[i]  # a successor is solved before (or with) its predecessor
 
 
 def test_plan_ltl_gltl_agrees_with_the_reference_path(cleanup):
