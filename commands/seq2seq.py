@@ -248,7 +248,8 @@ def _derive_corpus(corpus: Path, out: Path, name: str) -> None:
 
 
 def print_ltl_plan(grounding) -> None:
-    """``groundplan ground --plan`` for a formula grounding: plan it in its LTL scenario and show the trace."""
+    """``groundplan ground --plan`` for a formula grounding: plan it in its LTL scenario and show the trace;
+    exit 1 when the trace does not satisfy the formula (unsatisfiable, or no plan found)."""
     from ..grounding.seq2seq.end_to_end import NoScenarioForFormula, plan_formula
 
     try:
@@ -263,6 +264,8 @@ def print_ltl_plan(grounding) -> None:
         console.print(f"  {when:>9}  {{{', '.join(sorted(letter))}}}")
     verdict = "[green]satisfies[/green]" if outcome.satisfied else "[red]does not satisfy[/red]"
     console.print(f"the trace {verdict} {escape(str(grounding.spec))}")
+    if not outcome.satisfied:
+        raise typer.Exit(1)
 
 
 def _runs(letters: list) -> list[tuple[int, int, frozenset]]:

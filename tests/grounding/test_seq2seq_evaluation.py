@@ -104,8 +104,8 @@ def test_cli_corpus_train_eval_and_ground_with_plan(tmp_path: Path):
     # One epoch on 60 commands is not sure of anything: plan whatever it grounds.
     result = invoke("ground", "--model", str(model), "--threshold", "0", "--plan",
                     "go to the blue room but avoid the red room")
-    assert result.exit_code == 0, result.output
     assert "formula" in result.output and "the trace" in result.output
+    assert result.exit_code == (0 if "the trace satisfies" in result.output else 1), result.output
 
 
 def test_cli_errors_name_the_problem(tmp_path: Path):
