@@ -197,14 +197,14 @@ def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: 
     k, n, c = len(matrices), values.shape[0], len(layer)
     outside = entering + gamma * values
     outside[:, layer] = 0.0
-    parts = [(rows, step_t[layer][:, layer].copy(), moves, (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
-             for rows, step_t, moves in blocks]
+    parts = [(rows, gamma * step_t[layer][:, layer], moves, (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
+             for rows, step_t, moves in blocks]  # the discount folded into the layer's specification steps
     here = live[:, layer]
     q = np.empty((k, n, c))
 
     def backup(v: np.ndarray) -> np.ndarray:
         for rows, inner_t, moves, fixed in parts:
-            np.add(fixed, gamma * (moves @ (v @ inner_t)).reshape(k, -1, c), out=q[:, rows])
+            np.add(fixed, (moves @ (v @ inner_t)).reshape(k, -1, c), out=q[:, rows])
         return q
 
     v = here.astype(np.float64)  # the upper bound 1 on the layer's live states, as the reference starts
@@ -215,24 +215,25 @@ def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: 
         if residual < epsilon:
             values[:, layer] = v
             return sweep
-    values[:, layer] = _policy_iteration(parts, matrices, here, backup, v, gamma)
+    values[:, layer] = _policy_iteration(parts, matrices, here, backup, v)
     return vi_sweeps
 
 
-def _policy_iteration(parts, matrices, here: np.ndarray, backup, v: np.ndarray, gamma: float) -> np.ndarray:
+def _policy_iteration(parts, matrices, here: np.ndarray, backup, v: np.ndarray) -> np.ndarray:
     """A layer's values by policy iteration from the greedy policy of ``v``: each policy evaluated exactly by a
     sparse LU solve of ``(I - gamma P_pi) v = r`` on the layer's live states, improved where an action is better
     by more than 1e-12, until none is."""
     k, (n, c) = len(matrices), here.shape
     fixed = np.concatenate([part[3] for part in parts], axis=1).reshape(k, n * c)
+    # gamma P within the layer (the steps in ``parts`` carry the discount), Q_a's row a * n * c + x
     stacked = sparse.vstack([sparse.vstack([sparse.kron(matrix[rows], sparse.csr_matrix(inner_t.T))
                                             for rows, inner_t, _, _ in parts]) for matrix in matrices]).tocsr()
-    index = np.flatnonzero(here.ravel())  # product state (s, layer[i]) is x = s * c + i; Q_a's row a * n * c + x
+    index = np.flatnonzero(here.ravel())  # product state (s, layer[i]) is x = s * c + i
     live = here.ravel()
     policy = np.argmax(backup(v), axis=0).ravel()
     for _ in range(MAX_POLICY_ITERATIONS):
         chosen = policy[index]
-        system = sparse.identity(len(index), format="csc") - gamma * stacked[chosen * n * c + index][:, index].tocsc()
+        system = sparse.identity(len(index), format="csc") - stacked[chosen * n * c + index][:, index].tocsc()
         flat = np.zeros(n * c)
         flat[index] = splu(system).solve(fixed[chosen, index])
         v = flat.reshape(n, c)
