@@ -31,11 +31,7 @@ gravity for the arm, so gravity is disabled on the robot's model instance
 
 from __future__ import annotations
 
-import contextlib
-import importlib.metadata
-import io
 import math
-import shutil
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,13 +43,11 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, ModelInstanceIndex, PdControllerGains
 
-from ..cache import cache_root
+from .description_cache import PACKAGE, convert_description, source_description
 
-PACKAGE = "example-robot-data"
 DESCRIPTION = Path("robots") / "baxter_description"
 MODEL_VERSION = 4
 """Bump when the rewriting below changes, so a cached model is rebuilt."""
-MAX_FACES = 8000
 
 ARM_JOINTS = tuple(f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
 FINGER_JOINTS = ("l_gripper_l_finger_joint", "l_gripper_r_finger_joint")
@@ -78,73 +72,11 @@ FINGER_EFFORT = 20.0
 """The URDF's finger effort limit (N); the fingers squeeze a block with at most this force."""
 
 
-class BaxterModelError(RuntimeError):
-    """The Baxter description could not be found or converted."""
-
-
-def source_description() -> Path:
-    """Where ``example-robot-data`` put ``baxter_description`` (its cmeel prefix in site-packages)."""
-    try:
-        dist = importlib.metadata.distribution(PACKAGE)
-    except importlib.metadata.PackageNotFoundError:
-        raise BaxterModelError(f"the Baxter model needs the package {PACKAGE}: pip install {PACKAGE}") from None
-    path = Path(dist.locate_file(Path("cmeel.prefix") / "share" / PACKAGE / DESCRIPTION))
-    if not (path / "urdf" / "baxter.urdf").exists():
-        raise BaxterModelError(f"{PACKAGE} is installed but {path / 'urdf' / 'baxter.urdf'} is missing")
-    return path
-
-
-def model_dir() -> Path:
-    return cache_root() / "robots" / f"baxter-v{MODEL_VERSION}"
-
-
 def baxter_urdf() -> Path:
     """The Drake-readable, rewritten Baxter URDF (built into the cache on first use)."""
-    urdf = model_dir() / PACKAGE / DESCRIPTION / "urdf" / "baxter_groundplan.urdf"
-    if urdf.exists():
-        return urdf
-    from manipulation.make_drake_compatible_model import MakeDrakeCompatibleModel
-
-    staging = model_dir().with_name(model_dir().name + ".partial")
-    shutil.rmtree(staging, ignore_errors=True)
-    shutil.copytree(source_description(), staging / PACKAGE / DESCRIPTION)
-    converted = staging / PACKAGE / DESCRIPTION / "urdf" / "baxter_drake.urdf"
-    parser = Parser(MultibodyPlant(0.0))
-    parser.package_map().Add(PACKAGE, str(staging / PACKAGE))
-    with contextlib.redirect_stdout(io.StringIO()):  # it prints a line per converted mesh
-        MakeDrakeCompatibleModel(str(converted.with_name("baxter.urdf")), str(converted), parser.package_map())
-    for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_DAE.obj"):
-        _lighten(mesh)
-    rewritten = _rewrite(ET.parse(converted))
-    rewritten.write(converted.with_name(urdf.name))
-    shutil.rmtree(model_dir(), ignore_errors=True)
-    staging.rename(model_dir())
-    return urdf
-
-
-def _lighten(path: Path) -> None:
-    """Rewrite a converted OBJ with vertex normals (Drake's VTK renderer, the wrist camera's, refuses meshes
-    without) and its material; a single-material mesh over :data:`MAX_FACES` triangles is decimated first
-    (quadric decimation, open3d), so Meshcat and its replays stay light (the pedestal alone has 75k)."""
-    import open3d as o3d
-    import trimesh
-
-    mesh = trimesh.load(path, force="mesh", process=False)
-    single = not isinstance(trimesh.load(path, process=False), trimesh.Scene)
-    if single and len(mesh.faces) > MAX_FACES:
-        material = getattr(mesh.visual, "material", None)
-        o3d_mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(mesh.vertices),
-                                             o3d.utility.Vector3iVector(mesh.faces))
-        o3d_mesh = o3d_mesh.merge_close_vertices(1e-7).simplify_quadric_decimation(MAX_FACES)
-        o3d_mesh = o3d_mesh.remove_unreferenced_vertices()
-        mesh = trimesh.Trimesh(np.asarray(o3d_mesh.vertices), np.asarray(o3d_mesh.triangles), process=False)
-        if material is not None:
-            mesh.visual = trimesh.visual.TextureVisuals(material=material)
-    text, files = trimesh.exchange.obj.export_obj(mesh, include_normals=True, include_texture=True,
-                                                  return_texture=True, mtl_name=f"{path.stem}.mtl")
-    path.write_text(text)
-    for name, data in files.items():
-        (path.parent / name).write_bytes(data)
+    source = source_description(DESCRIPTION, Path("urdf") / "baxter.urdf", "Baxter")
+    return convert_description(f"baxter-v{MODEL_VERSION}", source, DESCRIPTION, "urdf/baxter.urdf",
+                               "*_from_DAE.obj", _rewrite, "baxter_groundplan.urdf")
 
 
 def _rewrite(tree: ET.ElementTree) -> ET.ElementTree:

@@ -10,8 +10,7 @@ twist servo of :mod:`.movo_module`. The arms are Kinova's 6-DOF
 COLLADA, which Drake does not read: on first use :func:`kinova_urdf` copies
 the description into the cache (:func:`groundplan.cache.cache_root`
 ``/robots``), converts the meshes to OBJ with the manipulation course's
-``MakeDrakeCompatibleModel`` and gives them normals (Baxter's
-:func:`~.baxter_model._lighten`), and drops the arms' mesh collision
+``MakeDrakeCompatibleModel`` and gives them normals (:func:`~.description_cache.lighten_obj`), and drops the arms' mesh collision
 geometry and the transmissions of its fixed finger joints: the arms stay tucked
 within the base's outline, above the walls,
 in this issue, so nothing can touch them (manipulation will give them
@@ -27,10 +26,6 @@ robot module).
 
 from __future__ import annotations
 
-import contextlib
-import importlib.metadata
-import io
-import shutil
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,11 +37,9 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JointActuatorIndex, ModelInstanceIndex, PdControllerGains, PlanarJoint
 
-from ..cache import cache_root
-from .baxter_model import _lighten
+from .description_cache import PACKAGE, convert_description, source_description
 from .turtlebot import groundplan_parser
 
-PACKAGE = "example-robot-data"
 DESCRIPTION = Path("robots") / "kinova_description"
 MODEL_VERSION = 5
 """Bump when the rewriting below changes, so a cached model is rebuilt."""
@@ -64,44 +57,16 @@ ARM_GAINS = PdControllerGains(p=200.0, d=20.0)
 WRIST_GAINS = PdControllerGains(p=50.0, d=5.0)
 
 
-class MovoModelError(RuntimeError):
-    """The Kinova description could not be found or converted."""
-
-
-def source_description() -> Path:
-    """Where ``example-robot-data`` put ``kinova_description`` (its cmeel prefix in site-packages)."""
-    try:
-        dist = importlib.metadata.distribution(PACKAGE)
-    except importlib.metadata.PackageNotFoundError:
-        raise MovoModelError(f"the Movo's arms need the package {PACKAGE}: pip install {PACKAGE}") from None
-    path = Path(dist.locate_file(Path("cmeel.prefix") / "share" / PACKAGE / DESCRIPTION))
-    if not (path / "robots" / "kinova.urdf").exists():
-        raise MovoModelError(f"{PACKAGE} is installed but {path / 'robots' / 'kinova.urdf'} is missing")
-    return path
-
-
-def model_dir() -> Path:
-    return cache_root() / "robots" / f"kinova-v{MODEL_VERSION}"
-
-
 def kinova_urdf() -> Path:
     """The Drake-readable Kinova arm URDF (built into the cache on first use, a few seconds)."""
-    urdf = model_dir() / PACKAGE / DESCRIPTION / "robots" / "kinova_groundplan.urdf"
-    if urdf.exists():
-        return urdf
-    from manipulation.make_drake_compatible_model import MakeDrakeCompatibleModel
+    source = source_description(DESCRIPTION, Path("robots") / "kinova.urdf", "Movo's arms")
+    return convert_description(f"kinova-v{MODEL_VERSION}", source, DESCRIPTION, "robots/kinova.urdf",
+                               "*_from_dae.obj", _rewrite, "kinova_groundplan.urdf")  # Kinova's meshes are .dae
 
-    staging = model_dir().with_name(model_dir().name + ".partial")
-    shutil.rmtree(staging, ignore_errors=True)
-    shutil.copytree(source_description(), staging / PACKAGE / DESCRIPTION)
-    converted = staging / PACKAGE / DESCRIPTION / "robots" / "kinova_drake.urdf"
-    parser = Parser(MultibodyPlant(0.0))
-    parser.package_map().Add(PACKAGE, str(staging / PACKAGE))
-    with contextlib.redirect_stdout(io.StringIO()):  # it prints a line per converted mesh
-        MakeDrakeCompatibleModel(str(converted.with_name("kinova.urdf")), str(converted), parser.package_map())
-    for mesh in (staging / PACKAGE / DESCRIPTION / "meshes").rglob("*_from_dae.obj"):  # Kinova's are .dae
-        _lighten(mesh)
-    tree = ET.parse(converted)
+
+def _rewrite(tree: ET.ElementTree) -> ET.ElementTree:
+    """The arms' mesh collision geometry and their fixed fingers' transmissions dropped; material names made
+    unique; no gear ratios (Drake's PD acts on the joint)."""
     robot = tree.getroot()
     for link in robot.findall("link"):
         for collision in link.findall("collision"):
@@ -116,10 +81,7 @@ def kinova_urdf() -> Path:
         for actuator in transmission.findall("actuator"):  # Drake models no gear ratio: the PD acts on the joint
             for reduction in actuator.findall("mechanicalReduction"):
                 actuator.remove(reduction)
-    tree.write(converted.with_name(urdf.name))
-    shutil.rmtree(model_dir(), ignore_errors=True)
-    staging.rename(model_dir())
-    return urdf
+    return tree
 
 
 @dataclass(frozen=True)
