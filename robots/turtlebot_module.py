@@ -31,7 +31,7 @@ from .base import LidarMount, RobotModel, RobotModule, TagMount
 from .skills import Observation, SkillTable
 from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
                         add_turtlebot, set_planar_pose)
-from .turtlebot_skills import BackAway, GridStep, Navigate, PushBlock, SkillConfig
+from .turtlebot_skills import BackAway, GridStep, Navigate, PushBlock, SkillConfig, block_obstacles
 
 GRID_STEP = "gridStep"
 """The leaf of a level-0 step goal (``goNorth``): one grid action, a quarter turn and a one-cell move."""
@@ -49,8 +49,10 @@ class SkillTargets:
     def __init__(self, world):
         self.world = world
 
-    def region_poses(self, region: str, coming_from: str | None) -> list[tuple[float, float, float]]:
-        """Poses inside ``region``: through a doorway, or into a room from the doorway one stands in."""
+    def region_poses(self, region: str, coming_from: str | None,
+                     beside: bool = False) -> list[tuple[float, float, float]]:
+        """Poses inside ``region``: through a doorway, or into a room from the doorway one stands in (``beside``:
+        to either side of the way straight in, for when a block pushed in through that doorway stands there)."""
         w, doors = self.world, self.world.layout.door_at.values()
         if region in doors:
             x, y = region_centre(w, region)
@@ -64,9 +66,8 @@ class SkillTargets:
             x, y, yaw = door_crossing(w, coming_from, region)
             step, side = 0.6 * w.cell_size, 0.7 * w.cell_size
             c, s = math.cos(yaw), math.sin(yaw)
-            # straight ahead first, then to either side (a block pushed in through this doorway stands ahead)
             return [(x + step * c - lateral * s, y + step * s + lateral * c, a)
-                    for lateral in (0.0, side, -side) for a in _yaw_candidates(yaw, 2)]
+                    for lateral in ((side, -side) if beside else (0.0,)) for a in _yaw_candidates(yaw, 2)]
         x, y = region_centre(w, region)
         return [(x, y, k * math.pi / 4) for k in range(8)]
 
@@ -134,7 +135,11 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
     def navigate(leaf: Invocation, obs: Observation, seed: int):
         here = region_of_point(world, obs.robot[0], obs.robot[1])
         free = allowed_space(world, walls, leaf, obs, config)
-        return Navigate(free, config, seed, targets.region_poses(leaf.args[0], here), default_size)
+        poses = targets.region_poses(leaf.args[0], here)
+        around = free.with_obstacles(block_obstacles(obs.objects, default_size))
+        if not any(around.is_free(TURTLEBOT_FOOTPRINT, pose, config.margin) for pose in poses):
+            poses = targets.region_poses(leaf.args[0], here, beside=True)
+        return Navigate(free, config, seed, poses, default_size)
 
     def push(leaf: Invocation, obs: Observation, seed: int):
         block, target = leaf.args

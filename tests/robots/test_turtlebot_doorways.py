@@ -11,24 +11,43 @@ import math
 
 import numpy as np
 
+from groundplan.planning.amdp import Invocation
+from groundplan.planning.domains.cleanup_amdp import AGENT_TO_REGION
 from groundplan.planning.task_spec import parse_goal
+from groundplan.robots.skills import Observation
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
-from groundplan.robots.turtlebot_module import SkillTargets
+from groundplan.robots.turtlebot_module import turtlebot_skill_table
 from groundplan.robots.turtlebot_skills import block_obstacles
-from groundplan.systems.cleanup_geometry import door_crossing, occupancy_map, region_of_point
+from groundplan.systems.cleanup_geometry import door_crossing, occupancy_map, region_centre, region_of_point
 from groundplan.systems.episode import run_episode
 from groundplan.systems.scenario import load_scenario
 
 
-def test_entering_a_room_has_a_free_pose_beside_a_block_pushed_in_through_its_door():
+def _entering_room1(block_ahead_cells: float | None):
+    """The free goals of the navigation skill for ``agentToRegion(room1)`` from the middle of door1, facing in;
+    the block (if any) ``block_ahead_cells`` past door1's crossing point, on the way straight in."""
     world = load_scenario("cleanup-3room").world_data
     x, y, yaw = door_crossing(world, "door1", "room1")
-    ahead = 0.8 * world.cell_size  # where a push through the doorway puts the block (SkillTargets.block_targets)
-    block = np.array([x + ahead * math.cos(yaw), y + ahead * math.sin(yaw), 0.0])
-    free = occupancy_map(world).with_obstacles(block_obstacles({"block0": block}, 0.11))
-    poses = SkillTargets(world).region_poses("room1", "door1")
-    usable = [p for p in poses if free.is_free(TURTLEBOT_FOOTPRINT, p, 0.02) and region_of_point(world, p[0], p[1]) == "room1"]
-    assert usable
+    blocks = {}
+    if block_ahead_cells is not None:
+        ahead = block_ahead_cells * world.cell_size
+        blocks["block0"] = np.array([x + ahead * math.cos(yaw), y + ahead * math.sin(yaw), 0.0])
+    dx, dy = region_centre(world, "door1")
+    obs = Observation(0.0, np.array([dx, dy, yaw]), blocks, {})
+    skill = turtlebot_skill_table(world)[AGENT_TO_REGION](Invocation(AGENT_TO_REGION, ("room1",)), obs, 0)
+    free = occupancy_map(world).with_obstacles(block_obstacles(blocks, 0.11))
+    return world, [g for g in skill.goals if free.is_free(TURTLEBOT_FOOTPRINT, g, 0.02)]
+
+
+def test_entering_a_room_has_a_free_goal_beside_a_block_pushed_in_through_its_door():
+    world, free_goals = _entering_room1(0.8)  # where a push through the doorway leaves the block
+    assert free_goals and all(region_of_point(world, g[0], g[1]) == "room1" for g in free_goals)
+
+
+def test_with_the_way_in_clear_the_goals_are_straight_in():
+    world, free_goals = _entering_room1(None)
+    x, _, _ = door_crossing(world, "door1", "room1")
+    assert free_goals and all(abs(g[0] - x) < 1e-9 for g in free_goals)  # door1 opens north: straight in keeps x
 
 
 def test_after_pushing_the_block_into_a_room_the_robot_can_leave_and_come_back_in():
