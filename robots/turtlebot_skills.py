@@ -339,8 +339,7 @@ class PushBlock(MotionSkill):
 
     @property
     def completes_after_goal(self) -> bool:
-        """A push under way finishes (block to its target, prongs backed off it) once the goal holds: the
-        goal holds as soon as the block's centre crosses into the room, which leaves it in the doorway."""
+        """A push under way ends at its target (the goal holds at the wall line: the block would stay in the door)."""
         return self.phase in ("push", "release")
 
     def pushed_for(self, now: float) -> float:
