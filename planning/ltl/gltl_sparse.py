@@ -124,25 +124,27 @@ def spec_layers(spec: SpecificationMDP) -> list[np.ndarray]:
 
     Obligations only move on (``F B`` to ``true``) or come back to themselves,
     so the components are mostly single states; the terminal ones come first."""
-    edges = np.zeros((len(spec), len(spec)), dtype=bool)
-    for i, row in enumerate(spec.step):
-        for outs in row:
-            for _, j in outs:
-                edges[i, j] = True
-    count, label = csgraph.connected_components(sparse.csr_matrix(edges), directed=True, connection="strong")
-    later = np.zeros((count, count), dtype=bool)  # later[c, d]: component c has an edge into d != c
-    later[label[:, None].repeat(len(spec), 1)[edges], label[None, :].repeat(len(spec), 0)[edges]] = True
-    np.fill_diagonal(later, False)
-    order, waiting = [], later.sum(axis=1)
-    ready = list(np.flatnonzero(waiting == 0))
+    pairs = np.array([(i, j) for i, row in enumerate(spec.step) for outs in row for _, j in outs], dtype=np.int64)
+    m = len(spec)
+    edges = sparse.csr_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(m, m))
+    count, label = csgraph.connected_components(edges, directed=True, connection="strong")
+    links = np.unique(label[pairs], axis=0)  # component -> component, once each
+    links = links[links[:, 0] != links[:, 1]]
+    waiting = np.bincount(links[:, 0], minlength=count)  # components each one leads to, not yet placed
+    before = [[] for _ in range(count)]
+    for c, d in links:
+        before[d].append(c)
+    order, ready = [], list(np.flatnonzero(waiting == 0))
     while ready:  # Kahn's algorithm on the reversed condensation: sinks first
-        c = ready.pop()
-        order.append(c)
-        for d in np.flatnonzero(later[:, c]):
-            waiting[d] -= 1
-            if waiting[d] == 0:
-                ready.append(d)
-    return [np.flatnonzero(label == c) for c in order]
+        d = ready.pop()
+        order.append(d)
+        for c in before[d]:
+            waiting[c] -= 1
+            if waiting[c] == 0:
+                ready.append(c)
+    members = np.argsort(label, kind="stable")
+    bounds = np.searchsorted(label[members], np.arange(count + 1))
+    return [members[bounds[c]:bounds[c + 1]] for c in order]
 
 
 def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start: GLTLState = (0, 0),
