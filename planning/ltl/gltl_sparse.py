@@ -199,14 +199,15 @@ def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: 
     k, n, c = len(matrices), values.shape[0], len(layer)
     outside = entering + gamma * values
     outside[:, layer] = 0.0
-    parts = [(rows, gamma * step_t[layer][:, layer], moves, (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
+    parts = [(rows, gamma * step_t[layer][:, layer], _applier(moves),
+              (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
              for rows, step_t, moves in blocks]  # the discount folded into the layer's specification steps
     here = live[:, layer]
     q = np.empty((k, n, c))
 
     def backup(v: np.ndarray) -> np.ndarray:
-        for rows, inner_t, moves, fixed in parts:
-            np.add(fixed, (moves @ (v @ inner_t)).reshape(k, -1, c), out=q[:, rows])
+        for rows, inner_t, apply, fixed in parts:
+            np.add(fixed, apply(v @ inner_t).reshape(k, -1, c), out=q[:, rows])
         return q
 
     v = here.astype(np.float64)  # the upper bound 1 on the layer's live states, as the reference starts
@@ -219,6 +220,15 @@ def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: 
             return sweep
     values[:, layer] = _policy_iteration(parts, matrices, here, backup, v)
     return vi_sweeps
+
+
+def _applier(moves: sparse.csr_matrix):
+    """``x -> moves @ x``; where every row of ``moves`` is one certain successor (a deterministic
+    environment), the same as a gather of those rows, several times faster than the sparse product."""
+    if np.all(np.diff(moves.indptr) == 1) and np.all(moves.data == 1.0):
+        successor = moves.indices.copy()
+        return lambda x: np.take(x, successor, axis=0)  # np.take: a fraction of x[successor]'s time
+    return lambda x: moves @ x
 
 
 def _policy_iteration(parts, matrices, here: np.ndarray, backup, v: np.ndarray) -> np.ndarray:
