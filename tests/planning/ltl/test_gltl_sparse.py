@@ -78,3 +78,18 @@ def test_plan_ltl_gltl_agrees_with_the_reference_path(cleanup):
 def test_unsatisfiable_formulas_are_reported_under_gltl(cleanup, text):
     result = plan_ltl(cleanup, text, semantics="gltl")
     assert not result.satisfiable and not result.found and "unsatisfiable" in result.message
+
+
+def test_a_noisy_environment_takes_the_sparse_product_and_matches_the_reference():
+    noisy = labelled_scenario("cleanup-4room", move_noise=0.1)
+    env = noisy.compiled()
+    assert max(matrix.getnnz(axis=1).max() for matrix in env.transition_matrices()) > 1  # not one successor
+    spec = SpecificationMDP(parse_formula("& F B G ! R", noisy.propositions), 0.99)
+    problem = Problem(GLTLProduct(env, spec), SpecificationTask(spec), (0, 0), 0.99)
+    reference = ValueIteration().plan(problem)
+    solution = solve_gltl(env, spec, 0.99)
+    states = [(int(s), int(i)) for s, i in zip(*np.nonzero(solution.reachable))]
+    np.testing.assert_allclose([solution.value(x) for x in states], [reference.value(x) for x in states],
+                               rtol=0, atol=REFERENCE_TOLERANCE)
+    live = [x for x in states if not problem.is_terminal(x)]
+    assert [solution.action(x) for x in live] == [reference.action(x) for x in live]
