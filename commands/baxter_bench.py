@@ -15,7 +15,7 @@ from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
 from .options import output_file_option
-from .robot_bench import _check_json_path, _write_json
+from .robot_bench import _write_json
 
 CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
 """``all``: ``G F & S A``; ``all_but_red``: the domain's all-but-red formula, exact; ``gltl_all_but_red``: the
@@ -121,7 +121,6 @@ def bench_baxter(
         fail(f"--gltl-mu must lie in (0, 1), got {mu}", 2)
     if quick:
         episodes, blocks, chosen, placements, rate_seconds = 1, 2, ["all_but_red"], 10, 5.0
-    _check_json_path(json_path)
     origin = provenance({"episodes": list(range(episodes))})
     scenario = load_scenario("baxter-table")
     rows, result = [], {"scenario": scenario.name, "blocks_per_episode": blocks}

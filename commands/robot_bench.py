@@ -34,11 +34,6 @@ def _summarise(label: str, reports: list) -> dict:
     }
 
 
-def _check_json_path(path: Optional[Path]) -> None:
-    if path is not None and path.is_dir():
-        fail(f"--json {path} is a folder; give a file path", 2)
-
-
 def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
     """``result`` with its ``origin`` (:func:`groundplan.provenance.provenance`, taken when the run began)."""
     if path is None:
@@ -102,7 +97,6 @@ def bench_turtlebot(
 
     if perturb not in ("off", "on", "both"):
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
-    _check_json_path(json_path)
     origin = provenance({"episodes": list(range(episodes))})
     base = load_scenario_or_exit(scenario_name)
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
@@ -166,7 +160,6 @@ def bench_commands(
     """
     from ..systems.command_bench import run_command_benchmark, summarise
 
-    _check_json_path(json_path)
     origin = provenance({"seed": seed})
     scenario = load_scenario_or_exit(scenario_name)
     with Progress(console=console, transient=True) as progress:
@@ -220,7 +213,6 @@ def bench_formulas(
     from ..planning.task_spec import TaskSpecError, parse_formula_spec
     from ..systems.formula_bench import formula_benchmark
 
-    _check_json_path(json_path)
     origin = provenance({"episodes": list(range(episodes))})
     scenario = load_scenario_or_exit(scenario_name)
     labels = scenario.world_data.labels

@@ -46,6 +46,8 @@ def test_bad_seeds_are_usage_errors(args, seed):
 
 
 @pytest.mark.parametrize("args", [["bench", "planning", "-d", GRID, "-n", "2"], ["bench", "ltl"],
+                                  ["bench", "turtlebot"], ["bench", "commands"], ["bench", "formulas"],
+                                  ["bench", "baxter"], ["bench", "soak"],
                                   ["eval", "grounding"], ["train", "grounding", "--out"]])
 def test_output_paths_are_checked_before_work_starts(tmp_path, args):
     flag = [] if args[-1] == "--out" else ["--json"]
