@@ -88,8 +88,10 @@ def table_geometry(world, planner: ArmPlanner) -> TableGeometry:
         if q is None:
             raise ValueError(f"{world.name}: Baxter's wrist camera cannot look down on ({x:.2f}, {y:.2f})")
         views.append(q)
-    return TableGeometry(world.table.z, world.block_size, (world.bin.x, world.bin.y), world.aside.bounds,
-                         tuple(views))
+    xmin, ymin, xmax, ymax = world.bin.footprint.bounds
+    wall = world.bin.wall_thickness
+    return TableGeometry(world.table.z, world.block_size, (xmin + wall, ymin + wall, xmax - wall, ymax - wall),
+                         world.aside.bounds, tuple(views))
 
 
 CAMERA_OFFSET = 0.142

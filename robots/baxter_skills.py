@@ -46,11 +46,12 @@ CARRY_HEIGHT = 0.14
 
 @dataclass(frozen=True)
 class TableGeometry:
-    """What the skills need of the world: heights, the bin's centre, the aside area, the scan poses."""
+    """What the skills need of the world: heights, the bin's and the aside area's extents (xmin, ymin, xmax,
+    ymax), the scan poses."""
 
     table_z: float
     block_size: float
-    bin_xy: tuple[float, float]
+    bin_bounds: tuple[float, float, float, float]
     aside_bounds: tuple[float, float, float, float]
     scan_views: tuple[np.ndarray, ...]
 
@@ -194,13 +195,13 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
     pre = solve("pre-grasp", (x, y, top + PRE_GRASP), seed_q, FINGER_OPEN)
     if pre is None or solve("grasp", (x, y, top + 0.005), pre, FINGER_OPEN) is None:
         raise JointPathFailure(reached("pre-grasp" if pre is None else "grasp", (x, y, top)))
-    if to_bin:
-        release = (*g.bin_xy, g.table_z + CARRY_HEIGHT)
-        if solve("release", release, pre, held) is None:
-            raise JointPathFailure(reached("release", release))
-        return poses
-    for sx, sy in free_spots(g, obs, block):  # the freest spot the arm can set the block down on, the
-        for turn in range(4):                 # cube turned by any quarter turn
+    if to_bin:  # over the emptiest part of the bin: dropped onto a pile, a block can tumble out
+        for sx, sy in free_spots(g.bin_bounds, obs, block, g.block_size):
+            if solve("release", (sx, sy, g.table_z + CARRY_HEIGHT), pre, held) is not None:
+                return poses
+        raise JointPathFailure("no spot over the bin is reachable")
+    for sx, sy in free_spots(g.aside_bounds, obs, block, 1.2 * g.block_size):  # the freest reachable spot,
+        for turn in range(4):                                                   # the cube turned by any quarter turn
             yaw = grasp_yaw + turn * math.pi / 2
             above = solve("above", (sx, sy, top + PRE_GRASP), pre, held, yaw)
             if above is not None and solve("set-down", (sx, sy, top + 0.008), above, held, yaw) is not None:
@@ -208,12 +209,13 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
     raise JointPathFailure("no spot of the aside area is free and reachable")
 
 
-def free_spots(geometry: TableGeometry, obs: Observation, block: str) -> list[tuple[float, float]]:
-    """The aside area's 2 x 2 spots and its centre, the farthest from every block there first."""
-    xmin, ymin, xmax, ymax = geometry.aside_bounds
-    margin = 1.2 * geometry.block_size
-    spots = [(float(a), float(b)) for a in (xmin + margin, xmax - margin) for b in (ymin + margin, ymax - margin)]
-    spots.append(((xmin + xmax) / 2, (ymin + ymax) / 2))
+def free_spots(bounds: tuple[float, float, float, float], obs: Observation, block: str,
+               margin: float) -> list[tuple[float, float]]:
+    """An area's centre and its 2 x 2 spots ``margin`` in from its sides, the farthest from every block
+    (but ``block``) seen there first."""
+    xmin, ymin, xmax, ymax = bounds
+    spots = [((xmin + xmax) / 2, (ymin + ymax) / 2)]
+    spots += [(float(a), float(b)) for a in (xmin + margin, xmax - margin) for b in (ymin + margin, ymax - margin)]
     taken = [p[:2] for n, p in obs.objects.items() if n != block and xmin <= p[0] <= xmax and ymin <= p[1] <= ymax]
     if not taken:
         return spots

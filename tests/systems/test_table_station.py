@@ -202,3 +202,24 @@ def test_bench_baxter_quick_runs_an_episode_the_tag_test_and_the_paced_test(tmp_
 def test_bench_baxter_refuses_an_unknown_condition():
     result = CliRunner().invoke(app, ["bench", "baxter", "--conditions", "some"])
     assert result.exit_code == 2 and "unknown" in result.output
+
+
+def test_a_block_is_released_over_the_emptiest_part_of_the_bin(world):
+    from groundplan.robots.baxter_arm import arm_planner_for
+    from groundplan.robots.baxter_module import table_geometry
+    from groundplan.robots.baxter_skills import arm_poses, free_spots
+
+    geometry = table_geometry(world, arm_planner_for(world))
+    xmin, ymin, xmax, ymax = geometry.bin_bounds
+    centre = ((xmin + xmax) / 2, (ymin + ymax) / 2)
+    assert free_spots(geometry.bin_bounds, _obs(world, np.zeros(9), {}), "block1", 0.04)[0] == centre
+    z = world.table.z + world.block_size / 2
+    binned = {"block5": np.array([xmin + 0.04, ymin + 0.04, 0.0])}
+    first = free_spots(geometry.bin_bounds, _obs(world, np.zeros(9), binned), "block1", 0.04)[0]
+    assert first == pytest.approx((xmax - 0.04, ymax - 0.04))  # opposite the block in a corner
+    joints = np.concatenate([HOME, [FINGER_OPEN, -FINGER_OPEN]])
+    objects = {**binned, "block1": np.array([world.reveal.x, world.reveal.y, 0.0])}
+    poses = arm_poses(world, geometry, _obs(world, joints, objects), "block1", to_bin=True)
+    assert set(poses) == {"pre-grasp", "grasp", "release"}
+    p_release = arm_planner_for(world).hand_pose(poses["release"]).translation()
+    assert p_release[:2] == pytest.approx(first, abs=0.01) and p_release[2] > z + 0.08  # above the walls
