@@ -228,7 +228,9 @@ def test_ctrl_c_ends_bench_planning_keeping_the_finished_cells(tmp_path):
     out = tmp_path / "partial.json"
     process = subprocess.Popen([sys.executable, "-m", "groundplan.cli", "bench", "planning", "-d", GRID, "-w", "1",
                                 "-n", "3000", "--json", str(out), "--no-progress", "--plots", str(tmp_path)],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                               # a shell's background job inherits SIGINT ignored (POSIX); Ctrl-C is what is tested
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(5)
     os.killpg(process.pid, signal.SIGINT)
     stdout, stderr = process.communicate(timeout=60)
