@@ -9,7 +9,6 @@ held in the Context between samples.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -22,33 +21,19 @@ from pydrake.multibody.tree import Body
 from pydrake.perception import BaseField, Fields, PointCloud
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 
+from groundplan.planning.motion.raycast import ScanModel
 from groundplan.systems.scene_shapes import SceneShapes
 
 
 @dataclass(frozen=True)
-class LidarSpec:
-    """Scanner parameters; defaults follow a Hokuyo URG-04LX on a Turtlebot.
+class LidarSpec(ScanModel):
+    """The scan model (:class:`~groundplan.planning.motion.raycast.ScanModel`: rays, range limits, noise, rate,
+    ``miss_range`` for no return, as in ROS REP 117) plus where and when a Drake LIDAR samples it: scans are taken
+    at `phase_s` + k / `rate_hz`, and with no explicit mount pose X_BS the sensor sits `offset_x` ahead of the
+    body's origin and `height` along its z axis. Defaults follow a Hokuyo URG-04LX on a Turtlebot."""
 
-    `height` is the sensor's offset along the body's z axis, used when no
-    explicit mount pose X_BS is given; scans are taken at `phase_s` + k / `rate_hz`.  Ranges closer than `range_min` or
-    farther than `range_max` report `miss_range` (inf by default, following
-    ROS REP 117: "no return").
-    """
-
-    fov_deg: float = 270.0
-    rays: int = 270
-    range_min: float = 0.06
-    range_max: float = 5.6
-    noise_std: float = 0.01
-    rate_hz: float = 30.0
     phase_s: float = 0.0
     height: float = 0.2
-    miss_range: float = math.inf
-
-    def angles(self) -> np.ndarray:
-        """Ray angles a_i in S (rad), first to last, endpoints included."""
-        half = math.radians(self.fov_deg) / 2
-        return np.linspace(-half, half, self.rays)
 
 
 class PlanarLidar(LeafSystem):
@@ -77,7 +62,7 @@ class PlanarLidar(LeafSystem):
         seed: int = 0,
         ignored_bodies: Iterable[Body] = (),
     ):
-        """Mounts the scanner on `body` at X_BS (default: `spec.height` along B's z).
+        """Mounts the scanner on `body` at X_BS (default: `spec.offset_x` along B's x, `spec.height` along its z).
 
         The geometries of `body` and of `ignored_bodies` (e.g. the robot's
         other links) are invisible to the scanner.  Build after
@@ -86,7 +71,7 @@ class PlanarLidar(LeafSystem):
         super().__init__()
         self._spec = spec
         self._seed = seed
-        self._X_BS = RigidTransform([0.0, 0.0, spec.height]) if X_BS is None else X_BS
+        self._X_BS = RigidTransform([spec.offset_x, 0.0, spec.height]) if X_BS is None else X_BS
         self._body_frame_id = plant.GetBodyFrameIdOrThrow(body.index())
         ignored = [self._body_frame_id] + [plant.GetBodyFrameIdOrThrow(b.index()) for b in ignored_bodies]
         self._shapes = SceneShapes(scene_graph_or_inspector, ignored_frame_ids=ignored)
@@ -130,10 +115,7 @@ class PlanarLidar(LeafSystem):
             poses, p_WS, spec.range_max
         )
         true_ranges = self._shapes.cast_rays(poses, p_WS, directions_W, spec.range_max, nearby)
-        rng = np.random.default_rng([self._seed, scan_index])
-        noisy = np.clip(true_ranges + rng.normal(0.0, spec.noise_std, spec.rays), spec.range_min, spec.range_max)
-        returned = (true_ranges >= spec.range_min) & np.isfinite(true_ranges)
-        return np.where(returned, noisy, spec.miss_range), X_WS
+        return spec.measured(true_ranges, np.random.default_rng([self._seed, scan_index])), X_WS
 
     def _scan(self, context: Context, discrete_state: DiscreteValues) -> None:
         query_object = self._query_port.Eval(context)

@@ -56,7 +56,12 @@ class ScanModel:
 
     def scan(self, segments: np.ndarray, poses: np.ndarray, rng: np.random.Generator | None = None) -> np.ndarray:
         """Measured ranges (N, rays): true ranges plus noise (when ``rng`` is given), misses ``miss_range``."""
-        true = self.true_ranges(segments, poses)
+        return self.measured(self.true_ranges(segments, poses), rng)
+
+    def measured(self, true: np.ndarray, rng: np.random.Generator | None = None) -> np.ndarray:
+        """What the sensor reports for ``true`` ranges: Gaussian noise (when ``rng`` is given) clipped to
+        [range_min, range_max]; rays with no return (inf, or closer than ``range_min``) report ``miss_range``.
+        The Drake LIDAR (:class:`groundplan.systems.lidar.PlanarLidar`) measures through this too."""
         noisy = true if rng is None else true + rng.normal(0.0, self.noise_std, true.shape)
         returned = np.isfinite(true) & (true >= self.range_min)
         return np.where(returned, np.clip(noisy, self.range_min, self.range_max), self.miss_range)
