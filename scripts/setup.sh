@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up a development checkout of groundplan: system libraries, .venv, and an
-# editable install with the test extra. Idempotent; a no-op in about a second
+# editable install with the test and ray extras (CI runs the Ray backend's
+# test). Idempotent; a no-op in about a second
 # once done (the pip steps are skipped while the stamp file is newer than
 # pyproject.toml). A full install takes about 80 s.
 set -euo pipefail
@@ -66,7 +67,7 @@ log "upgrading pip"
 # the resolver choose (any other release) would pull a multi-GB CUDA build.
 log "installing torch==2.13.0"
 "${PIP[@]}" install --quiet torch==2.13.0
-log "installing groundplan (editable) with the test extra"
-"${PIP[@]}" install --quiet -e "$ROOT[test]"
+log "installing groundplan (editable) with the test and ray extras"
+"${PIP[@]}" install --quiet -e "$ROOT[test,ray]" torch==2.13.0
 touch "$STAMP"
 log "done"
