@@ -16,7 +16,7 @@ from typing import Iterator
 
 import numpy as np
 
-from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle
+from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle, merge_spans
 
 CORRIDOR = "corridor"
 """The one region of a corridor world (its free floor)."""
@@ -36,16 +36,6 @@ class WallSegment:
         if self.horizontal:
             return Rectangle(centre, self.line, 0.0, half, thickness / 2)
         return Rectangle(self.line, centre, 0.0, thickness / 2, half)
-
-
-def _merge(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    merged: list[list[float]] = []
-    for a, b in sorted(intervals):
-        if merged and a <= merged[-1][1] + 1e-9:
-            merged[-1][1] = max(merged[-1][1], b)
-        else:
-            merged.append([a, b])
-    return [(a, b) for a, b in merged]
 
 
 def _cut(intervals: list[tuple[float, float]], gap: tuple[float, float]) -> list[tuple[float, float]]:
@@ -72,7 +62,7 @@ def wall_segments(world: "World") -> list[WallSegment]:
         lines[(False, r.right * c)].append((r.bottom * c, r.top * c))
     segments = []
     for (horizontal, line), intervals in sorted(lines.items()):
-        spans = _merge(intervals)
+        spans = merge_spans(intervals)
         for door in world.doors:
             along, across = (door.x * c, door.y * c) if horizontal else (door.y * c, door.x * c)
             if math.isclose(across, line):

@@ -22,7 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..motion.occupancy import OccupancyMap, Rectangle
+from ..motion.occupancy import OccupancyMap, Rectangle, merge_spans
 from ..motion.se2 import wrap_angle
 
 BEHAVIOURS = ("turn_right", "turn_left", "corridor_end", "intersection_left", "intersection_right")
@@ -68,16 +68,6 @@ class GoalRegion:
         return ((self.box.x0 + self.box.x1) / 2, (self.box.y0 + self.box.y1) / 2)
 
 
-def _merge(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    merged: list[list[float]] = []
-    for a, b in sorted(intervals):
-        if merged and a <= merged[-1][1] + 1e-9:
-            merged[-1][1] = max(merged[-1][1], b)
-        else:
-            merged.append([a, b])
-    return [(a, b) for a, b in merged if b - a > 1e-6]
-
-
 def _subtract(span: tuple[float, float], cuts: list[tuple[float, float]]) -> list[tuple[float, float]]:
     pieces = [span]
     for c0, c1 in cuts:
@@ -105,7 +95,7 @@ def wall_segments(boxes: tuple[Box, ...]) -> list[tuple[bool, float, int, float,
                     a, b_ = (o.x0, o.x1) if horizontal else (o.y0, o.y1)
                     cuts.append((a, b_))
             lines[(horizontal, line, side)].extend(_subtract(span, cuts))
-    return [(h, line, side, a, b) for (h, line, side), spans in sorted(lines.items()) for a, b in _merge(spans)]
+    return [(h, line, side, a, b) for (h, line, side), spans in sorted(lines.items()) for a, b in merge_spans(spans)]
 
 
 @dataclass(frozen=True)

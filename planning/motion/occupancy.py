@@ -286,6 +286,18 @@ class OccupancyMap:
         return float(values.min()) - margin
 
 
+def merge_spans(spans: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The union of 1-D spans [a, b] along one wall line, as sorted disjoint spans (touching ones joined,
+    empty ones dropped): walls shared by two rooms or corridors are built once."""
+    merged: list[list[float]] = []
+    for a, b in sorted(spans):
+        if merged and a <= merged[-1][1] + 1e-9:
+            merged[-1][1] = max(merged[-1][1], b)
+        else:
+            merged.append([a, b])
+    return [(a, b) for a, b in merged if b - a > 1e-6]
+
+
 def _cell_centres(bounds, resolution) -> tuple[np.ndarray, tuple[int, int]]:
     """Centres (N, 2) of a grid over ``bounds`` padded by one cell, and its shape."""
     xmin, ymin, xmax, ymax = bounds
