@@ -1,7 +1,10 @@
 """``groundplan eval seq2seq`` and ``eval seq2seq-unseen``: how well the LTL translator grounds (dissertation ch. 5).
 
 Cross-validated exact match (Gopalan et al., RSS 2018) with early stopping
-on each training fold, the error report and the epochs used; a trained
+on each training fold, equivalence up to operand order beside it, the
+ceiling of the corpus (texts paired with two formulas), the error report
+and the epochs used; settings (a vote of seeds, colour-expanded training)
+scored on a held-out share of one training fold (``--validate``); a trained
 translator scored on a corpus it never saw (``--model``, zero-shot); and
 accuracy on formulas never seen in training.
 """
@@ -51,16 +54,29 @@ def eval_seq2seq(
     model: Optional[Path] = typer.Option(None, "--model", metavar="FILE",
                                          help="Score this trained translator on the whole corpus instead of "
                                               "cross-validating (zero-shot: a corpus it never saw)."),
+    members: int = typer.Option(1, "--members", min=1, metavar="N",
+                                help="Translators per fold, seeds voting on the formula (an ensemble)."),
+    expand: int = typer.Option(1, "--expand", min=1, metavar="K",
+                               help="Train on up to K colour variants of each training pair (1: none)."),
+    validate: Optional[float] = typer.Option(None, "--validate", metavar="SHARE",
+                                             help="Instead of cross-validating, train once on fold 1's training "
+                                                  "part less SHARE of it and score that held-out share (to "
+                                                  "choose settings without any test fold)."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
 ) -> None:
-    """Cross-validated exact-match accuracy (mean ± std over folds x runs), invalid outputs and an error report;
-    with --model, one trained translator's accuracy on the whole corpus."""
+    """Cross-validated exact-match accuracy (mean ± std over folds x runs), equivalence-aware accuracy, the
+    corpus's ceiling, invalid outputs and an error report; with --model, one trained translator's accuracy
+    on the whole corpus; with --validate, a held-out share of one training fold."""
     import numpy as np
 
+    from ..grounding.error_analysis import unreachable
     from ..grounding.seq2seq.errors import error_report
     from ..grounding.seq2seq.evaluation import DECODINGS, cross_validate
+    from ..grounding.seq2seq.evaluation import validate as validate_once
 
     _check_attention(attention)
+    if validate is not None and not 0.0 < validate < 1.0:
+        raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")
     if decoding not in DECODINGS:
         raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
     commands, formulas, declared = _load_corpus(corpus, propositions)
@@ -72,8 +88,16 @@ def eval_seq2seq(
     options = _encoder_options(encoder, glove, seed)
     _threads(threads)
     stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
+    total, ambiguous, lost = unreachable(commands, formulas)
+    ceiling = 1.0 - lost / total
+    what = (f"{validate:g} of fold 1's training part held out" if validate is not None
+            else f"{folds}-fold CV x {_runs_text(runs)}")
+    voting = f", {members} seeds voting" if members > 1 else ""
+    expanding = f", up to {expand} colour variants a training pair" if expand > 1 else ""
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{folds}-fold CV x {_runs_text(runs)}, {attention} attention, encoder {encoder}, {stopping}")
+                  f"{what}, {attention} attention, encoder {encoder}, {stopping}{voting}{expanding}", soft_wrap=True)
+    console.print(f"ceiling: {100 * ceiling:.2f}% ({ambiguous} texts with two or more gold formulas; {lost} "
+                  "commands no text-only model can get right)", soft_wrap=True)
     start = time.perf_counter()
 
     def progress(fold, result) -> None:
@@ -83,17 +107,23 @@ def eval_seq2seq(
                       f"(epoch {fold.epochs_used} kept; trained in {_fmt_seconds(fold.train_seconds)}, "
                       f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
-    result = cross_validate(commands, formulas, folds, runs, attention,
-                            _training(epochs, batch_size, seed, patience, validation), seed,
-                            on_fold=progress, declared=declared, **options)
+    training = _training(epochs, batch_size, seed, patience, validation)
+    if validate is not None:
+        result = validate_once(commands, formulas, folds, validate, attention, training, seed, members, expand,
+                               declared=declared, **options)
+        progress(result.folds[0], result)
+    else:
+        result = cross_validate(commands, formulas, folds, runs, attention, training, seed, on_fold=progress,
+                                members=members, expand=expand, declared=declared, **options)
     wall = time.perf_counter() - start
-    table = Table(title=f"exact match, {folds}-fold CV x {_runs_text(runs)} ({attention} attention)",
-                  title_justify="left", box=box.SIMPLE_HEAD)
-    for name, justify in (("decoding", "left"), ("accuracy", "right"), ("std", "right"), ("invalid", "right")):
+    table = Table(title=f"{what} ({attention} attention)", title_justify="left", box=box.SIMPLE_HEAD)
+    for name, justify in (("decoding", "left"), ("exact match", "right"), ("std", "right"),
+                          ("equivalent", "right"), ("of ceiling", "right"), ("invalid", "right")):
         table.add_column(name, justify=justify)
     summaries = {d: result.summary(d) for d in DECODINGS}
     for d, s in summaries.items():
         table.add_row(d, f"{100 * s['accuracy_mean']:.2f}%", f"{100 * s['accuracy_std']:.2f}",
+                      f"{100 * s['equivalent_mean']:.2f}%", f"{100 * s['accuracy_mean'] / ceiling:.1f}%",
                       f"{100 * s['invalid_rate']:.2f}%")
     console.print(table)
     train_times = [f.train_seconds for f in result.folds]
@@ -111,6 +141,8 @@ def eval_seq2seq(
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
         data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
+                "members": members, "expand": expand, "validate": validate,
+                "ceiling": {"accuracy": ceiling, "ambiguous_texts": ambiguous, "unreachable": lost},
                 "patience": patience, "validation": validation, "encoder": encoder, "epochs_used": used,
                 "seed": seed, "commands": len(commands), "distinct_formulas": len(set(formulas)), "decoding": decoding,
                 "declared_propositions": list(declared),
@@ -173,6 +205,16 @@ def _print_errors(report, decoding: str) -> None:
     for title, rows in (("command words", report.by_command_length), ("formula tokens", report.by_formula_length)):
         console.print(f"  accuracy by {title}: " +
                       ", ".join(f"{r.label}: {100 * r.accuracy:.1f}% (n={r.count})" for r in rows), soft_wrap=True)
+    table = Table(title="most common errors", title_justify="left", box=box.SIMPLE_HEAD)
+    for name, justify in (("reference", "left"), ("prediction", "left"), ("n", "right"), ("", "left"),
+                          ("lost", "left"), ("gained", "left"), ("n", "right")):
+        table.add_column(name, justify=justify)
+    for i in range(max(len(report.confusions), len(report.substitutions))):
+        left = report.confusions[i] if i < len(report.confusions) else ("", "", "")
+        right = report.substitutions[i] if i < len(report.substitutions) else ("", "", "")
+        table.add_row(*(escape(str(v)) for v in left), "", *(escape(str(v)) for v in right))
+    if report.confusions:
+        console.print(table)
 
 
 def eval_seq2seq_unseen(

@@ -5,7 +5,8 @@
   frequent of them can be right for that text. The share of commands a
   text-only model could get right at best bounds its accuracy (on the RSS
   2017 corpus of Arumugam et al. 2017, about 2.3% of commands cannot be
-  right for any model).
+  right for any model). :func:`unreachable` counts it for any labels (the
+  seq2seq's formulas too).
 - :func:`error_kind` names what a wrong (level, lifted goal) prediction got
   wrong: a swapped single step (``goNorth`` for ``goSouth``, dissertation
   4.5: crowd workers disagreed on which way the robot faced), the agent for
@@ -54,19 +55,25 @@ class Ceiling:
                 "reward_ceiling": self.accuracy, "level_ceiling": self.level_accuracy}
 
 
+def unreachable(texts: Iterable[str], labels: Iterable) -> tuple[int, int, int]:
+    """(commands, texts with two or more gold labels, commands no text-only model can get right) of
+    parallel ``texts`` and ``labels``: per distinct text, every command whose label is not that text's most
+    frequent one is unreachable. Any label will do: a (level, goal) pair, a level, an LTL formula."""
+    counts: dict[str, Counter] = defaultdict(Counter)
+    for text, label in zip(texts, labels, strict=True):
+        counts[text][label] += 1
+    commands = sum(sum(c.values()) for c in counts.values())
+    lost = sum(sum(c.values()) - max(c.values()) for c in counts.values())
+    return commands, sum(len(c) > 1 for c in counts.values()), lost
+
+
 def ceiling(examples: Iterable) -> Ceiling:
-    """The bound for examples with ``text``, ``level`` and ``lifted``: per distinct text, every command
-    whose gold label is not that text's most frequent one is counted unreachable (likewise for levels)."""
-    labels: dict[str, Counter] = defaultdict(Counter)
-    levels: dict[str, Counter] = defaultdict(Counter)
-    for e in examples:
-        labels[e.text][(e.level, e.lifted)] += 1
-        levels[e.text][e.level] += 1
-    commands = sum(sum(c.values()) for c in labels.values())
-    unreachable = sum(sum(c.values()) - max(c.values()) for c in labels.values())
-    level_unreachable = sum(sum(c.values()) - max(c.values()) for c in levels.values())
-    ambiguous = sum(len(c) > 1 for c in labels.values())
-    return Ceiling(commands, ambiguous, unreachable, level_unreachable)
+    """The bound for examples with ``text``, ``level`` and ``lifted`` (:func:`unreachable` of their
+    (level, goal) labels, and of their levels alone)."""
+    examples = list(examples)
+    texts = [e.text for e in examples]
+    commands, ambiguous, lost = unreachable(texts, [(e.level, e.lifted) for e in examples])
+    return Ceiling(commands, ambiguous, lost, unreachable(texts, [e.level for e in examples])[2])
 
 
 def _atoms(lifted: str) -> tuple[tuple[str, tuple[str, ...]], ...]:

@@ -6,7 +6,10 @@ permuted, e.g. ``F & C F B`` for ``F & B F C``: the order in the command was
 misread), ``wrong atoms`` (same skeleton, other propositions) or ``wrong
 structure`` (another skeleton). Gopalan et al. (RSS 2018) discuss these
 confusions; accuracy by command and formula length shows where longer
-inputs hurt.
+inputs hurt. Which propositions go wrong is tabulated too: the most common
+(reference, prediction) pairs, and per wrong prediction the propositions it
+lost and gained (``C -> R``: the green room read as the red one;
+``chair_in_blue -> -``: a conjunct dropped; ``- -> C``: one added).
 """
 
 from __future__ import annotations
@@ -61,6 +64,8 @@ class ErrorReport:
     by_command_length: list[LengthRow]
     by_formula_length: list[LengthRow]
     examples: dict[str, list[tuple[str, str, str]]]
+    confusions: list[tuple[str, str, int]] = ()
+    substitutions: list[tuple[str, str, int]] = ()
 
     def to_dict(self) -> dict:
         def rows(table: list[LengthRow]) -> list[dict]:
@@ -70,7 +75,18 @@ class ErrorReport:
                 "by_command_length": rows(self.by_command_length),
                 "by_formula_length": rows(self.by_formula_length),
                 "examples": {k: [{"command": c, "reference": r, "prediction": p} for c, r, p in v]
-                             for k, v in self.examples.items()}}
+                             for k, v in self.examples.items()},
+                "confusions": [{"reference": r, "prediction": p, "count": n} for r, p, n in self.confusions],
+                "substitutions": [{"lost": a, "gained": b, "count": n} for a, b, n in self.substitutions]}
+
+
+def substitution(reference: str, prediction: str, declared: Sequence[str] = ()) -> tuple[str, str]:
+    """The propositions ``prediction`` lost and gained against ``reference`` (``-`` for none), each
+    space-separated in the reference's (prediction's) order."""
+    ref = Counter(t for t in reference.split() if not _operator(t, declared))
+    pred = Counter(t for t in prediction.split() if not _operator(t, declared))
+    lost, gained = ref - pred, pred - ref
+    return (" ".join(lost.elements()) or "-", " ".join(gained.elements()) or "-")
 
 
 def _bucket(length: int) -> str:
@@ -81,8 +97,9 @@ def _bucket(length: int) -> str:
 
 
 def error_report(commands: Sequence[str], references: Sequence[str], predictions: Sequence[str],
-                 examples_per_class: int = 5, declared: Sequence[str] = ()) -> ErrorReport:
-    """Classify every prediction and tabulate accuracy by command words and formula tokens."""
+                 examples_per_class: int = 5, declared: Sequence[str] = (), top: int = 10) -> ErrorReport:
+    """Classify every prediction, tabulate accuracy by command words and formula tokens, and the ``top``
+    most common wrong (reference, prediction) pairs and proposition substitutions."""
     if not len(commands) == len(references) == len(predictions):
         raise ValueError(f"{len(commands)} commands, {len(references)} references, {len(predictions)} predictions")
     by_class = {c: 0 for c in ERROR_CLASSES}
@@ -102,4 +119,9 @@ def error_report(commands: Sequence[str], references: Sequence[str], predictions
                     for b in order if b in command_buckets]
     formula_rows = [LengthRow(str(n), len(v), sum(v) / len(v)) for n, v in sorted(formula_buckets.items())]
     correct = sum(p == r for p, r in zip(predictions, references))
-    return ErrorReport(len(predictions), correct, by_class, command_rows, formula_rows, examples)
+    wrong = [(r, p) for r, p in zip(references, predictions) if r != p]
+    confusions = [(r, p, n) for (r, p), n in Counter(wrong).most_common(top)]
+    substitutions = [(a, b, n) for (a, b), n in Counter(substitution(r, p, declared) for r, p in wrong
+                                                          if is_valid_formula(p, declared)).most_common(top)]
+    return ErrorReport(len(predictions), correct, by_class, command_rows, formula_rows, examples, confusions,
+                       substitutions)

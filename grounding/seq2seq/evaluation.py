@@ -5,7 +5,10 @@
 A prediction is correct when the whole formula equals the reference token
 for token; it is invalid when it does not parse as a prefix formula.
 Both greedy (published) and grammar-constrained decoding are scored on the
-same trained models.
+same trained models, by exact match and by equivalence up to operand order
+(:mod:`.canonical`). A fold's model may be a vote of several seeds and
+train on colour-expanded pairs (:mod:`.ensemble`); :func:`validate` scores
+such a choice on a held-out share of one training fold, never a test fold.
 """
 
 from __future__ import annotations
@@ -18,6 +21,8 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from ..corpus import Example, load_parallel
+from .canonical import equivalent
+from .ensemble import TranslatorVote, expanded_training_pairs
 from .propositions import check_label, is_valid, sidecar_propositions
 from .training import TrainingConfig
 from .translator import LtlTranslator
@@ -66,6 +71,11 @@ class FoldResult:
     def accuracy(self, references: Sequence[str], decoding: str) -> float:
         return float(np.mean([p == references[i] for p, i in zip(self.predictions[decoding], self.test_indices)]))
 
+    def equivalent_accuracy(self, references: Sequence[str], decoding: str) -> float:
+        """Accuracy with formulas equal up to operand order counted right (:func:`.canonical.equivalent`)."""
+        return float(np.mean([equivalent(references[i], p, self.declared)
+                              for p, i in zip(self.predictions[decoding], self.test_indices)]))
+
     def invalid_rate(self, decoding: str) -> float:
         return float(np.mean([not is_valid_formula(p, self.declared) for p in self.predictions[decoding]]))
 
@@ -82,7 +92,9 @@ class CrossValidation:
 
     def summary(self, decoding: str) -> dict:
         accuracies = self.accuracies(decoding)
+        equivalents = np.array([f.equivalent_accuracy(self.references, decoding) for f in self.folds])
         return {"accuracy_mean": float(accuracies.mean()), "accuracy_std": float(accuracies.std()),
+                "equivalent_mean": float(equivalents.mean()), "equivalent_std": float(equivalents.std()),
                 "invalid_rate": float(np.mean([f.invalid_rate(decoding) for f in self.folds])),
                 "fold_accuracies": accuracies.tolist(), "epochs_used": [f.epochs_used for f in self.folds]}
 
@@ -98,14 +110,34 @@ def fold_indices(count: int, folds: int, seed: int) -> list[np.ndarray]:
     return np.array_split(np.random.default_rng(seed).permutation(count), folds)
 
 
+def fit_and_predict(commands: Sequence[str], formulas: Sequence[str], train: Sequence[int], test: Sequence[int],
+                    attention: str, config: TrainingConfig, members: int = 1, expand: int = 1,
+                    run: int = 0, fold: int = 0, **fit_options) -> FoldResult:
+    """Train on rows ``train`` (colour-expanded to ``expand`` variants a pair; ``members`` seeds voting,
+    member ``m`` seeded ``config.seed + 100 m``) and translate rows ``test`` under both decodings."""
+    start, cpu_start = time.perf_counter(), time.process_time()
+    train_commands, train_formulas = expanded_training_pairs([commands[i] for i in train],
+                                                             [formulas[i] for i in train], expand, config.seed)
+    fitted = [LtlTranslator.fit(train_commands, train_formulas, attention=attention,
+                                training=TrainingConfig(**{**config.to_dict(), "seed": config.seed + 100 * m}),
+                                **fit_options) for m in range(members)]
+    translator = fitted[0] if members == 1 else TranslatorVote(fitted)
+    seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
+    test_commands = [commands[i] for i in test]
+    predictions = {d: tuple(translator.translate(test_commands, constrained=d == "constrained")) for d in DECODINGS}
+    return FoldResult(run, fold, tuple(int(i) for i in test), predictions, seconds, cpu_seconds,
+                      translator.declared, translator.epochs_used)
+
+
 def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int = 5, runs: int = 3,
                    attention: str = "none", training: TrainingConfig = TrainingConfig(), seed: int = 0,
                    on_fold: Optional[Callable[[FoldResult, "CrossValidation"], None]] = None,
-                   **fit_options) -> CrossValidation:
+                   members: int = 1, expand: int = 1, **fit_options) -> CrossValidation:
     """Train and test ``folds`` x ``runs`` models; run ``r`` shuffles with ``seed + r``.
 
     Fold ``f`` of run ``r`` trains with seed ``training.seed + 1000 r + f``,
-    so the whole experiment is fixed by ``seed`` and ``training.seed``.
+    so the whole experiment is fixed by ``seed`` and ``training.seed``
+    (``members`` and ``expand``: :func:`fit_and_predict`).
     """
     if len(commands) != len(formulas):
         raise ValueError(f"{len(commands)} commands but {len(formulas)} formulas")
@@ -117,16 +149,32 @@ def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int 
         for fold, test in enumerate(parts):
             train = np.concatenate([p for i, p in enumerate(parts) if i != fold])
             config = TrainingConfig(**{**training.to_dict(), "seed": training.seed + 1000 * run + fold})
-            start, cpu_start = time.perf_counter(), time.process_time()
-            translator = LtlTranslator.fit([commands[i] for i in train], [formulas[i] for i in train],
-                                           attention=attention, training=config, **fit_options)
-            seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
-            test_commands = [commands[i] for i in test]
-            predictions = {d: tuple(translator.translate(test_commands, constrained=d == "constrained"))
-                           for d in DECODINGS}
-            outcome = FoldResult(run, fold, tuple(int(i) for i in test), predictions, seconds, cpu_seconds,
-                                 translator.declared, translator.epochs_used)
+            outcome = fit_and_predict(commands, formulas, train, test, attention, config, members, expand,
+                                      run, fold, **fit_options)
             result.folds.append(outcome)
             if on_fold is not None:
                 on_fold(outcome, result)
+    return result
+
+
+def validation_rows(count: int, folds: int, seed: int, share: float) -> tuple[np.ndarray, np.ndarray]:
+    """(rows to train, rows held out): fold 1's training part of the run seeded ``seed``, split by ``share``
+    (seeded too). The test fold is never among them."""
+    if not 0.0 < share < 1.0:
+        raise ValueError(f"the held-out share must lie in (0, 1), got {share}")
+    parts = fold_indices(count, folds, seed)
+    train = np.random.default_rng([seed, 2]).permutation(np.concatenate(parts[1:]))
+    held = max(1, int(round(share * len(train))))
+    return np.sort(train[held:]), np.sort(train[:held])
+
+
+def validate(commands: Sequence[str], formulas: Sequence[str], folds: int = 5, share: float = 0.2,
+             attention: str = "none", training: TrainingConfig = TrainingConfig(), seed: int = 0,
+             members: int = 1, expand: int = 1, **fit_options) -> CrossValidation:
+    """One model trained on :func:`validation_rows` and scored on the held-out rows: how settings are chosen
+    without looking at any test fold."""
+    train, held = validation_rows(len(commands), folds, seed, share)
+    result = CrossValidation(tuple(formulas))
+    result.folds.append(fit_and_predict(commands, formulas, train, held, attention, training, members, expand,
+                                        **fit_options))
     return result
