@@ -54,6 +54,10 @@ def eval_grounding(
                                        help="Instead of cross validation, choose minilm-ft's learning rate (these, "
                                             "comma-separated) and epochs on a validation split of one training fold."),
     tune_epochs: int = typer.Option(4, "--tune-epochs", min=1, metavar="N", help="With --tune: most epochs tried."),
+    tune_frozen: Optional[int] = typer.Option(None, "--tune-frozen", min=0, max=6, metavar="N",
+                                              help="With --tune: keep the embeddings and lowest N transformer "
+                                                   "layers frozen (their states computed once; default: "
+                                                   "minilm-ft's setting)."),
 ) -> None:
     """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017)."""
     import time
@@ -75,7 +79,7 @@ def eval_grounding(
     if folds > len(examples):
         _fail(f"--folds {folds}: the corpus {path} has only {len(examples)} commands", code=2)
     if tune is not None:
-        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path)
+        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path, tune_frozen)
         return
     bound = ceiling(examples)
     console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
@@ -124,11 +128,15 @@ def eval_grounding(
 TUNE_BASELINES = ("single-rnn+minilm", "single-rnn")
 
 
-def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path) -> None:
+def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path,
+          frozen: Optional[int] = None) -> None:
     """``eval grounding --tune``: minilm-ft's learning rate and epochs from one training fold's validation split."""
+    from dataclasses import replace
+
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from ..grounding.finetune_selection import held_out_scores, select_settings, selection_split
+    from ..grounding.finetuned import FineTuneSettings
     from ..grounding.training import display_name
 
     try:
@@ -138,7 +146,9 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
     if not rates or any(r <= 0 for r in rates):
         raise typer.BadParameter("learning rates must be positive", param_hint="'--tune'")
     train, held = selection_split(examples, folds, seed, 0.1)
-    console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out")
+    base = FineTuneSettings() if frozen is None else replace(FineTuneSettings(), frozen_layers=frozen)
+    console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out; "
+                  f"{base.frozen_layers} lowest layers frozen")
     _threads(2)
     table = Table(title="held-out accuracy by learning rate and epochs", title_justify="left", box=box.SIMPLE_HEAD)
     for name in ("learning rate", "epochs", "train loss", "level", "reward"):
@@ -151,7 +161,7 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
             progress.console.print(f"  lr {trial.learning_rate:g} epoch {trial.epoch}: reward "
                                    f"{100 * trial.reward_accuracy:.2f}%, level {100 * trial.level_accuracy:.2f}%")
 
-        chosen, trials = select_settings(examples, labels, rates, max_epochs, folds, seed, on_trial=shown,
+        chosen, trials = select_settings(examples, labels, rates, max_epochs, folds, seed, base=base, on_trial=shown,
                                          on_step=lambda: progress.advance(task))
     baselines = held_out_scores(TUNE_BASELINES, train, held, labels, seed)
     for t in trials:

@@ -50,11 +50,14 @@ class FineTuneSettings:
     dropout: float = 0.1
     max_length: int = 48
     seed: int = 0
+    frozen_layers: int = 0
 
     def __post_init__(self) -> None:
         for name in ("epochs", "batch_size", "max_length"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} must be at least 1, got {getattr(self, name)}")
+        if self.frozen_layers < 0:
+            raise ValueError(f"frozen_layers must be at least 0, got {self.frozen_layers}")
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -101,10 +104,36 @@ class FineTunedNetwork(nn.Module):
         self.head = nn.Linear(transformer.config.hidden_size, labels)
 
     def forward(self, ids: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        hidden = self.transformer(input_ids=ids, attention_mask=mask).last_hidden_state
+        return self.classify(self.transformer(input_ids=ids, attention_mask=mask).last_hidden_state, mask)
+
+    def classify(self, hidden: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """Masked mean pooling of the last hidden states, dropout and the head."""
         weights = mask.unsqueeze(-1).to(hidden.dtype)
         pooled = (hidden * weights).sum(1) / weights.sum(1).clamp(min=1.0)
         return torch.log_softmax(self.head(self.dropout(pooled)), dim=-1)
+
+    def lower(self, ids: torch.Tensor, mask: torch.Tensor, layers: int) -> torch.Tensor:
+        """The hidden states after the embeddings and the lowest ``layers`` transformer layers."""
+        hidden = self.transformer.embeddings(input_ids=ids)
+        return self._layers(hidden, mask, 0, layers)
+
+    def upper(self, hidden: torch.Tensor, mask: torch.Tensor, layers: int) -> torch.Tensor:
+        """Log probabilities from the states :meth:`lower` gave for ``layers``: the layers above, pooling, head."""
+        return self.classify(self._layers(hidden, mask, layers, len(self.transformer.encoder.layer)), mask)
+
+    def _layers(self, hidden: torch.Tensor, mask: torch.Tensor, first: int, end: int) -> torch.Tensor:
+        additive = (1.0 - mask[:, None, None, :].to(hidden.dtype)) * torch.finfo(hidden.dtype).min
+        for layer in self.transformer.encoder.layer[first:end]:
+            hidden = layer(hidden, additive)
+            hidden = hidden[0] if isinstance(hidden, tuple) else hidden
+        return hidden
+
+
+def _padded(rows: Sequence[torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Per-command (tokens x width) states padded into one batch, and its attention mask."""
+    lengths = torch.tensor([len(r) for r in rows])
+    hidden = nn.utils.rnn.pad_sequence(list(rows), batch_first=True)
+    return hidden, (torch.arange(hidden.shape[1])[None, :] < lengths[:, None]).long()
 
 
 def _batches(lengths: np.ndarray, batch_size: int, rng: np.random.Generator) -> list[np.ndarray]:
@@ -147,8 +176,11 @@ class FineTunedGrounder:
         model = cls(settings, Vocabulary.from_texts(e.text for e in examples), labels, network)
         texts = [e.text for e in examples]
         targets = torch.tensor([labels.index(e.level, e.lifted) for e in examples])
-        lengths = np.array([len(model.tokenizer.tokenize(t)) for t in texts])
-        body = [p for n, p in network.named_parameters() if not n.startswith("head.")]
+        pieces = [model._encode([t]) for t in texts]  # tokenised once, unpadded
+        lengths = np.array([int(ids.shape[1]) for ids, _ in pieces])
+        frozen = min(settings.frozen_layers, len(network.transformer.encoder.layer))
+        cached = model._frozen_states(pieces, lengths, frozen) if frozen else None
+        body = [p for n, p in network.named_parameters() if not n.startswith("head.") and p.requires_grad]
         optimiser = torch.optim.AdamW([{"params": body, "lr": settings.learning_rate},
                                        {"params": network.head.parameters(), "lr": settings.head_learning_rate}],
                                       weight_decay=settings.weight_decay)
@@ -161,8 +193,12 @@ class FineTunedGrounder:
             network.train()
             total = 0.0
             for rows in _batches(lengths, settings.batch_size, rng):
-                ids, mask = model._encode([texts[i] for i in rows])
-                loss = loss_fn(network(ids, mask), targets[rows])
+                if cached is None:
+                    ids, mask = model._encode([texts[i] for i in rows])
+                    loss = loss_fn(network(ids, mask), targets[rows])
+                else:
+                    hidden, mask = _padded([cached[i] for i in rows])
+                    loss = loss_fn(network.upper(hidden, mask, frozen), targets[rows])
                 optimiser.zero_grad()
                 loss.backward()
                 optimiser.step()
@@ -176,6 +212,28 @@ class FineTunedGrounder:
                 after_epoch(epoch, model)
         network.eval()
         return model
+
+    def _frozen_states(self, pieces: Sequence[tuple[torch.Tensor, torch.Tensor]], lengths: np.ndarray,
+                       layers: int) -> list[torch.Tensor]:
+        """Freeze the embeddings and the lowest ``layers`` layers and compute, once, every command's states
+        after them (they no longer change, so each epoch only runs the layers above)."""
+        network = self.network
+        for parameter in network.transformer.embeddings.parameters():
+            parameter.requires_grad_(False)
+        for layer in network.transformer.encoder.layer[:layers]:
+            for parameter in layer.parameters():
+                parameter.requires_grad_(False)
+        network.eval()
+        states: list[torch.Tensor] = [torch.empty(0)] * len(pieces)
+        order = np.argsort(lengths, kind="stable")
+        with torch.no_grad():  # not inference mode: the layers above take these states into autograd
+            for start in range(0, len(order), 64):
+                rows = order[start:start + 64]
+                ids, mask = _padded([pieces[i][0][0] for i in rows])
+                hidden = network.lower(ids, mask, layers)
+                for j, i in enumerate(rows):
+                    states[i] = hidden[j, :lengths[i]].clone()
+        return states
 
     def log_joint(self, texts: Sequence[str]) -> np.ndarray:
         """Joint log probabilities (one row per text, one column per label)."""

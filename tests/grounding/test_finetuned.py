@@ -37,6 +37,23 @@ def test_one_step_moves_every_layer_and_the_file_round_trips(tmp_path, tiny_clea
     assert "probability" in result.output.lower()
 
 
+def test_frozen_lower_layers_stay_pretrained_and_their_cached_states_are_the_full_pass(tiny_cleanup_corpus):
+    corpus = load_multilevel_corpus(tiny_cleanup_corpus)
+    examples = list(corpus.examples)[::4]
+    before = load_transformer().state_dict()
+    model = FineTunedGrounder.fit(examples, corpus.labels,
+                                  FineTuneSettings(epochs=1, batch_size=len(examples), frozen_layers=4))
+    after = model.network.transformer.state_dict()
+    for name in ("embeddings.word_embeddings.weight", "encoder.layer.3.output.dense.weight"):
+        assert torch.equal(before[name], after[name])
+    assert not torch.equal(before["encoder.layer.4.output.dense.weight"], after["encoder.layer.4.output.dense.weight"])
+    network = model.network.eval()
+    ids, mask = model._encode([e.text for e in examples])
+    with torch.no_grad():
+        split = network.upper(network.lower(ids, mask, 4), mask, 4)
+        assert torch.allclose(split, network(ids, mask), atol=1e-5)
+
+
 @pytest.mark.slow
 def test_fine_tuning_learns_the_tiny_corpus(tiny_cleanup_corpus):
     corpus = load_multilevel_corpus(tiny_cleanup_corpus)
