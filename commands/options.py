@@ -13,13 +13,23 @@ could not run.
   ``--out`` paths checked when the command line is read, so a folder given
   as a file (or a file as a folder, or a folder that cannot be written)
   fails before training or benchmarking, not after.
+- :func:`backend_option` / :func:`address_option` / :func:`workers_option`:
+  where a sweep's jobs run (:mod:`groundplan.sweep`): ``--backend local``
+  (spawned processes) or ``ray`` (a private head on 127.0.0.1, or the
+  cluster at ``--address HOST:PORT``), ``--workers`` tasks at once on
+  either. ``--backend ray`` without Ray installed is a usage error naming
+  ``pip install -e '.[ray]'``. A sweep stopped by Ctrl-C writes what
+  finished to ``--json`` marked ``"interrupted": true`` and exits 1.
 """
 
 from __future__ import annotations
 
+import contextlib
+import importlib.util
 import os
+import re
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Iterator, Optional
 
 import typer
 
@@ -78,3 +88,62 @@ def output_file_option(default: Optional[Path], *names: str, metavar: str = "PAT
 def output_dir_option(default: Optional[Path], *names: str, metavar: str = "DIR", help: str = "") -> Any:
     """A folder the command writes into (``--out DIR``), checked before the command runs."""
     return typer.Option(default, *names, metavar=metavar, help=help, callback=check_output_dir)
+
+
+def check_backend(value: str) -> str:
+    """``local`` or ``ray`` (this one only where Ray is installed)."""
+    from ..sweep import BACKENDS, RAY_INSTALL
+
+    if value not in BACKENDS:
+        raise typer.BadParameter(f"{value!r}: choose one of {', '.join(BACKENDS)}")
+    if value == "ray" and importlib.util.find_spec("ray") is None:
+        raise typer.BadParameter(f"Ray is not installed (an optional extra): {RAY_INSTALL}")
+    return value
+
+
+_ADDRESS = re.compile(r"^(auto|\[[0-9A-Fa-f:.]+\]:\d{1,5}|[^\s:/\[\]]+:\d{1,5})$")
+
+
+def check_address(value: Optional[str]) -> Optional[str]:
+    """A Ray cluster's ``HOST:PORT`` (or ``auto``: the cluster ``ray start`` left on this machine)."""
+    if value is not None and not _ADDRESS.match(value):
+        raise typer.BadParameter(f"{value!r} is not HOST:PORT (e.g. 10.0.0.5:6379) or auto")
+    return value
+
+
+def backend_option() -> Any:
+    """``--backend local|ray``: where a sweep's jobs run (local processes by default)."""
+    return typer.Option("local", "--backend", metavar="local|ray", callback=check_backend,
+                        help="Where the jobs run: local processes, or Ray (a private head on 127.0.0.1, or the "
+                             "cluster at --address); pip install -e '.[ray]' for Ray.")
+
+
+def address_option() -> Any:
+    """``--address HOST:PORT``: the Ray cluster to join (with ``--backend ray``)."""
+    return typer.Option(None, "--address", metavar="HOST:PORT", callback=check_address,
+                        help="With --backend ray: join the cluster whose head is here (ray start --head) "
+                             "instead of starting a private one.")
+
+
+def workers_option(default: int, help: str = "Jobs run at once (processes, or Ray tasks).") -> Any:
+    """``--workers/-w N``: jobs run at once on either backend."""
+    return typer.Option(default, "--workers", "-w", min=1, metavar="N", help=help)
+
+
+def check_sweep(backend: str, address: Optional[str]) -> None:
+    """``--address`` names a Ray cluster: a usage error with ``--backend local``."""
+    if address is not None and backend != "ray":
+        raise typer.BadParameter("--address names a Ray cluster: add --backend ray", param_hint="'--address'")
+
+
+@contextlib.contextmanager
+def backend_errors() -> Iterator[None]:
+    """A backend that cannot run (Ray missing, a head that would not be private, a cluster not reached):
+    one line, exit 2."""
+    from ..console import fail
+    from ..sweep import BackendUnavailable
+
+    try:
+        yield
+    except BackendUnavailable as error:
+        fail(str(error), code=2)

@@ -20,7 +20,8 @@ from rich.text import Text
 from ..console import console, fail, format_seconds
 from ..planning.benchmark import format_budget
 from . import Apps
-from .options import output_dir_option, output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_dir_option,
+                      output_file_option, seed_option, workers_option)
 
 if TYPE_CHECKING:
     from ..planning.benchmark import Record
@@ -53,7 +54,9 @@ def register(apps: Apps) -> None:
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench planning[/cyan]                      every domain, its defaults\n\n"
         "  [cyan]groundplan bench planning -d taxi -m amdp -m brtdp -b 100 -b 1000 -b 10000 "
-        "--trials 20 --json out/bench/taxi.json[/cyan]"))(bench_planning)
+        "--trials 20 --json out/bench/taxi.json[/cyan]\n\n"
+        "  [cyan]groundplan bench planning -d taxi --backend ray --workers 2[/cyan]      a private Ray head\n\n"
+        "  [cyan]groundplan bench planning --backend ray --address 10.0.0.5:6379 --workers 32[/cyan]"))(bench_planning)
 
 
 # --------------------------------------------------------------------------- option parsing and printing
@@ -244,7 +247,9 @@ def bench_planning(
                                                   help="Episodes per budget for one method, e.g. brtdp=10 "
                                                        "(default: --trials, capped where a scenario caps a slow "
                                                        "flat baseline); repeat for several."),
-    workers: int = typer.Option(2, "--workers", "-w", min=1, metavar="N", help="Processes running episodes in parallel."),
+    workers: int = workers_option(2, help="Episodes run at once (processes, or Ray tasks)."),
+    backend: str = backend_option(),
+    address: Optional[str] = address_option(),
     seed: int = seed_option(0, help="Trial i uses seed SEED + i, for every method and budget."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every record and the summary here."),
     plots: Path = typer.Option(Path("out/bench"), "--plots", metavar="DIR", help="Folder for the completion and steps curves."),
@@ -261,13 +266,16 @@ def bench_planning(
     from ..planning.benchmark_summary import summarise, write_json
     from ..planning.domains import SCENARIOS, UnknownDomain
 
+    check_sweep(backend, address)
     domains = list(domain) if domain else list(SCENARIOS)
     budgets = [_parse_budget(b) for b in budget] if budget else None
     method_trials = dict(_parse_method_trials(text) for text in trials_of or ())
+    where = {"workers": workers, "backend": backend, "address": address}
     try:
-        records = run_planning_benchmark(domains, methods=list(method) if method else None, budgets=budgets,
-                                         trials=trials, seed=seed, workers=workers, progress=show_progress,
-                                         method_trials=method_trials)
+        with backend_errors():
+            records = run_planning_benchmark(domains, methods=list(method) if method else None, budgets=budgets,
+                                             trials=trials, seed=seed, workers=workers, progress=show_progress,
+                                             method_trials=method_trials, backend=backend, address=address)
     except UnknownDomain as unknown:
         raise typer.BadParameter(str(unknown), param_hint="'--domain'") from None
     except UnknownMethod as unknown:
@@ -279,7 +287,7 @@ def bench_planning(
                       "budget) finished")
         if json_path is not None:
             write_json(json_path, stop.records, None, trials=trials, method_trials=method_trials, seed=seed,
-                       workers=workers, domains=domains, interrupted=True)
+                       domains=domains, interrupted=True, **where)
             console.print(f"json (the finished cells): {json_path}")
         raise typer.Exit(1) from None
     summary = summarise(records)
@@ -292,7 +300,7 @@ def bench_planning(
     console.print(f"plots: {', '.join(map(str, paths))}", soft_wrap=True)
     if json_path is not None:
         write_json(json_path, records, summary, trials=trials, method_trials=method_trials, seed=seed,
-                   workers=workers, domains=domains)
+                   domains=domains, interrupted=False, **where)
         console.print(f"json: {json_path}")
 
 

@@ -10,23 +10,24 @@
    level i (``agentInRegion`` at L1 is ``agentInRoom`` at L0; L0's single
    steps and L1's doorways exist at no other level).
 
-Folds are jobs for a process pool (each process one torch thread); run r
+Folds are the jobs of :func:`groundplan.sweep.run_sweep` (local processes
+or Ray, each worker one torch thread), placed by index as they finish; run r
 draws its folds with ``seed + r`` and every model seed derives from it, so
-the same seed gives the same tables.
+the same seed gives the same tables on every backend.
 """
 
 from __future__ import annotations
 
 import time
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor
+from contextlib import closing
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-import multiprocessing
 import numpy as np
 
 from ..planning.oomdp import OOState
+from ..sweep import run_sweep
 from .dataset import corpus_world
 from .embeddings import SentenceEncoder
 from .lifting import bind, lift
@@ -96,18 +97,28 @@ def run_job(job: Job) -> tuple[list[list[tuple[int, str]]], tuple[float, float]]
     return [[(p.level, p.lifted) for p in model.predict([e.text for e in test])] for test in job.tests], times
 
 
-def _run_all(jobs: list[Job], workers: int, on_done: Callable[[Job], None] | None):
-    if workers <= 1:
-        for job in jobs:
-            yield job, run_job(job)
-            if on_done:
-                on_done(job)
-        return
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        for job, result in zip(jobs, pool.map(run_job, jobs)):
-            yield job, result
-            if on_done:
-                on_done(job)
+class EvaluationInterrupted(KeyboardInterrupt):
+    """Ctrl-C during an evaluation: ``partial`` is the table over the ``finished`` of ``jobs`` folds that ended."""
+
+    def __init__(self, partial, finished: int, jobs: int):
+        super().__init__(f"interrupted after {finished} of {jobs} folds")
+        self.partial, self.finished, self.jobs = partial, finished, jobs
+
+
+def _run_all(jobs: list[Job], workers: int, on_done: Callable[[Job], None] | None, backend: str = "local",
+             address: str | None = None) -> tuple[list, bool]:
+    """Every job's result in job order, whichever order they finish in (``on_done`` sees each as it does), and
+    whether Ctrl-C stopped the sweep (the unfinished jobs' results are then ``None``)."""
+    results = [None] * len(jobs)
+    try:
+        with closing(run_sweep(run_job, jobs, workers, backend, address)) as finished:
+            for index, result in finished:
+                results[index] = result
+                if on_done:
+                    on_done(jobs[index])
+    except KeyboardInterrupt:
+        return results, True
+    return results, False
 
 
 def fold_indices(n: int, folds: int, seed: int) -> list[np.ndarray]:
@@ -133,9 +144,10 @@ def label_text(level: int, lifted: str) -> str:
 
 def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names: Sequence[str], folds: int = 10,
                    runs: int = 3, seed: int = 0, epochs: int | None = None, workers: int = 1,
-                   encoder: SentenceEncoder | None = None,
-                   on_done: Callable[[Job], None] | None = None) -> dict[str, ModelScores]:
-    """Table 1: level selection and reward grounding accuracy of each model."""
+                   encoder: SentenceEncoder | None = None, on_done: Callable[[Job], None] | None = None,
+                   backend: str = "local", address: str | None = None) -> dict[str, ModelScores]:
+    """Table 1: level selection and reward grounding accuracy of each model (``workers``, ``backend`` and
+    ``address`` as :func:`groundplan.sweep.run_sweep` takes them)."""
     vectors = sentence_vectors_for(names, examples, encoder)
     jobs, where = [], []
     for run in range(runs):
@@ -148,7 +160,11 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
                 where.append(run)
     scores = {name: ModelScores(name) for name in names}
     hits: dict[tuple[str, int], list[int]] = {}
-    for (job, (predicted, (wall, cpu))), run in zip(_run_all(jobs, workers, on_done), where):
+    results, stopped = _run_all(jobs, workers, on_done, backend, address)
+    for job, result, run in zip(jobs, results, where):
+        if result is None:
+            continue
+        predicted, (wall, cpu) = result
         s = scores[job.name]
         s.train_s += wall
         s.train_cpu_s += cpu
@@ -161,7 +177,13 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
     for (name, _run), (level_ok, reward_ok, n) in sorted(hits.items(), key=lambda kv: kv[0][1]):
         scores[name].level_runs.append(level_ok / n)
         scores[name].reward_runs.append(reward_ok / n)
+    if stopped:
+        raise EvaluationInterrupted({n: s for n, s in scores.items() if s.level_runs}, _count(results), len(jobs))
     return scores
+
+
+def _count(results: list) -> int:
+    return sum(r is not None for r in results)
 
 
 @dataclass
@@ -187,7 +209,8 @@ def _at_level(example: LiftedExample, level: int, world: OOState) -> LiftedExamp
 
 def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Sequence[str], folds: int = 10, seed: int = 0, epochs: int | None = None,
                 workers: int = 1, encoder: SentenceEncoder | None = None,
-                on_done: Callable[[Job], None] | None = None) -> dict[str, dict[tuple[int, int], LevelCell]]:
+                on_done: Callable[[Job], None] | None = None, backend: str = "local",
+                address: str | None = None) -> dict[str, dict[tuple[int, int], LevelCell]]:
     """Table 2: accuracy of each model trained on level i (rows) and evaluated on level j (columns)."""
     world = corpus_world()
     vectors = sentence_vectors_for(names, examples, encoder)
@@ -212,7 +235,11 @@ def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Se
             jobs.append(Job(name, tuple(own), tuple(tests), spaces[train_level], seed, epochs, vectors))
             keys.append((train_level, tuple(others)))
     table: dict[str, dict[tuple[int, int], LevelCell]] = {n: {} for n in names}
-    for (job, (predicted, _wall)), (train_level, test_levels) in zip(_run_all(jobs, workers, on_done), keys):
+    results, stopped = _run_all(jobs, workers, on_done, backend, address)
+    for job, result, (train_level, test_levels) in zip(jobs, results, keys):
+        if result is None:
+            continue
+        predicted, _wall = result
         for test_level, gold_set, predictions in zip(test_levels, job.tests, predicted):
             cell = table[job.name].setdefault((train_level, test_level), LevelCell())
             for gold, (level, lifted) in zip(gold_set, predictions):
@@ -220,4 +247,6 @@ def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Se
                 cell.n += 1
             if test_level != train_level:
                 cell.excluded = len(by_level[test_level]) - len(gold_set)
+    if stopped:
+        raise EvaluationInterrupted(table, _count(results), len(jobs))
     return table

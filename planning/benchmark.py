@@ -11,9 +11,10 @@ keeps one :class:`Record` per cell; :mod:`.benchmark_summary` reads the
 records (budget to 99 % completion, wall-time ratios) and writes them as JSON.
 
 A domain is named as ``--domain`` names it (see
-:func:`groundplan.planning.domains.load_scenario`). With ``workers > 1``
-the episodes run in a spawned process pool; each worker rebuilds the
-scenarios from these names, so nothing unpicklable crosses processes.
+:func:`groundplan.planning.domains.load_scenario`). Episodes are the jobs of
+:func:`groundplan.sweep.run_sweep`: with ``workers > 1`` or on Ray each
+worker rebuilds the scenarios from these names, so nothing unpicklable
+crosses processes, and each episode carries its own seed.
 """
 
 from __future__ import annotations
@@ -22,9 +23,11 @@ import math
 import statistics
 import time
 from collections import Counter
+from contextlib import closing
 from dataclasses import asdict, dataclass, field
 from typing import Any, Iterable, Sequence
 
+from ..sweep import run_sweep
 from .domains import load_scenario
 from .scenario import PlanningScenario
 
@@ -173,6 +176,8 @@ def run_planning_benchmark(
     workers: int = 1,
     progress: bool = True,
     method_trials: dict[str, int] | None = None,
+    backend: str = "local",
+    address: str | None = None,
 ) -> list[Record]:
     """Run every method at every budget for ``trials`` seeded episodes per domain.
 
@@ -181,9 +186,13 @@ def run_planning_benchmark(
     per scenario (see :func:`benchmark_plan`). Each method runs ``trials``
     episodes per budget, or fewer where its scenario caps them
     (``method_trials``), or exactly ``method_trials[m]`` when given here.
-    Trial ``i`` uses seed ``seed + i``. ``workers > 1`` runs episodes in a
-    spawned process pool (wall times are then per episode in a worker, still
-    comparable between methods). ``progress`` shows a rich progress bar on stderr.
+    Trial ``i`` uses seed ``seed + i``. ``workers > 1`` runs that many
+    episodes at once, in spawned processes (``backend="local"``) or as Ray
+    tasks (``"ray"``, ``address`` a cluster's, else a private head; see
+    :mod:`groundplan.sweep`); wall times are then per episode in a worker,
+    still comparable between methods. ``progress`` shows a rich progress bar
+    on stderr. Ctrl-C raises :class:`BenchmarkInterrupted` with the cells
+    that finished.
     """
     method_trials = dict(method_trials or {})
     for n in (trials, *method_trials.values()):
@@ -194,8 +203,9 @@ def run_planning_benchmark(
     scenarios: dict[str, PlanningScenario] = {}
     for d in domains:
         if isinstance(d, PlanningScenario):
-            if workers > 1:
-                raise ValueError("with workers > 1 pass domains by name, so that each worker can rebuild them")
+            if workers > 1 or backend != "local":
+                raise ValueError("with workers > 1 or on Ray pass domains by name, so that each worker can "
+                                 "rebuild them")
             scenarios[d.name] = d
         else:
             scenarios[d] = load_scenario(d)
@@ -216,27 +226,21 @@ def run_planning_benchmark(
         left[cell] -= 1
         return None if left[cell] else f"{scenarios[cell[0]].name} {cell[1]} @ {format_budget(cell[2])}"
 
+    in_process = workers == 1 and backend == "local"  # the scenarios as given (objects too), not rebuilt by name
+    episode = (lambda job: _run_trial(scenarios[job[0]], *job[1:])) if in_process else _episode
     try:
-        with _Progress(progress, len(jobs)) as bar:
-            if workers == 1:
-                for spec, m, b, s in jobs:
-                    bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
-                    results[(spec, m, b)][s - seed] = _run_trial(scenarios[spec], m, b, s)
-                    bar.advance(finished((spec, m, b)))
-            else:
-                import multiprocessing
-
-                with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs)) or 1,
-                                                               initializer=_ignore_interrupts) as pool:
-                    bar.describe(f"{len(jobs)} episodes on {workers} workers")
-                    for (spec, m, b, s), trial in pool.imap_unordered(_pool_trial, jobs):
-                        results[(spec, m, b)][s - seed] = trial
-                        bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
-                        bar.advance(finished((spec, m, b)))
+        sweep = closing(run_sweep(episode, jobs, workers, backend, address))
+        with _Progress(progress, len(jobs)) as bar, sweep as trials_done:
+            bar.describe(f"{len(jobs)} episodes on {workers} {backend} worker{'s' if workers > 1 else ''}")
+            for index, trial in trials_done:
+                spec, m, b, s = jobs[index]
+                results[(spec, m, b)][s - seed] = trial
+                bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
+                bar.advance(finished((spec, m, b)))
     except KeyboardInterrupt:
-        done = [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells
+        kept = [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells
                 if not left[(spec, m, b)]]
-        raise BenchmarkInterrupted(done, len(cells)) from None
+        raise BenchmarkInterrupted(kept, len(cells)) from None
 
     return [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells]
 
@@ -250,23 +254,16 @@ class BenchmarkInterrupted(KeyboardInterrupt):
         self.cells = cells
 
 
-def _ignore_interrupts() -> None:
-    """Pool workers leave Ctrl-C to the parent, which stops the pool and keeps the finished cells."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
 _WORKER_SCENARIOS: dict[str, PlanningScenario] = {}
 
 
-def _pool_trial(job: tuple[str, str, int | None, int]) -> tuple[tuple, _Trial]:
-    """A pool worker's unit of work: rebuild the scenario once per process, run one episode."""
+def _episode(job: tuple[str, str, int | None, int]) -> _Trial:
+    """A sweep's unit of work: the scenario rebuilt once per worker process (by name), one seeded episode."""
     spec, method, budget, seed = job
     scen = _WORKER_SCENARIOS.get(spec)
     if scen is None:
         scen = _WORKER_SCENARIOS[spec] = load_scenario(spec)
-    return job, _run_trial(scen, method, budget, seed)
+    return _run_trial(scen, method, budget, seed)
 
 
 class _Progress:
