@@ -155,7 +155,9 @@ def eval_seq2seq(
 
 def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:
     """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings."""
+    from ..grounding.error_analysis import unreachable
     from ..grounding.model_file import ModelFileError
+    from ..grounding.seq2seq.canonical import equivalent
     from ..grounding.seq2seq.errors import error_report
     from ..grounding.seq2seq.evaluation import DECODINGS, is_valid_formula
     from ..grounding.seq2seq.translator import load_translator
@@ -171,17 +173,21 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
                       "cannot be right", soft_wrap=True)
     table = Table(title=f"exact match of {path} on all {len(commands)} commands of {corpus}", title_justify="left",
                   box=box.SIMPLE_HEAD)
-    for name, justify in (("decoding", "left"), ("accuracy", "right"), ("invalid", "right")):
+    for name, justify in (("decoding", "left"), ("exact match", "right"), ("equivalent", "right"),
+                          ("invalid", "right")):
         table.add_column(name, justify=justify)
     summaries, reports = {}, {}
     for d in DECODINGS:
         predictions = translator.translate(commands, constrained=d == "constrained")
         accuracy = sum(p == f for p, f in zip(predictions, formulas)) / len(formulas)
+        same = sum(equivalent(f, p, translator.declared) for p, f in zip(predictions, formulas)) / len(formulas)
         invalid = sum(not is_valid_formula(p, translator.declared) for p in predictions) / len(formulas)
-        summaries[d] = {"accuracy": accuracy, "invalid_rate": invalid}
+        summaries[d] = {"accuracy": accuracy, "equivalent": same, "invalid_rate": invalid}
         reports[d] = error_report(commands, formulas, predictions, declared=translator.declared)
-        table.add_row(d, f"{100 * accuracy:.2f}%", f"{100 * invalid:.2f}%")
+        table.add_row(d, f"{100 * accuracy:.2f}%", f"{100 * same:.2f}%", f"{100 * invalid:.2f}%")
     console.print(table)
+    total, _, lost = unreachable(commands, formulas)
+    console.print(f"ceiling: {100 * (1 - lost / total):.2f}% ({lost} commands no text-only model can get right)")
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
         write_json(json_path, {"corpus": str(corpus), "model": str(path), "commands": len(commands),
