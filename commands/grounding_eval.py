@@ -23,14 +23,16 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..provenance import write_json
 from . import Apps
 from .grounding import CORPUS_HELP, _corpus, _threads
-from .options import output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
+                      workers_option)
 
 
 def register(apps: Apps) -> None:
     apps.evaluate.command("grounding", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan eval grounding --folds 10 --runs 3 --json out/grounding/eval.json[/cyan]\n\n"
-        "  [cyan]groundplan eval grounding --model single-rnn --runs 1 --tables models[/cyan]"))(eval_grounding)
+        "  [cyan]groundplan eval grounding --model single-rnn --runs 1 --tables models[/cyan]\n\n"
+        "  [cyan]groundplan eval grounding --backend ray --address 10.0.0.5:6379 --workers 30[/cyan]"))(eval_grounding)
 
 
 def eval_grounding(
@@ -46,7 +48,8 @@ def eval_grounding(
                                     "one run of folds), or both."),
     epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
-    workers: int = typer.Option(2, "--workers", "-w", min=1, metavar="N", help="Processes training folds in parallel."),
+    workers: int = workers_option(2, help="Folds trained at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the tables here."),
     confusion: Path = output_file_option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
                                    help="Per-class confusion counts of every model."),
@@ -59,14 +62,18 @@ def eval_grounding(
                                                    "layers frozen (their states computed once; default: "
                                                    "minilm-ft's setting)."),
 ) -> None:
-    """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017)."""
+    """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017).
+
+    Ctrl-C stops the folds in flight and writes the folds that finished to --json, marked interrupted (exit 1).
+    """
     import time
 
     from ..grounding.embeddings import SentenceEncoder
     from ..grounding.error_analysis import ceiling, error_table
-    from ..grounding.evaluation import cross_level, cross_validate, label_text
+    from ..grounding.evaluation import EvaluationInterrupted, cross_level, cross_validate, label_text
     from ..grounding.training import MODEL_NAMES, check_model_name
 
+    check_sweep(backend, address)
     if tables not in ("both", "models", "levels"):
         raise typer.BadParameter(f"{tables!r}: choose models, levels or both", param_hint="'--tables'")
     names = list(model) if model else [*MODEL_NAMES, *(["single-rnn+minilm"] if SentenceEncoder.available() else [])]
@@ -86,24 +93,31 @@ def eval_grounding(
                   f"{workers} workers")
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    scores, cv_wall, level_table = {}, None, None
+    scores, cv_wall, level_table, stopped = {}, None, None, None
     if tables != "levels":
         t0 = time.perf_counter()
-        with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      console=console) as progress:
-            task = progress.add_task("folds", total=folds * runs * len(names))
-            scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
-                                    on_done=lambda job: progress.advance(task))
+        try:
+            with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                          console=console) as progress, backend_errors():
+                task = progress.add_task("folds", total=folds * runs * len(names))
+                scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
+                                        on_done=lambda job: progress.advance(task), backend=backend, address=address)
+        except EvaluationInterrupted as stop:
+            scores, stopped = stop.partial, stop
         cv_wall = time.perf_counter() - t0
         _print_scores(scores, folds, runs, cv_wall, bound)
         _print_errors(scores)
     level_names = [n for n in ("ibm2", "single-rnn") if n in names]
-    if tables != "models" and level_names:
-        with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      console=console) as progress:
-            task = progress.add_task("per-level", total=len(labels.levels) * (folds + 1) * len(level_names))
-            level_table = cross_level(examples, labels, level_names, folds, seed, epochs, workers,
-                                      on_done=lambda job: progress.advance(task))
+    if tables != "models" and level_names and stopped is None:
+        try:
+            with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                          console=console) as progress, backend_errors():
+                task = progress.add_task("per-level", total=len(labels.levels) * (folds + 1) * len(level_names))
+                level_table = cross_level(examples, labels, level_names, folds, seed, epochs, workers,
+                                          on_done=lambda job: progress.advance(task), backend=backend,
+                                          address=address)
+        except EvaluationInterrupted as stop:
+            level_table, stopped = stop.partial, stop
         _print_levels(level_table, labels.levels, folds)
     if scores:
         confusion.parent.mkdir(parents=True, exist_ok=True)
@@ -112,16 +126,24 @@ def eval_grounding(
                   for n, s in scores.items()}
         confusion.write_text(json.dumps(counts, indent=1))
         console.print(f"confusion: {confusion}")
+    if stopped is not None:
+        console.print(f"[yellow]interrupted[/yellow]: {stopped.finished} of {stopped.jobs} folds finished "
+                      "(the tables above are over those)")
     if json_path is not None:
         data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, "workers": workers,
+                "backend": backend, "address": address, "interrupted": stopped is not None,
                 "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
                 "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)]}
                            for n, s in scores.items()}}
+        if stopped is not None:
+            data.update(folds_finished=stopped.finished, folds_total=stopped.jobs)
         if level_table is not None:
             data["train_on_one_level"] = {n: {f"L{i}->L{j}": c.to_dict() for (i, j), c in cells.items()}
                                           for n, cells in level_table.items()}
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
+    if stopped is not None:
+        raise typer.Exit(1)
 
 
 # Trained on the same split as minilm-ft's selection: the frozen-encoder row and the published best.
