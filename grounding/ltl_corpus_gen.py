@@ -332,8 +332,11 @@ def expand_colours(pairs: Iterable[tuple[str, str]], colour_propositions: Mappin
     name it, in the same order for every colour (``red: (R, chair_in_red)``).
     For every permutation of the colours, each command's colour words and
     each formula's colour propositions are swapped together; duplicates are
-    dropped and each original pair comes first among its variants.
-    ``per_pair`` keeps at most that many variants per pair (the original and
+    dropped and each original pair comes first among its variants. A
+    permutation that would move a colour the formula names but the command
+    does not (real commands often leave the room unsaid: "go down four
+    left five") is skipped: it would pair the same words with another
+    formula. ``per_pair`` keeps at most that many variants per pair (the original and
     a seeded random choice of the others).
     """
     colours = list(colour_propositions)
@@ -349,12 +352,16 @@ def expand_colours(pairs: Iterable[tuple[str, str]], colour_propositions: Mappin
     for permutation in itertools.permutations(colours):
         words = dict(zip(colours, permutation))
         swaps.append((words, {p: q for c in colours for p, q in zip(names[c], names[words[c]])}))
+    colour_of = {p: c for c in colours for p in names[c]}
     rng = np.random.default_rng(seed)
     out: list[tuple[str, str]] = []
     for command, formula in pairs:
         original = tokenize_command(command)
         variants: dict[tuple[str, str], None] = {(command, formula): None}
+        unsaid = {colour_of[t] for t in formula.split() if t in colour_of} - set(original)
         for words, propositions in swaps:
+            if any(words[c] != c for c in unsaid):
+                continue
             swapped = [words.get(w, w) for w in original]
             text = command if swapped == original else " ".join(swapped)
             variants.setdefault((text, " ".join(propositions.get(t, t) for t in formula.split())), None)

@@ -80,6 +80,10 @@ def test_expansion_uses_only_the_corpus_colours():
                      "take the chair to the red room"]
     assert labels == ["F R", "F B", "F chair_in_blue", "F chair_in_red"]
     assert expanded_training_pairs(commands, formulas, per_pair=1) == (commands, formulas)
+    # A command that leaves its room unsaid keeps its one formula (the same words never get another).
+    unsaid = expanded_training_pairs(["go down four left five", "go to red then blue"], ["F R", "F & R F B"], 6)
+    assert unsaid == (["go down four left five", "go to red then blue", "go to blue then red"],
+                      ["F R", "F & R F B", "F & B F R"])
 
 
 def test_validation_rows_never_touch_the_first_test_fold():
