@@ -23,7 +23,8 @@ from rich.table import Table
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..provenance import write_json
 from . import Apps
-from .options import output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
+                      workers_option)
 from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS_HELP, ENCODER_OPTION, EPOCHS, GLOVE, PATIENCE,
                       PROPOSITIONS, THREADS, VALIDATION, _check_attention, _encoder_options, _load_corpus, _threads,
                       _training)
@@ -62,19 +63,25 @@ def eval_seq2seq(
                                              help="Instead of cross-validating, train once on fold 1's training "
                                                   "part less SHARE of it and score that held-out share (to "
                                                   "choose settings without any test fold)."),
+    workers: int = workers_option(1, help="Folds trained at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
 ) -> None:
     """Cross-validated exact-match accuracy (mean ± std over folds x runs), equivalence-aware accuracy, the
     corpus's ceiling, invalid outputs and an error report; with --model, one trained translator's accuracy
-    on the whole corpus; with --validate, a held-out share of one training fold."""
+    on the whole corpus; with --validate, a held-out share of one training fold.
+
+    Ctrl-C stops the folds in flight; those that finished are reported and written to --json, marked
+    interrupted (exit 1)."""
     import numpy as np
 
     from ..grounding.error_analysis import unreachable
     from ..grounding.seq2seq.errors import error_report
-    from ..grounding.seq2seq.evaluation import DECODINGS, cross_validate
+    from ..grounding.seq2seq.evaluation import DECODINGS, CrossValidationInterrupted, cross_validate
     from ..grounding.seq2seq.evaluation import validate as validate_once
 
     _check_attention(attention)
+    check_sweep(backend, address)
     if validate is not None and not 0.0 < validate < 1.0:
         raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")
     if decoding not in DECODINGS:
@@ -108,13 +115,25 @@ def eval_seq2seq(
                       f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
     training = _training(epochs, batch_size, seed, patience, validation)
+    stopped = None
     if validate is not None:
         result = validate_once(commands, formulas, folds, validate, attention, training, seed, members, expand,
                                declared=declared, **options)
         progress(result.folds[0], result)
     else:
-        result = cross_validate(commands, formulas, folds, runs, attention, training, seed, on_fold=progress,
-                                members=members, expand=expand, declared=declared, **options)
+        try:
+            with backend_errors():
+                result = cross_validate(commands, formulas, folds, runs, attention, training, seed, on_fold=progress,
+                                        members=members, expand=expand, declared=declared, workers=workers,
+                                        backend=backend, address=address, threads=threads, **options)
+        except CrossValidationInterrupted as stop:
+            result, stopped = stop.partial, stop
+            console.print(f"[yellow]interrupted[/yellow]: {len(result.folds)} of {stop.jobs} folds finished")
+            if not result.folds:
+                if json_path is not None:
+                    write_json(json_path, {"corpus": str(corpus), "folds": folds, "runs": runs, "interrupted": True,
+                                           "folds_finished": 0, "folds_total": stop.jobs}, seeds={"seed": seed})
+                raise typer.Exit(1) from None
     wall = time.perf_counter() - start
     table = Table(title=f"{what} ({attention} attention)", title_justify="left", box=box.SIMPLE_HEAD)
     for name, justify in (("decoding", "left"), ("exact match", "right"), ("std", "right"),
@@ -148,9 +167,14 @@ def eval_seq2seq(
                 "declared_propositions": list(declared),
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
-                "errors": {d: r.to_dict() for d, r in reports.items()}}
+                "errors": {d: r.to_dict() for d, r in reports.items()},
+                "workers": workers, "backend": backend, "address": address, "interrupted": stopped is not None}
+        if stopped is not None:
+            data.update(folds_finished=len(result.folds), folds_total=stopped.jobs)
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
+    if stopped is not None:
+        raise typer.Exit(1)
 
 
 def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:

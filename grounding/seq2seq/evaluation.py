@@ -14,12 +14,15 @@ such a choice on a held-out share of one training fold, never a test fold.
 from __future__ import annotations
 
 import time
+from contextlib import closing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Optional, Sequence
 
 import numpy as np
+import torch
 
+from ...sweep import run_sweep
 from ..corpus import Example, load_parallel
 from .canonical import equivalent
 from .ensemble import TranslatorVote, expanded_training_pairs
@@ -129,31 +132,60 @@ def fit_and_predict(commands: Sequence[str], formulas: Sequence[str], train: Seq
                       translator.declared, translator.epochs_used)
 
 
+class CrossValidationInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`cross_validate`: ``partial`` holds the folds that finished, of ``jobs``."""
+
+    def __init__(self, partial: CrossValidation, jobs: int):
+        super().__init__(f"interrupted after {len(partial.folds)} of {jobs} folds")
+        self.partial, self.jobs = partial, jobs
+
+
+def _fold_job(job: tuple) -> FoldResult:
+    """A sweep's unit of work: one fold trained and translated (torch held to the job's threads)."""
+    threads, args, fit_options = job
+    if threads is not None:
+        torch.set_num_threads(threads)
+    return fit_and_predict(*args, **fit_options)
+
+
 def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int = 5, runs: int = 3,
                    attention: str = "none", training: TrainingConfig = TrainingConfig(), seed: int = 0,
                    on_fold: Optional[Callable[[FoldResult, "CrossValidation"], None]] = None,
-                   members: int = 1, expand: int = 1, **fit_options) -> CrossValidation:
+                   members: int = 1, expand: int = 1, workers: int = 1, backend: str = "local",
+                   address: str | None = None, threads: int | None = None, **fit_options) -> CrossValidation:
     """Train and test ``folds`` x ``runs`` models; run ``r`` shuffles with ``seed + r``.
 
     Fold ``f`` of run ``r`` trains with seed ``training.seed + 1000 r + f``,
     so the whole experiment is fixed by ``seed`` and ``training.seed``
-    (``members`` and ``expand``: :func:`fit_and_predict`).
+    (``members`` and ``expand``: :func:`fit_and_predict`), whichever
+    ``workers``, ``backend`` and ``address`` run the folds
+    (:func:`groundplan.sweep.run_sweep`; ``threads``: torch threads in each).
+    ``on_fold`` sees folds as they finish; ``folds`` are kept in (run, fold)
+    order. Ctrl-C raises :class:`CrossValidationInterrupted` with those done.
     """
     if len(commands) != len(formulas):
         raise ValueError(f"{len(commands)} commands but {len(formulas)} formulas")
     if runs < 1:
         raise ValueError(f"runs must be at least 1, got {runs}")
-    result = CrossValidation(tuple(formulas))
+    jobs = []
     for run in range(runs):
         parts = fold_indices(len(commands), folds, seed + run)
         for fold, test in enumerate(parts):
             train = np.concatenate([p for i, p in enumerate(parts) if i != fold])
             config = TrainingConfig(**{**training.to_dict(), "seed": training.seed + 1000 * run + fold})
-            outcome = fit_and_predict(commands, formulas, train, test, attention, config, members, expand,
-                                      run, fold, **fit_options)
-            result.folds.append(outcome)
-            if on_fold is not None:
-                on_fold(outcome, result)
+            jobs.append((threads, (tuple(commands), tuple(formulas), train, test, attention, config, members,
+                                   expand, run, fold), fit_options))
+    result = CrossValidation(tuple(formulas))
+    try:
+        with closing(run_sweep(_fold_job, jobs, workers, backend, address)) as finished:
+            for _index, outcome in finished:
+                result.folds.append(outcome)
+                if on_fold is not None:
+                    on_fold(outcome, result)
+    except KeyboardInterrupt:
+        result.folds.sort(key=lambda f: (f.run, f.fold))
+        raise CrossValidationInterrupted(result, len(jobs)) from None
+    result.folds.sort(key=lambda f: (f.run, f.fold))
     return result
 
 

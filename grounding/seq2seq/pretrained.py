@@ -15,6 +15,7 @@ The padding row is zero in both.
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 from typing import Callable, Optional
 
@@ -28,26 +29,26 @@ EmbeddingBuilder = Callable[[Vocabulary], torch.Tensor]
 
 
 def glove_embeddings(path: str | Path, seed: int = 0) -> EmbeddingBuilder:
-    """A builder reading ``path`` for the vocabulary's words."""
+    """A builder reading ``path`` for the vocabulary's words (picklable: a sweep's workers get it too)."""
+    return partial(_glove_matrix, str(path), seed)
 
-    def build(vocabulary: Vocabulary) -> torch.Tensor:
-        vectors = load_glove(path, vocabulary.tokens[len(SPECIALS):])
-        matrix, _ = vectors.matrix_for(vocabulary.tokens, np.random.default_rng(seed))
-        matrix[PAD_ID] = 0.0
-        return torch.from_numpy(matrix)
 
-    return build
+def _glove_matrix(path: str, seed: int, vocabulary: Vocabulary) -> torch.Tensor:
+    vectors = load_glove(path, vocabulary.tokens[len(SPECIALS):])
+    matrix, _ = vectors.matrix_for(vocabulary.tokens, np.random.default_rng(seed))
+    matrix[PAD_ID] = 0.0
+    return torch.from_numpy(matrix)
 
 
 def sentence_encoder_embeddings(encoder: Optional[SentenceEncoder] = None) -> EmbeddingBuilder:
-    """A builder encoding every word with the frozen sentence encoder (special tokens get zero rows)."""
-    encoder = encoder or SentenceEncoder()
+    """A builder encoding every word with the frozen sentence encoder (special tokens get zero rows;
+    picklable like :func:`glove_embeddings`'s)."""
+    return partial(_encoder_matrix, encoder or SentenceEncoder())
 
-    def build(vocabulary: Vocabulary) -> torch.Tensor:
-        words = list(vocabulary.tokens[len(SPECIALS):])
-        matrix = np.zeros((len(vocabulary), encoder.dim), dtype=np.float32)
-        if words:
-            matrix[len(SPECIALS):] = encoder.encode(words)
-        return torch.from_numpy(matrix)
 
-    return build
+def _encoder_matrix(encoder: SentenceEncoder, vocabulary: Vocabulary) -> torch.Tensor:
+    words = list(vocabulary.tokens[len(SPECIALS):])
+    matrix = np.zeros((len(vocabulary), encoder.dim), dtype=np.float32)
+    if words:
+        matrix[len(SPECIALS):] = encoder.encode(words)
+    return torch.from_numpy(matrix)
