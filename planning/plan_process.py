@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 import pickle
 import queue
+import signal
 import struct
 import subprocess
 import sys
@@ -95,6 +96,8 @@ class PlanProcess:
 
 
 def _serve() -> None:
+    # Ctrl-C is the parent's to handle (it ends a benchmark cleanly); this process ends when its stdin closes.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Keep the pipe to the parent private and send anything a library prints (OMPL's log) to stderr.
     stdin, stdout = sys.stdin.buffer, os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)
