@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+from contextlib import closing
 from pathlib import Path
 from typing import List, Optional
 
@@ -16,11 +17,13 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
-from .options import output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
+                      workers_option)
 from .demo import SCENARIO_HELP, load_scenario_or_exit
 
 
-def _summarise(label: str, reports: list) -> dict:
+def _summarise(label: str, reports: list, seeds: list[int]) -> dict:
+    """One condition's row over the episodes that ran (seed ``seeds[k]`` gave ``reports[k]``)."""
     ticks = np.concatenate([r.tick_ms for r in reports])
     return {
         "condition": label, "episodes": len(reports), "successes": sum(r.success for r in reports),
@@ -30,8 +33,22 @@ def _summarise(label: str, reports: list) -> dict:
         "realtime_factor_median": float(np.median([r.realtime_factor for r in reports])),
         "tick_ms_median": float(np.median(ticks)), "tick_ms_p99": float(np.percentile(ticks, 99)),
         "plan_waits_median": float(np.median([r.plan_waits for r in reports])),
-        "failed_seeds": [i for i, r in enumerate(reports) if not r.success],
+        "failed_seeds": [i for i, r in zip(seeds, reports) if not r.success],
     }
+
+
+_WORKER_SCENARIOS: dict = {}
+
+
+def turtlebot_episode(job: tuple) -> object:
+    """A sweep's unit of work: episode ``seed`` of the scenario ``name`` names (rebuilt once per worker: a
+    scenario holds Drake objects that do not pickle), with or without the perturbation."""
+    from ..systems.episode import random_starts, run_episode
+
+    name, perturb, seed = job
+    if name not in _WORKER_SCENARIOS:
+        _WORKER_SCENARIOS[name] = load_scenario_or_exit(name)
+    return run_episode(random_starts(_WORKER_SCENARIOS[name], seed), seed=seed, perturb=perturb)
 
 
 def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
@@ -81,6 +98,8 @@ def bench_turtlebot(
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0,
                                        help="Sim seconds of the paced rate test, with the perturbation (0: skip)."),
     scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the tables as JSON."),
 ) -> None:
     """Success rate, sim time, real-time factor and planner tick times over seeded episodes; a paced rate test.
@@ -92,28 +111,43 @@ def bench_turtlebot(
     (30 Hz) and the fiducial camera on; plans arrive at their modelled sim-time
     latency. The rate test paces the whole diagram to wall clock for
     --rate-seconds, moves the block mid-push, and times every command.
+    Episodes run --workers at a time (--backend, --address: any order, the
+    same rows); Ctrl-C writes the episodes that finished to --json, marked
+    interrupted (exit 1).
     """
-    from ..systems.episode import random_starts, run_episode
+    from ..sweep import run_sweep
 
     if perturb not in ("off", "on", "both"):
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
+    check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
     base = load_scenario_or_exit(scenario_name)
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
-    rows = []
+    jobs = [(scenario_name, with_perturbation, i) for with_perturbation in conditions for i in range(episodes)]
+    _WORKER_SCENARIOS[scenario_name] = base  # in this process (workers 1): the scenario already loaded
+    done: dict[int, object] = {}
+    interrupted = False
     with Progress(console=console, transient=True) as progress:
-        for with_perturbation in conditions:
-            label = "perturbed" if with_perturbation else "nominal"
-            task = progress.add_task(label, total=episodes)
-            reports = []
-            for i in range(episodes):
-                report = run_episode(random_starts(base, i), seed=i, perturb=with_perturbation)
-                reports.append(report)
-                progress.console.print(
-                    f"  {label} seed {i:>2}: {'success' if report.success else 'FAILURE'} in {report.sim_s:5.1f} s sim, "
-                    f"{report.wall_s:5.1f} s wall" + ("" if report.success else f" ({report.reason})"))
-                progress.advance(task)
-            rows.append(_summarise(label, reports))
+        tasks = {p: progress.add_task("perturbed" if p else "nominal", total=episodes) for p in conditions}
+        try:
+            with backend_errors(), closing(run_sweep(turtlebot_episode, jobs, workers, backend, address)) as finished:
+                for index, report in finished:
+                    done[index] = report
+                    _, with_perturbation, i = jobs[index]
+                    label = "perturbed" if with_perturbation else "nominal"
+                    progress.console.print(
+                        f"  {label} seed {i:>2}: {'success' if report.success else 'FAILURE'} in "
+                        f"{report.sim_s:5.1f} s sim, {report.wall_s:5.1f} s wall"
+                        + ("" if report.success else f" ({report.reason})"))
+                    progress.advance(tasks[with_perturbation])
+        except KeyboardInterrupt:
+            interrupted = True
+    rows = []
+    for with_perturbation in conditions:
+        mine = sorted(k for k in done if jobs[k][1] == with_perturbation)
+        if mine:
+            rows.append(_summarise("perturbed" if with_perturbation else "nominal", [done[k] for k in mine],
+                                   [jobs[k][2] for k in mine]))
     table = Table(title=f"bench turtlebot: {base.name}, {episodes} seeded episodes per condition",
                   caption="sim s, wall s, RTF (sim s per wall s) and tick ms are medians over episodes; tick p99 "
                           "over all planner ticks; waits: control ticks held for a pending plan", box=box.SIMPLE_HEAVY)
@@ -125,7 +159,12 @@ def bench_turtlebot(
                       f"{row['tick_ms_median']:.2f}", f"{row['tick_ms_p99']:.2f}", f"{row['plan_waits_median']:.0f}",
                       ", ".join(map(str, row["failed_seeds"])) or "-")
     console.print(table)
-    result = {"scenario": base.name, "conditions": rows}
+    result = {"scenario": base.name, "conditions": rows, "workers": workers, "backend": backend, "address": address,
+              "interrupted": interrupted}
+    if interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished (no rate test)")
+        _write_json(json_path, result, origin)
+        raise typer.Exit(1)
     if rate_seconds > 0:
         rate = paced_rate_test(base, rate_seconds, perturb=True)
         jitter = rate["jitter_ms"]
