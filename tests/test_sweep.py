@@ -1,0 +1,105 @@
+"""The sweep runner (groundplan.sweep): every job once, placed by index, the same records on every backend;
+the Ray backend's private head (every listener on loopback, refused from the network) and its absence."""
+
+from __future__ import annotations
+
+import ipaddress
+import json
+import math
+import sys
+import time
+
+import pytest
+from typer.testing import CliRunner
+
+from groundplan.cli import app
+from groundplan.sweep import BackendUnavailable, run_sweep
+
+runner = CliRunner()
+ENV = {"COLUMNS": "200", "NO_COLOR": "1"}
+
+
+def test_every_job_once_by_index_in_this_process_and_in_a_pool():
+    jobs = [5, 0, 7, 3, 12, 1]
+    expected = {i: math.factorial(j) for i, j in enumerate(jobs)}
+    serial = list(run_sweep(math.factorial, jobs))
+    pooled = list(run_sweep(math.factorial, jobs, workers=2))
+    assert dict(serial) == dict(pooled) == expected
+    assert sorted(i for i, _ in pooled) == list(range(len(jobs)))  # each index exactly once
+
+
+def test_bad_arguments_are_refused_before_any_work():
+    for kwargs, match in (({"backend": "slurm"}, "unknown backend"), ({"workers": 0}, "at least 1"),
+                          ({"address": "10.0.0.5:6379"}, "needs backend='ray'")):
+        with pytest.raises(ValueError, match=match):
+            run_sweep(math.factorial, [1], **kwargs)
+
+
+def test_without_ray_the_ray_backend_names_the_install_line(monkeypatch):
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray fails as where it is not installed
+    with pytest.raises(BackendUnavailable, match=r"pip install -e '\.\[ray\]'"):
+        run_sweep(math.factorial, [1], backend="ray")
+    result = runner.invoke(app, ["bench", "planning", "-d", "taxi", "--backend", "ray"], env=ENV)
+    assert result.exit_code == 2 and "pip install -e '.[ray]'" in result.output, result.output
+
+
+def test_an_address_needs_the_ray_backend():
+    result = runner.invoke(app, ["bench", "planning", "-d", "taxi", "--address", "10.0.0.5:6379"], env=ENV)
+    assert result.exit_code == 2 and "--backend ray" in result.output, result.output
+    result = runner.invoke(app, ["eval", "grounding", "--backend", "ray", "--address", "not an address"], env=ENV)
+    assert result.exit_code == 2 and "HOST:PORT" in result.output, result.output
+
+
+def _bench(tmp_path, backend: str) -> list[dict]:
+    out = tmp_path / f"{backend}.json"
+    result = runner.invoke(app, ["bench", "planning", "-d", "taxi", "-m", "amdp", "-m", "brtdp", "-b", "300",
+                                 "-b", "3000", "-n", "4", "--workers", "2", "--backend", backend, "--json", str(out),
+                                 "--plots", str(tmp_path), "--no-progress"], env=ENV)
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    assert data["meta"]["backend"] == backend and data["meta"]["interrupted"] is False
+    return [{k: v for k, v in r.items() if not k.startswith("wall")} for r in data["records"]]
+
+
+def _ray_processes():
+    import psutil
+
+    return [p for p in psutil.Process().children(recursive=True) if p.name() in ("gcs_server", "raylet")]
+
+
+def test_a_private_ray_head_listens_on_loopback_only_and_gives_the_local_records(
+        tmp_path, external_address_or_none, can_connect):
+    """The target of issue 17: a 2-worker Ray head on 127.0.0.1 runs a bench planning sweep whose records
+    equal the local backend's (wall times aside); no port it opens answers on the network address."""
+    import psutil
+
+    from groundplan.sweep import import_ray, ray_listeners, start_private_head
+
+    try:
+        ray = import_ray(private=True)
+    except BackendUnavailable:
+        pytest.skip("Ray is not installed (pip install -e '.[ray]')")
+    if ray.is_initialized():
+        pytest.skip("a Ray session of this process is already running")
+    before = [(c.laddr.ip, c.laddr.port) for c in psutil.Process().net_connections(kind="inet")
+              if c.status == psutil.CONN_LISTEN]
+    start_private_head(2)
+    try:
+        listeners = ray_listeners(before)
+        names = {name for name, _, _ in listeners}
+        assert {"gcs_server", "raylet"} <= names, listeners  # the probe sees Ray's servers
+        for name, ip, port in listeners:
+            address = ipaddress.ip_address(ip)
+            assert (getattr(address, "ipv4_mapped", None) or address).is_loopback, (name, ip, port)
+            if external_address_or_none is not None:
+                assert not can_connect(external_address_or_none, port), f"{name} answered on port {port}"
+        on_ray = _bench(tmp_path, "ray")  # runs on this head (already initialised: used as it is)
+        assert ray.is_initialized()
+    finally:
+        ray.shutdown()
+    assert on_ray == _bench(tmp_path, "local")
+    for _ in range(50):
+        if not _ray_processes():
+            break
+        time.sleep(0.2)
+    assert not _ray_processes(), "the head's processes outlived ray.shutdown()"
