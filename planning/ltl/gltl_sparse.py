@@ -1,43 +1,49 @@
-"""The GLTL product solved without building it: sparse environment matrices, dense specification steps.
+"""The GLTL product solved without building it: the environment's moves, dense specification steps.
 
 The product of an environment MDP and a GLTL specification MDP (Littman et
 al. 2017; dissertation 5.2; :mod:`.gltl`) moves from ``(s, i)`` under action
 ``a`` to ``(s', j)`` with probability ``P(s' | s, a) * P(j | i, letter(s))``.
 The two factors are applied one after the other, so a Bellman backup of
-every product state at once is, per action, one sparse ``N x N`` matrix
-(the environment's, :meth:`.labelled.CompiledDomain.transition_matrices`)
-times the ``N x M`` value table, then, for each letter, a dense ``M x M``
-specification step: ``Q_a[s, i] = sum_j P(j | i, letter(s)) (r_j + gamma
-(P_a V)[s, j])`` with ``r_j = 1`` when ``j`` accepts. No product state is
-ever a Python object.
+every product state at once is one small dense product of the value table
+with every letter's specification step side by side, then, per action, the
+environment's moves (:class:`LetterMoves`): a gather of the rows of each
+state's successor under its own letter in a deterministic environment, a
+sparse product otherwise. ``Q_a[s, i] = sum_j P(j | i, letter(s)) (r_j +
+gamma (P_a V)[s, j])`` with ``r_j = 1`` when ``j`` accepts. No product
+state is ever a Python object.
 
 :func:`solve_gltl` gives what the planning core's
 :class:`~groundplan.planning.planners.ValueIteration` gives on the
 :class:`~.gltl.GLTLProduct` domain (the reference path, ``plan_ltl(...,
 planner="vi")``): values over the product states reachable from the start
-(breadth first, one layer per matrix product), reward 1 on entering
+(:func:`reachable_states`, breadth first with each environment state's
+specification states as the bits of one integer), reward 1 on entering
 acceptance, and the greedy policy keeping the first action of a tie. It
 solves the specification's states in layers (:func:`spec_layers`: an
 obligation only moves on to later ones or stays), each after the layers it
 leads to, by value iteration from the upper bound 1, which in a layer of
-``F`` obligations ends within the sweeps its longest path needs; a layer
-still changing after ``vi_sweeps`` (a ``G`` obligation's values are
-geometric series that sweeps approach at the rate ``gamma * mu``) finishes
-by policy iteration, every policy evaluated exactly by a sparse LU solve of
-``(I - gamma P_pi) v = r`` (``scipy.sparse.linalg.splu``). Its values are
-the reference's within the reference's own tolerance, its actions the
-same; the Cleanup formulas plan in milliseconds (``groundplan bench ltl``).
+``F`` obligations ends within the sweeps its longest path needs. The
+sweeps run in single precision (half the memory traffic) to the stopping
+rule, then in double precision from there to it again. A layer still
+changing after ``vi_sweeps`` (a ``G`` obligation's values are geometric
+series that sweeps approach at the rate ``gamma * mu``) finishes by policy
+iteration, every policy evaluated exactly by a sparse LU solve of ``(I -
+gamma P_pi) v = r`` (``scipy.sparse.linalg.splu``). Its values are the
+reference's within the reference's own tolerance, its actions the same;
+the Cleanup formulas plan in milliseconds (``groundplan bench ltl``, which
+times the reference beside it).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 import numpy as np
 from scipy import sparse
 from scipy.sparse import csgraph
 from scipy.sparse.linalg import splu
-from threadpoolctl import threadpool_limits
+from threadpoolctl import ThreadpoolController
 
 from ..mdp import Action
 from .gltl import GLTLState, SpecificationMDP
@@ -46,6 +52,9 @@ from .labelled import CompiledDomain
 
 MAX_POLICY_ITERATIONS = 100
 """Policy iteration's bound per layer (it ends in a handful: each step improves the policy strictly)."""
+
+MASK_BITS = 64
+"""Specifications of up to this many states are searched with one machine word per environment state."""
 
 
 @dataclass
@@ -87,6 +96,12 @@ class SolutionActor:
         return self.solution.action(state)
 
 
+@cache
+def _blas() -> ThreadpoolController:
+    """The BLAS thread pools, found once (inspecting the loaded libraries takes about a millisecond)."""
+    return ThreadpoolController()
+
+
 def letter_groups(env: CompiledDomain, spec: SpecificationMDP) -> tuple[np.ndarray, list[tuple[slice, np.ndarray]]]:
     """The environment states ordered by letter, and for each letter its slice of that order with the
     specification's step ``P(j | i, letter)`` as a dense ``M x M`` matrix (terminal rows empty: never expanded)."""
@@ -104,17 +119,61 @@ def letter_groups(env: CompiledDomain, spec: SpecificationMDP) -> tuple[np.ndarr
     return order, groups
 
 
-def _reachable(moves: sparse.csr_matrix, groups, shape: tuple[int, int], start: tuple[int, int]) -> np.ndarray:
-    """``[s, i]`` (``s`` in letter order): product state ``(s, i)`` is reachable from ``start``."""
+def reachable_states(moves: sparse.csr_matrix, groups, m: int, start: tuple[int, int]) -> np.ndarray:
+    """``[s, i]`` (``s`` in letter order): product state ``(s, i)`` is reachable from ``start``; ``moves`` has
+    ``moves[s, s'] > 0`` where some action can move ``s`` to ``s'``.
+
+    Breadth first over the product: with at most :data:`MASK_BITS`
+    specification states, each environment state's reached ones are the bits
+    of one integer, a letter's step of a mask is an OR of table lookups by
+    byte, and a level moves every mask to its environment successors at
+    once; larger specifications step a boolean ``N x M`` table by matrix
+    products."""
+    n = moves.shape[0]
+    if m > MASK_BITS:
+        return _reachable_by_products(moves, groups, (n, m), start)
+    nbytes = (m + 7) // 8
+    bit = np.left_shift(np.uint64(1), np.arange(m, dtype=np.uint64))
+    values = np.arange(256)
+    tables = np.zeros((len(groups), nbytes, 256), dtype=np.uint64)  # [letter, byte, value]: the step's mask
+    letter = np.empty(n, dtype=np.intp)
+    for g, (rows, step) in enumerate(groups):
+        letter[rows] = g
+        after = np.bitwise_or.reduce(np.where(step > 0, bit[None, :], np.uint64(0)), axis=1)  # per state i
+        for i in range(m):
+            tables[g, i // 8] |= np.where(values >> (i % 8) & 1, after[i], np.uint64(0))
+    flat = tables.ravel()
+    base = [letter * (nbytes * 256) + b * 256 for b in range(nbytes)]  # each state's letter's table, by byte
+    shifts, low = [np.uint64(8 * b) for b in range(nbytes)], np.uint64(255)
+    into = moves.T.tocsr()  # into[s', s] > 0: s can move to s'
+    sources = into.indices.astype(np.intp)
+    has_source = np.diff(into.indptr) > 0
+    heads = into.indptr[:-1][has_source]
+    seen = np.zeros(n, dtype=np.uint64)
+    seen[start[0]] = bit[start[1]]
+    frontier, arrived = seen.copy(), np.zeros(n, dtype=np.uint64)
+    while frontier.any():
+        stepped = np.take(flat, base[0] + (frontier & low).astype(np.intp))
+        for b in range(1, nbytes):
+            stepped |= np.take(flat, base[b] + ((frontier >> shifts[b]) & low).astype(np.intp))
+        arrived[has_source] = np.bitwise_or.reduceat(np.take(stepped, sources), heads)
+        frontier = arrived & ~seen
+        seen |= frontier
+    return (seen[:, None] & bit[None, :]) != 0
+
+
+def _reachable_by_products(moves: sparse.csr_matrix, groups, shape: tuple[int, int],
+                           start: tuple[int, int]) -> np.ndarray:
+    """:func:`reachable_states` for any number of specification states: boolean tables stepped by products."""
     seen = np.zeros(shape, dtype=bool)
     seen[start] = True
     frontier = seen.copy()
-    back = moves.T.tocsr()
+    into = moves.T.tocsr()
     read = np.zeros(shape)
     while frontier.any():
         for rows, step in groups:
             read[rows] = frontier[rows].astype(np.float64) @ (step > 0)
-        frontier = ((back @ read) > 0) & ~seen
+        frontier = ((into @ read) > 0) & ~seen
         seen |= frontier
     return seen
 
@@ -163,93 +222,179 @@ def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start:
     order, groups = letter_groups(env, spec)
     rank = np.empty(n, dtype=np.int64)
     rank[order] = np.arange(n)
-    matrices = [matrix[order][:, order] for matrix in env.transition_matrices()]
-    k = len(matrices)
-    blocks = [(rows, step.T.copy(), sparse.vstack([matrix[rows] for matrix in matrices]).tocsr())
-              for rows, step in groups]
+    moves = LetterMoves(env.transition_matrices(), order, groups)
     terminal = np.zeros(m, dtype=bool)
     terminal[[spec.accept, spec.reject]] = True
-    reachable = _reachable(sum(matrices).tocsr(), groups, (n, m), (int(rank[start[0]]), start[1]))
+    reachable = reachable_states(moves.union, groups, m, (int(rank[start[0]]), start[1]))
     live = reachable & ~terminal[None, :]
     entering = np.where(np.arange(m) == spec.accept, 1.0, 0.0)[None, :]
     values = np.zeros((n, m))
     sweeps = backups = 0
-    with threadpool_limits(1):  # products this small run slower on several BLAS threads, much slower on busy cores
+    with _blas().limit(limits=1):  # products this small run slower on several BLAS threads, much slower on busy cores
         for layer in spec_layers(spec):
             if not live[:, layer].any():
                 continue
-            layer_sweeps = _solve_layer(blocks, matrices, layer, live, values, entering, gamma, epsilon, vi_sweeps)
+            layer_sweeps = _solve_layer(moves, [step for _, step in groups], layer, live, values, entering, gamma,
+                                        epsilon, vi_sweeps)
             sweeps += layer_sweeps
             backups += layer_sweeps * int(live[:, layer].sum())
-        q = np.empty((k, n, m))
-        target = entering + gamma * values
-        for rows, step_t, moves in blocks:
-            q[:, rows] = (moves @ (target @ step_t)).reshape(k, -1, m)
+        target = moves.per_letter(entering + gamma * values, [step.T for _, step in groups])
+        q = np.stack([moves.apply(a, target) for a in range(moves.k)])
     greedy = np.argmax(q >= q.max(axis=0) - 1e-12, axis=0)  # the first action within 1e-12 of the best
     greedy[~live] = -1
     return GLTLSolution(spec, reachable[rank], values[rank], greedy[rank], env.action_names, sweeps, backups)
 
 
-def _solve_layer(blocks, matrices, layer: np.ndarray, live: np.ndarray, values: np.ndarray, entering: np.ndarray,
-                 gamma: float, epsilon: float, vi_sweeps: int) -> int:
+class LetterMoves:
+    """The environment's moves over its states in letter order, applied to tables with one block per letter.
+
+    A table ``T`` of ``N * L`` rows (``L`` letters) holds at row ``t * L + g`` what state ``t`` is worth to
+    a state of letter ``g`` moving into it (each letter reads the specification its own way);
+    ``apply(a, T)[s] = sum_t P_a(s, t) T[t * L + letter(s)]``. In a deterministic environment (one
+    certain successor per state and action) that is a gather of rows, several times faster than a sparse
+    product.
+    """
+
+    def __init__(self, matrices: list[sparse.csr_matrix], order: np.ndarray, groups: list[tuple[slice, np.ndarray]]):
+        """``matrices``: ``P_a`` over the environment's own numbering; ``order``: its states in letter order."""
+        self.k, self.n, self.letters = len(matrices), len(order), len(groups)
+        rank = np.empty(self.n, dtype=np.intp)
+        rank[order] = np.arange(self.n)
+        self.matrices = []
+        for p in matrices:  # rows picked in order, columns renumbered: far faster than p[order][:, order]
+            rows = p[order]
+            self.matrices.append(sparse.csr_matrix((rows.data, rank[rows.indices], rows.indptr), shape=p.shape))
+        self.letter = np.empty(self.n, dtype=np.intp)
+        for g, (rows, _) in enumerate(groups):
+            self.letter[rows] = g
+        deterministic = all(np.all(np.diff(p.indptr) == 1) and np.all(p.data == 1.0) for p in self.matrices)
+        if deterministic:
+            successor = np.stack([p.indices for p in self.matrices])
+            self.index = successor * self.letters + self.letter
+            self.union = sparse.csr_matrix((np.ones(successor.size), (np.tile(np.arange(self.n), self.k),
+                                                                       successor.ravel())), shape=(self.n,) * 2)
+        else:
+            self.index = None
+            self.union = sum(self.matrices).tocsr()
+
+    def per_letter(self, table: np.ndarray, steps: list[np.ndarray]) -> np.ndarray:
+        """``table @ steps[g]`` for every letter ``g``, as the ``N * L``-row table :meth:`apply` reads."""
+        joined = table @ np.hstack(steps)
+        return joined.reshape(self.n * self.letters, -1)
+
+    def apply(self, a: int, table: np.ndarray) -> np.ndarray:
+        """``sum_t P_a(s, t) table[t * L + letter(s)]`` for every state ``s``."""
+        if self.index is not None:
+            return np.take(table, self.index[a], axis=0)  # np.take: a fraction of table[index]'s time
+        moved = (self.matrices[a] @ table.reshape(self.n, -1)).reshape(self.n, self.letters, -1)
+        return moved[np.arange(self.n), self.letter]
+
+    def outcomes(self, actions: np.ndarray, states: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every outcome of taking ``actions[x]`` in ``states[x]``, flattened: ``(x, t, p)`` arrays."""
+        if self.index is not None:
+            return np.arange(len(states)), self.index[actions, states] // self.letters, np.ones(len(states))
+        stacked = sparse.vstack(self.matrices).tocsr()
+        return _row_entries(stacked, actions * self.n + states)
+
+
+def _row_entries(matrix: sparse.csr_matrix, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The stored entries of ``matrix``'s ``rows`` (repeats allowed), flattened: ``(x, column, value)`` with
+    ``x`` the entry's position in ``rows``."""
+    start = matrix.indptr[rows]
+    count = matrix.indptr[rows + 1] - start
+    pair = np.repeat(np.arange(len(rows)), count)
+    entry = start[pair] + np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
+    return pair, matrix.indices[entry], matrix.data[entry]
+
+
+def _solve_layer(moves: LetterMoves, steps: list[np.ndarray], layer: np.ndarray, live: np.ndarray,
+                 values: np.ndarray, entering: np.ndarray, gamma: float, epsilon: float, vi_sweeps: int) -> int:
     """Solve the product states of spec states ``layer`` in place in ``values`` (later layers final); sweeps done.
 
     Within the layer ``Q_a[s, i] = fixed_a[s, i] + gamma sum_j S_l(s)[i, j] (P_a v)[s, j]`` over the layer's
-    ``c`` spec states, ``fixed_a`` what acceptance and the later layers give."""
-    k, n, c = len(matrices), values.shape[0], len(layer)
+    ``c`` spec states, ``fixed_a`` what acceptance and the later layers give. The sweeps run in single
+    precision (half the memory traffic) until the residual is below ``epsilon``, then in double precision
+    from there until it is again: the values are double precision value iteration's."""
     outside = entering + gamma * values
     outside[:, layer] = 0.0
-    parts = [(rows, gamma * step_t[layer][:, layer], _applier(moves),
-              (moves @ (outside @ step_t[:, layer])).reshape(k, -1, c))
-             for rows, step_t, moves in blocks]  # the discount folded into the layer's specification steps
+    backup = _LayerBackup(moves, outside, [step.T for step in steps], layer, gamma)
     here = live[:, layer]
-    q = np.empty((k, n, c))
-
-    def backup(v: np.ndarray) -> np.ndarray:
-        for rows, inner_t, apply, fixed in parts:
-            np.add(fixed, apply(v @ inner_t).reshape(k, -1, c), out=q[:, rows])
-        return q
-
-    v = here.astype(np.float64)  # the upper bound 1 on the layer's live states, as the reference starts
-    for sweep in range(1, vi_sweeps + 1):
-        new = np.where(here, backup(v).max(axis=0), 0.0)
-        residual = float(np.max(np.abs(new - v)))
+    masks = {np.float32: here.astype(np.float32), np.float64: here.astype(np.float64)}
+    v = masks[np.float32].copy()  # the upper bound 1 on the layer's live states, as the reference starts
+    sweep, precise = 0, False
+    while sweep < vi_sweeps:
+        sweep += 1
+        new = backup.best(v)
+        new *= masks[v.dtype.type]
+        change = np.subtract(new, v, out=v)  # the old values are not needed again
+        residual = max(float(change.max()), -float(change.min()))
         v = new
         if residual < epsilon:
-            values[:, layer] = v
-            return sweep
-    values[:, layer] = _policy_iteration(parts, matrices, here, backup, v)
+            if precise:
+                values[:, layer] = v
+                return sweep
+            v, precise = v.astype(np.float64), True
+    values[:, layer] = _policy_iteration(backup, here, v.astype(np.float64))
     return vi_sweeps
 
 
-def _applier(moves: sparse.csr_matrix):
-    """``x -> moves @ x``; where every row of ``moves`` is one certain successor (a deterministic
-    environment), the same as a gather of those rows, several times faster than the sparse product."""
-    if np.all(np.diff(moves.indptr) == 1) and np.all(moves.data == 1.0):
-        successor = moves.indices.copy()
-        return lambda x: np.take(x, successor, axis=0)  # np.take: a fraction of x[successor]'s time
-    return lambda x: moves @ x
+class _LayerBackup:
+    """A layer's Bellman backup in either precision: ``Q_a = fixed_a + P_a (v @ inner)`` per letter, with
+    the discount folded into the layer's specification steps ``inner[g] = gamma S_g^T`` (layer x layer)."""
+
+    def __init__(self, moves: LetterMoves, outside: np.ndarray, steps_t: list[np.ndarray], layer: np.ndarray,
+                 gamma: float):
+        self.moves = moves
+        exits = moves.per_letter(outside, [step_t[:, layer] for step_t in steps_t])
+        fixed = np.stack([moves.apply(a, exits) for a in range(moves.k)])
+        self.inner = [gamma * step_t[layer][:, layer] for step_t in steps_t]
+        joined = np.hstack(self.inner)
+        self.fixed = {np.float64: fixed, np.float32: fixed.astype(np.float32)}
+        self.joined = {np.float64: joined, np.float32: joined.astype(np.float32)}
+
+    def best(self, v: np.ndarray) -> np.ndarray:
+        """``max_a Q_a`` in ``v``'s precision, action by action (the running maximum stays in cache)."""
+        dtype, moves = v.dtype.type, self.moves
+        u, fixed = (v @ self.joined[dtype]).reshape(moves.n * moves.letters, -1), self.fixed[dtype]
+        out = moves.apply(0, u)
+        out += fixed[0]
+        for a in range(1, moves.k):
+            q = moves.apply(a, u)
+            q += fixed[a]
+            np.maximum(out, q, out=out)
+        return out
+
+    def q(self, v: np.ndarray) -> np.ndarray:
+        """``Q_a`` for every action (``k x N x c``), double precision."""
+        moves = self.moves
+        u = (v @ self.joined[np.float64]).reshape(moves.n * moves.letters, -1)
+        return self.fixed[np.float64] + np.stack([moves.apply(a, u) for a in range(moves.k)])
 
 
-def _policy_iteration(parts, matrices, here: np.ndarray, backup, v: np.ndarray) -> np.ndarray:
+def _policy_iteration(backup: _LayerBackup, here: np.ndarray, v: np.ndarray) -> np.ndarray:
     """A layer's values by policy iteration from the greedy policy of ``v``: each policy evaluated exactly by a
     sparse LU solve of ``(I - gamma P_pi) v = r`` on the layer's live states, improved where an action is better
     by more than 1e-12, until none is."""
-    k, (n, c) = len(matrices), here.shape
-    fixed = np.concatenate([part[3] for part in parts], axis=1).reshape(k, n * c)
-    # gamma P within the layer (the steps in ``parts`` carry the discount), Q_a's row a * n * c + x
-    stacked = sparse.vstack([sparse.vstack([sparse.kron(matrix[rows], sparse.csr_matrix(inner_t.T))
-                                            for rows, inner_t, _, _ in parts]) for matrix in matrices]).tocsr()
+    moves, (n, c) = backup.moves, here.shape
+    k = moves.k
+    weights = sparse.vstack([sparse.csr_matrix(inner.T) for inner in backup.inner]).tocsr()  # row g * c + i
     index = np.flatnonzero(here.ravel())  # product state (s, layer[i]) is x = s * c + i
+    position = np.full(n * c, -1)
+    position[index] = np.arange(len(index))
+    states, spec_states = np.divmod(index, c)
     live = here.ravel()
-    policy = np.argmax(backup(v), axis=0).ravel()
+    fixed = backup.fixed[np.float64].reshape(k, n * c)
+    policy = np.argmax(backup.q(v), axis=0).ravel()
     for _ in range(MAX_POLICY_ITERATIONS):
         chosen = policy[index]
-        system = sparse.identity(len(index), format="csc") - stacked[chosen * n * c + index][:, index].tocsc()
+        pair, successor, p = moves.outcomes(chosen, states)  # the environment's outcomes of the live states
+        outcome, j, w = _row_entries(weights, moves.letter[states[pair]] * c + spec_states[pair])  # spec steps
+        entries = (w * p[outcome], (pair[outcome], position[successor[outcome] * c + j]))
+        system = sparse.identity(len(index), format="csc") - sparse.csc_matrix(entries, shape=(len(index),) * 2)
         flat = np.zeros(n * c)
         flat[index] = splu(system).solve(fixed[chosen, index])
         v = flat.reshape(n, c)
-        q = backup(v).reshape(k, n * c)
+        q = backup.q(v).reshape(k, n * c)
         better = live & (q.max(axis=0) > q[policy, np.arange(n * c)] + 1e-12)
         if not better.any():
             break

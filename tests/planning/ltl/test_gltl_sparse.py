@@ -5,7 +5,8 @@ import pytest
 
 from groundplan.planning.ltl import plan_ltl
 from groundplan.planning.ltl.gltl import GLTLProduct, SpecificationMDP, SpecificationTask
-from groundplan.planning.ltl.gltl_sparse import solve_gltl, spec_layers
+from groundplan.planning.ltl.gltl_sparse import (LetterMoves, _reachable_by_products, letter_groups, reachable_states,
+                                               solve_gltl, spec_layers)
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.scenarios import labelled_scenario
 from groundplan.planning.mdp import Problem
@@ -88,6 +89,41 @@ def test_a_noisy_environment_takes_the_sparse_product_and_matches_the_reference(
     problem = Problem(GLTLProduct(env, spec), SpecificationTask(spec), (0, 0), 0.99)
     reference = ValueIteration().plan(problem)
     solution = solve_gltl(env, spec, 0.99)
+    states = [(int(s), int(i)) for s, i in zip(*np.nonzero(solution.reachable))]
+    np.testing.assert_allclose([solution.value(x) for x in states], [reference.value(x) for x in states],
+                               rtol=0, atol=REFERENCE_TOLERANCE)
+    live = [x for x in states if not problem.is_terminal(x)]
+    assert [solution.action(x) for x in live] == [reference.action(x) for x in live]
+
+
+@pytest.mark.parametrize("text", ["F & B F C", "& F B G ! R",
+                                  pytest.param("F & B F & C F & B F C", marks=pytest.mark.slow)])
+def test_the_bit_mask_search_reaches_exactly_the_reference_states(cleanup, text):
+    """The reachable product states are the reference planner's own breadth-first search's, and the boolean-table
+    search (any number of specification states) finds the same."""
+    env = cleanup.compiled()
+    spec = SpecificationMDP(parse_formula(text, cleanup.propositions), 0.99)
+    problem = Problem(GLTLProduct(env, spec), SpecificationTask(spec), (0, 0), 0.99)
+    states, _ = ValueIteration()._reachable(problem)
+    solution = solve_gltl(env, spec, 0.99)
+    assert {(int(s), int(i)) for s, i in zip(*np.nonzero(solution.reachable))} == set(states)
+    order, groups = letter_groups(env, spec)
+    moves = LetterMoves(env.transition_matrices(), order, groups)
+    start = (int(np.flatnonzero(order == 0)[0]), 0)
+    np.testing.assert_array_equal(reachable_states(moves.union, groups, len(spec), start),
+                                  _reachable_by_products(moves.union, groups, (len(env), len(spec)), start))
+
+
+@pytest.mark.slow
+def test_the_patrol_formula_matches_the_reference_on_every_live_state(cleanup):
+    """The largest Cleanup specification (17 states, a layer of 8): the single-precision sweeps and the double
+    precision ones after them give the reference's values and actions."""
+    env = cleanup.compiled()
+    spec = SpecificationMDP(parse_formula("F & B F & C F & B F C", cleanup.propositions), 0.99)
+    problem = Problem(GLTLProduct(env, spec), SpecificationTask(spec), (0, 0), 0.99)
+    reference = ValueIteration().plan(problem)
+    solution = solve_gltl(env, spec, 0.99)
+    assert max(len(layer) for layer in spec_layers(spec)) == 8
     states = [(int(s), int(i)) for s, i in zip(*np.nonzero(solution.reachable))]
     np.testing.assert_allclose([solution.value(x) for x in states], [reference.value(x) for x in states],
                                rtol=0, atol=REFERENCE_TOLERANCE)
