@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from contextlib import closing
 from pathlib import Path
 from typing import Optional
 
@@ -14,7 +15,8 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
-from .options import output_file_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option,
+                      workers_option)
 from .robot_bench import _write_json
 
 CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
@@ -54,6 +56,23 @@ def summarise(condition: str, episodes: list) -> dict:
         "sim_s_median": float(np.median([e.sim_s for e in episodes])),
         "realtime_factor_median": float(np.median([e.realtime_factor for e in episodes])),
     }
+
+
+_WORKER_SCENARIO: list = []
+
+
+def table_episode(job: tuple[str, float, int, int]):
+    """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) at Baxter's table, the
+    scenario loaded once per worker."""
+    from ..systems.scenario import load_scenario
+    from ..systems.station import build_station
+    from ..systems.table_episode import run_table_episode
+
+    condition, mu, seed, blocks = job
+    if not _WORKER_SCENARIO:
+        _WORKER_SCENARIO.append(load_scenario("baxter-table"))
+    return run_table_episode(build_station(_WORKER_SCENARIO[0], seed=seed), condition_spec(condition, mu), seed=seed,
+                             blocks=blocks, max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
 
 
 def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
@@ -98,6 +117,8 @@ def bench_baxter(
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, help="Paced 10 Hz test length (0: skip)."),
     quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
                                                        "scenes, a 5 s paced test."),
+    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
 ) -> None:
     """Baxter bins blocks a person puts down, under "all blocks", "all but red" and GLTL "all but red".
@@ -106,11 +127,12 @@ def bench_baxter(
     down one at a time at random spots and times; it ends when the last one
     is off the table. Counts come from the blocks' true poses. The tag test
     scans seeded scenes from the scan pose; the paced test runs the station
-    at wall-clock rate with 10 Hz arm commands.
+    at wall-clock rate with 10 Hz arm commands. Episodes run --workers at
+    a time (--backend, --address); Ctrl-C writes the episodes that finished
+    to --json, marked interrupted (exit 1).
     """
+    from ..sweep import run_sweep
     from ..systems.scenario import load_scenario
-    from ..systems.station import build_station
-    from ..systems.table_episode import run_table_episode
     from ..systems.tabletop_detection_bench import measure_detection_accuracy
 
     chosen = [c.strip() for c in conditions.split(",") if c.strip()]
@@ -119,26 +141,43 @@ def bench_baxter(
         fail(f"--conditions: {', '.join(unknown)} unknown (choose from {', '.join(CONDITIONS)})", 2)
     if not 0.0 < mu < 1.0:
         fail(f"--gltl-mu must lie in (0, 1), got {mu}", 2)
+    check_sweep(backend, address)
     if quick:
         episodes, blocks, chosen, placements, rate_seconds = 1, 2, ["all_but_red"], 10, 5.0
     origin = provenance({"episodes": list(range(episodes))})
     scenario = load_scenario("baxter-table")
-    rows, result = [], {"scenario": scenario.name, "blocks_per_episode": blocks}
+    _WORKER_SCENARIO[:] = [scenario]  # in this process (workers 1): the scenario already loaded
+    result = {"scenario": scenario.name, "blocks_per_episode": blocks, "workers": workers, "backend": backend,
+              "address": address, "interrupted": False}
+    jobs = [(condition, mu, seed, blocks) for condition in chosen for seed in range(episodes)]
+    done: dict[int, object] = {}
     with Progress(console=console, transient=True) as progress:
+        tasks = {condition: progress.add_task(condition, total=episodes) for condition in chosen}
+        try:
+            with backend_errors(), closing(run_sweep(table_episode, jobs, workers, backend, address)) as finished:
+                for index, episode in finished:
+                    done[index] = episode
+                    condition, _, seed, _ = jobs[index]
+                    binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
+                    progress.console.print(
+                        f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
+                        f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
+                        f"{ {c: episode.count(c) for c in binned} }")
+                    progress.advance(tasks[condition])
+        except KeyboardInterrupt:
+            result["interrupted"] = True
+        rows = []
         for condition in chosen:
-            task = progress.add_task(condition, total=episodes)
-            spec, runs = condition_spec(condition, mu), []
-            for seed in range(episodes):
-                episode = run_table_episode(build_station(scenario, seed=seed), spec, seed=seed, blocks=blocks,
-                                            max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
-                runs.append(episode)
-                binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
-                progress.console.print(
-                    f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
-                    f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
-                    f"{ {c: episode.count(c) for c in binned} }")
-                progress.advance(task)
-            rows.append(summarise(condition, runs))
+            mine = sorted(k for k in done if jobs[k][0] == condition)
+            if mine:
+                rows.append({**summarise(condition, [done[k] for k in mine]), "seeds": [jobs[k][2] for k in mine]})
+        if result["interrupted"]:
+            _print_conditions(rows, blocks)
+            result["conditions"] = rows
+            console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished (no tag "
+                          "or paced test)")
+            _write_json(json_path, result, origin)
+            raise typer.Exit(1)
         if placements:
             tags = progress.add_task("tag detection", total=placements)
             accuracy = measure_detection_accuracy(scenario.world_data, placements, seed=0,
