@@ -119,9 +119,10 @@ def letter_groups(env: CompiledDomain, spec: SpecificationMDP) -> tuple[np.ndarr
     return order, groups
 
 
-def reachable_states(moves: sparse.csr_matrix, groups, m: int, start: tuple[int, int]) -> np.ndarray:
-    """``[s, i]`` (``s`` in letter order): product state ``(s, i)`` is reachable from ``start``; ``moves`` has
-    ``moves[s, s'] > 0`` where some action can move ``s`` to ``s'``.
+def reachable_states(moves: sparse.csr_matrix, groups, m: int, start: tuple[int | slice, int]) -> np.ndarray:
+    """``[s, i]`` (``s`` in letter order): product state ``(s, i)`` is reachable from ``start`` (``s`` a
+    slice: from each of those states); ``moves`` has ``moves[s, s'] > 0`` where some action can move ``s`` to
+    ``s'``.
 
     Breadth first over the product: with at most :data:`MASK_BITS`
     specification states, each environment state's reached ones are the bits
@@ -163,7 +164,7 @@ def reachable_states(moves: sparse.csr_matrix, groups, m: int, start: tuple[int,
 
 
 def _reachable_by_products(moves: sparse.csr_matrix, groups, shape: tuple[int, int],
-                           start: tuple[int, int]) -> np.ndarray:
+                           start: tuple[int | slice, int]) -> np.ndarray:
     """:func:`reachable_states` for any number of specification states: boolean tables stepped by products."""
     seen = np.zeros(shape, dtype=bool)
     seen[start] = True
@@ -206,9 +207,11 @@ def spec_layers(spec: SpecificationMDP) -> list[np.ndarray]:
     return [members[bounds[c]:bounds[c + 1]] for c in order]
 
 
-def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start: GLTLState = (0, 0),
+def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start: GLTLState | None = (0, 0),
                epsilon: float = 1e-6, vi_sweeps: int = 64) -> GLTLSolution:
-    """Values and the greedy policy on the product over the states reachable from ``start``, layer by layer.
+    """Values and the greedy policy on the product over the states reachable from ``start``, layer by layer
+    (``None``: from every environment state with the specification at its start, where a standing
+    instruction may be issued again).
 
     The layers are :func:`spec_layers`, solved sinks first, so the values a
     layer reads from later ones are final. In a layer, synchronous sweeps
@@ -225,7 +228,8 @@ def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start:
     moves = LetterMoves(env.transition_matrices(), order, groups)
     terminal = np.zeros(m, dtype=bool)
     terminal[[spec.accept, spec.reject]] = True
-    reachable = reachable_states(moves.union, groups, m, (int(rank[start[0]]), start[1]))
+    first = (slice(None), 0) if start is None else (int(rank[start[0]]), start[1])
+    reachable = reachable_states(moves.union, groups, m, first)
     live = reachable & ~terminal[None, :]
     entering = np.where(np.arange(m) == spec.accept, 1.0, 0.0)[None, :]
     values = np.zeros((n, m))

@@ -6,11 +6,13 @@ open and takes the scenario's idle action while it is met. Under the exact
 semantics the DFA keeps reading the trace, so a new block reopens the task.
 Under GLTL a specification that ended (its operators expired, accepting or
 rejecting) is issued again from the formula, as a person repeating the
-instruction would (dissertation 5.3.2).
+instruction would (dissertation 5.3.2); its product is solved once, from
+every environment state, by the sparse GLTL solver (:mod:`.gltl_sparse`).
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Callable
 
@@ -21,6 +23,7 @@ from ..planners import PlanningFailure, ValueIteration
 from .automaton import translate
 from .formula import Formula
 from .gltl import GLTLProduct, SpecificationMDP, SpecificationTask
+from .gltl_sparse import GLTLSolution, solve_gltl
 from .labelled import LabelledScenario
 from .planner import EXACT, GLTL, parse_formula
 from .product import AutomatonTask, ProductDomain
@@ -28,19 +31,23 @@ from .product import AutomatonTask, ProductDomain
 
 @dataclass
 class StandingPolicy:
-    """A solved product and how its task state follows the environment."""
+    """A solved product and how its task state follows the environment.
+
+    ``planner`` is the exact semantics' value iteration (it solves states met later as they come);
+    GLTL's product is solved once, in ``solved_s``."""
 
     scenario: LabelledScenario
     formula: Formula
     semantics: str
     problem: Problem
     policy: object
-    planner: ValueIteration
+    planner: ValueIteration | None = None
+    solved_s: float = 0.0
 
     @property
     def planning_s(self) -> float:
         """Wall time spent planning so far: the first solve and every state solved on the way."""
-        return self.planner.stats.wall_s
+        return self.solved_s + (self.planner.stats.wall_s if self.planner is not None else 0.0)
 
     def first_task_state(self, env_state: int) -> int:
         """The task state on starting in ``env_state``."""
@@ -81,11 +88,31 @@ def solve_standing(scenario: LabelledScenario, formula: Formula | str, semantics
     elif semantics == GLTL:
         spec = SpecificationMDP(formula, mu)
         problem = Problem(GLTLProduct(env, spec), SpecificationTask(spec), (0, 0), gamma)
+        t0 = time.perf_counter()
+        solution = solve_gltl(env, spec, gamma, start=None)
+        if not solution.accepts:
+            raise PlanningFailure(f"goal unreachable: no product state reachable from the start satisfies {problem.task}")
+        return StandingPolicy(scenario, formula, semantics, problem, _SolutionPolicy(solution),
+                              solved_s=time.perf_counter() - t0)
     else:
         raise ValueError(f"unknown semantics {semantics!r}: choose {EXACT!r} or {GLTL!r}")
     planner = ValueIteration()
     policy = planner.plan(problem)
     return StandingPolicy(scenario, formula, semantics, problem, policy, planner)
+
+
+class _SolutionPolicy:
+    """A GLTL solution's greedy actions as a policy (a terminal or unreachable state has none: the standing
+    task idles there)."""
+
+    def __init__(self, solution: GLTLSolution):
+        self.solution = solution
+
+    def action(self, state: tuple[int, int]) -> Action:
+        action = self.solution.action(state)
+        if action is None:
+            raise PlanningFailure(f"the GLTL product state {state} has no action")
+        return action
 
 
 def run_standing(standing: StandingPolicy, rng: np.random.Generator, max_steps: int,

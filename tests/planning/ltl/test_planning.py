@@ -9,6 +9,8 @@ from groundplan.planning.domains.cleanup_4room import EXAMPLE_FORMULAS
 from groundplan.planning.domains.pick_place_experiment import all_but_red_experiment
 from groundplan.planning.ltl import FormulaError, plan_ltl
 from groundplan.planning.ltl.scenarios import labelled_scenario
+from groundplan.planning.ltl.standing import StandingPolicy, run_standing, solve_standing
+from groundplan.planning.planners import ValueIteration
 
 
 @pytest.fixture(scope="module")
@@ -61,6 +63,29 @@ def test_exact_ltl_never_bins_red_but_gltl_does():
     assert exact.binned["red"] == 0 and exact.non_red_binned_all
     assert gltl.binned["red"] > 0 and gltl.first_red_binned is not None
     assert exact.planning_s < 1.0
+
+
+def test_standing_gltl_takes_the_actions_of_value_iteration_on_the_product():
+    """The standing GLTL policy (the sparse solver, from every state) acts as value iteration on the product does,
+    in every product state reachable from the start, and a seeded run of each bins the same blocks."""
+    import numpy as np
+
+    from groundplan.planning.domains import pick_place
+
+    scenario = pick_place.labelled_scenario()
+    sparse = solve_standing(scenario, pick_place.ALL_BUT_RED, "gltl")
+    planner = ValueIteration()
+    reference = StandingPolicy(scenario, sparse.formula, "gltl", sparse.problem, planner.plan(sparse.problem), planner)
+    states, _ = planner._reachable(sparse.problem)
+    live = [x for x in states if not sparse.problem.is_terminal(x)]
+    assert len(live) > len(scenario.compiled())
+    assert [sparse.act(*x) for x in live] == [reference.act(*x) for x in live]
+    runs = []
+    for policy in (sparse, reference):
+        trace = []
+        run_standing(policy, np.random.default_rng(4), 400, lambda before, action, after: trace.append(action) and False)
+        runs.append(trace)
+    assert runs[0] == runs[1] and "bin" in runs[0]
 
 
 def test_cli_plan_ltl_prints_plan_trace_and_verdict():
