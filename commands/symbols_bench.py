@@ -13,6 +13,7 @@ Drake station for the larger one), the wall time of every stage, and plots
 from __future__ import annotations
 
 import time
+from contextlib import closing
 from pathlib import Path
 from typing import Optional
 
@@ -24,7 +25,8 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
-from .options import output_dir_option, output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_dir_option,
+                      output_file_option, seed_option, workers_option)
 from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
                       progress_bar, record_set, robot_or_exit, start_of, write_commands, read_commands)
 
@@ -41,14 +43,36 @@ def drake_run(scenario, spec, seed: int, localisation_errors: Optional[list] = N
     return tuple(float(v) for v in report.trajectory[-1][1:4]), report
 
 
+class MapsInterrupted(KeyboardInterrupt):
+    """Ctrl-C during the Drake runs of :func:`evaluate_on_maps`: ``result`` is over the runs that finished."""
+
+    def __init__(self, result: dict):
+        super().__init__("interrupted")
+        self.result = result
+
+
+def symbol_drake_job(job: tuple) -> tuple:
+    """A sweep's unit of work: one symbol sequence run in the Drake station of the corridor scenario named (loaded
+    in the worker: a scenario does not pickle); (final pose, report, the localiser's errors)."""
+    world, robot, spec, seed = job
+    errors: list = []
+    end, report = drake_run(corridor_scenarios(world, robot)[0], spec, seed, errors)
+    return end, report, errors
+
+
 def localiser_errors(station, context) -> list[float]:
     """The localiser's position error at every scan of a run (none for a robot without one)."""
     systems = {s.get_name(): s for s in station.diagram.GetSystems()}
     return [float(e) for e in systems["localiser"].errors(context)] if "localiser" in systems else []
 
 
-def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, robot: str = "turtlebot") -> dict:
-    """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs."""
+def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, robot: str = "turtlebot",
+                     workers: int = 1, backend: str = "local", address: Optional[str] = None) -> dict:
+    """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs
+    (``workers`` at a time, on ``backend``: :func:`groundplan.sweep.run_sweep`). Ctrl-C during the Drake runs
+    raises :class:`MapsInterrupted` with the result over those that finished."""
+    from ..sweep import run_sweep
+
     from ..robots import robot_module
     from ..symbols.evaluation import map_success, success_table, unseen_phrasing_accuracy
     from ..symbols.evaluation import MapRun
@@ -63,25 +87,39 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, r
               "map_success_rate": table["success_rate"], "map_per_world": table["per_world"],
               "map_per_behaviour": table["per_behaviour"], "runs": len(runs)}
     limit = len(runs) if drake is None else min(drake, len(runs))
-    drake_runs, errors = [], []
+    drake_runs, errors, interrupted = [], [], False
     if limit:
         by_name = {s.name: s for s in scenarios}
         wall0, sim_total, wall_total = time.perf_counter(), 0.0, 0.0
+        placed: list = [None] * limit
+        jobs, where, specs = [], [], {}
+        for k, run in enumerate(runs[:limit]):
+            spec = specs[k] = model.ground(run.command).spec
+            if spec.symbols:
+                jobs.append((run.world, robot, spec, seed))
+                where.append(k)
+            else:
+                placed[k] = MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
+                                   False, None, "no symbol")
+        found: dict[int, list] = {}
         with progress_bar("Drake station runs", limit) as advance:
-            for run in runs[:limit]:
-                scenario = by_name[run.world]
-                spec = model.ground(run.command).spec
-                if not spec.symbols:
-                    drake_runs.append(MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
-                                             False, None, "no symbol"))
-                    advance()
-                    continue
-                end, report = drake_run(scenario, spec, seed, errors)
-                sim_total, wall_total = sim_total + report.sim_s, wall_total + report.wall_s
-                ok = scenario.behaviours[run.behaviour].region().holds(*end)
-                drake_runs.append(MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
-                                         ok, end, report.reason))
+            for _ in range(limit - len(jobs)):
                 advance()
+            try:
+                with backend_errors(), closing(run_sweep(symbol_drake_job, jobs, workers, backend, address)) as done:
+                    for index, (end, report, scan_errors) in done:
+                        k, run = where[index], runs[where[index]]
+                        found[k] = scan_errors
+                        sim_total, wall_total = sim_total + report.sim_s, wall_total + report.wall_s
+                        ok = by_name[run.world].behaviours[run.behaviour].region().holds(*end)
+                        placed[k] = MapRun(run.world, run.behaviour, run.command, specs[k].symbols,
+                                           run.translated_right, ok, end, report.reason)
+                        advance()
+            except KeyboardInterrupt:
+                interrupted = True
+        drake_runs = [r for r in placed if r is not None]
+        errors = [e for k in sorted(found) for e in found[k]]
+        limit = len(drake_runs)
         drake_table = success_table(drake_runs)
         result.update({"drake_runs": limit, "drake_success_rate": drake_table["success_rate"],
                        "drake_per_world": drake_table["per_world"], "drake_per_behaviour": drake_table["per_behaviour"],
@@ -109,6 +147,9 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, r
     for r in (drake_runs or runs):
         if not r.success:
             console.print(f"  failed: {r.world} {r.behaviour} {r.command!r} -> {' '.join(r.symbols)}: {r.reason}")
+    if interrupted:
+        result["interrupted"] = True
+        raise MapsInterrupted(result)
     return result
 
 
@@ -120,6 +161,8 @@ def eval_symbols(
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
     seed: int = seed_option(0),
+    workers: int = workers_option(1, help="Drake runs at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
 ) -> None:
     """Each command in each world from its start; success when the behaviour's ground truth holds at the end.
@@ -128,7 +171,8 @@ def eval_symbols(
     for the first --drake pairs (all by default), executed by the real Drake
     station: the robot (the Turtlebot with its LIDAR and overhead camera, or
     the Movo localising itself by ICP on its LIDAR), the symbol planner and
-    OMPL + ruckig navigation. Exit 1 if no run succeeds.
+    OMPL + ruckig navigation. Exit 1 if no run succeeds; Ctrl-C writes the runs that finished to --json,
+    marked interrupted (exit 1).
     """
     import torch
 
@@ -136,6 +180,7 @@ def eval_symbols(
     from ..symbols.model import load_symbol_model
 
     torch.set_num_threads(1)
+    check_sweep(backend, address)
     try:
         model = load_symbol_model(model_path)
     except ModelFileError as err:
@@ -143,11 +188,17 @@ def eval_symbols(
     robot_or_exit(robot)
     pairs = read_commands(commands)
     scenarios = corridor_scenarios(worlds, robot)
-    result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot)
+    try:
+        result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot, workers, backend, address)
+    except MapsInterrupted as stop:
+        result = stop.result
+    result.setdefault("interrupted", False)
     if json_path is not None:
         write_json(json_path, result, {"seed": seed})
         console.print(f"wrote {json_path}")
-    if result["success_rate"] == 0:
+    if result["interrupted"]:
+        console.print(f"[yellow]interrupted[/yellow]: {result['drake_runs']} Drake runs finished")
+    if result["interrupted"] or result["success_rate"] == 0:
         raise typer.Exit(1)
 
 
@@ -200,6 +251,8 @@ def bench_symbols(
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, metavar="S",
                                        help="Sim seconds of the paced rate test (movo; 0: skip)."),
     seed: int = seed_option(0),
+    workers: int = workers_option(1, help="Drake runs at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
 ) -> None:
     """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots.
@@ -208,6 +261,9 @@ def bench_symbols(
     default), its Drake runs localised by ICP (localisation_error_m_median),
     and a paced rate test of its diagram (twist 45 Hz, LIDAR 15 Hz;
     --rate-seconds, jitter and rate_test.deadline_misses in the JSON).
+    The Drake runs go --workers at a time (--backend, --address); Ctrl-C
+    writes the sets that finished (and the Drake runs so far) to --json,
+    marked interrupted (exit 1).
     """
     import shutil
 
@@ -222,6 +278,7 @@ def bench_symbols(
     from ..symbols.segmentation import ruptures_f1
 
     profile = robot_or_exit(robot)
+    check_sweep(backend, address)
     torch.set_num_threads(1)
     training, unseen = corridor_scenarios(TRAINING_WORLDS, robot), corridor_scenarios(UNSEEN_WORLDS, robot)
     if out == DEFAULT_OUT and robot != "turtlebot":
@@ -233,39 +290,51 @@ def bench_symbols(
     except ValueError:
         fail(f"--sizes {sizes!r}: give comma-separated whole numbers", 2)
     results = {}
-    for n in counts:
-        folder = out / f"demos{n}"
-        shutil.rmtree(folder, ignore_errors=True)
-        t0 = time.perf_counter()
-        record_set(training, 0, folder, seed, count=n, robot=robot)
-        record_s = time.perf_counter() - t0
-        demos = load_demos(folder)
-        t0 = time.perf_counter()
-        with console.status(f"training on {n} demonstrations") as status:
-            model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
-                                               on_stage=status.update)
-        train_s = time.perf_counter() - t0
-        save_symbol_model(model, out / f"model{n}.pt", str(folder))
-        console.rule(f"{n} demonstrations")
-        entry = describe_training(demos, model, report, PUBLISHED_SYMBOLS.get(robot))
-        entry.update({"record_s": record_s, "pipeline_s": train_s, "ruptures_f1": ruptures_f1(demos)})
-        console.print(f"change-point baseline (ruptures, binary segmentation, L2): boundary F1 {entry['ruptures_f1']:.3f}")
-        t0 = time.perf_counter()
-        with progress_bar(f"translation {runs} x {folds}-fold", runs * folds) as advance:
-            cv = cross_validate_translation([d.instruction for d in demos], report.sequences, folds, runs, seed=seed,
-                                            on_fold=advance)
-        entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
-                      "cross_validation_s": time.perf_counter() - t0})
-        console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published "
-                      f"{PUBLISHED_TRANSLATION.get(robot, '-')})")
-        largest = n == max(counts)
-        entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot)
-        plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
-        for scenario in unseen:
-            poses, fires = symbol_regions(model, scenario.world_data.corridor_map)
-            plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
-                         start_of(scenario))
-        results[str(n)] = entry
+    try:
+        for n in counts:
+            folder = out / f"demos{n}"
+            shutil.rmtree(folder, ignore_errors=True)
+            t0 = time.perf_counter()
+            record_set(training, 0, folder, seed, count=n, robot=robot)
+            record_s = time.perf_counter() - t0
+            demos = load_demos(folder)
+            t0 = time.perf_counter()
+            with console.status(f"training on {n} demonstrations") as status:
+                model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
+                                                   on_stage=status.update)
+            train_s = time.perf_counter() - t0
+            save_symbol_model(model, out / f"model{n}.pt", str(folder))
+            console.rule(f"{n} demonstrations")
+            entry = describe_training(demos, model, report, PUBLISHED_SYMBOLS.get(robot))
+            entry.update({"record_s": record_s, "pipeline_s": train_s, "ruptures_f1": ruptures_f1(demos)})
+            console.print("change-point baseline (ruptures, binary segmentation, L2): boundary F1 "
+                          f"{entry['ruptures_f1']:.3f}")
+            t0 = time.perf_counter()
+            with progress_bar(f"translation {runs} x {folds}-fold", runs * folds) as advance:
+                cv = cross_validate_translation([d.instruction for d in demos], report.sequences, folds, runs,
+                                                seed=seed, on_fold=advance)
+            entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
+                          "cross_validation_s": time.perf_counter() - t0})
+            console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published "
+                          f"{PUBLISHED_TRANSLATION.get(robot, '-')})")
+            largest = n == max(counts)
+            entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot,
+                                                    workers, backend, address)
+            plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
+            for scenario in unseen:
+                poses, fires = symbol_regions(model, scenario.world_data.corridor_map)
+                plot_regions(scenario.world_data.corridor_map, poses, fires, out / f"regions{n}_{scenario.name}.png",
+                             start_of(scenario))
+            results[str(n)] = entry
+    except KeyboardInterrupt as stop:
+        if isinstance(stop, MapsInterrupted):
+            results[str(n)] = {**entry, "unseen_maps": stop.result}
+        console.print(f"[yellow]interrupted[/yellow] in the set of {n} demonstrations; {len(results)} of "
+                      f"{len(counts)} sets kept")
+        if json_path is not None:
+            write_json(json_path, {"robot": robot, "sizes": results, "interrupted": True}, {"seed": seed})
+            console.print(f"wrote {json_path}")
+        raise typer.Exit(1) from None
     kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed, profile)
     table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
                   "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
@@ -277,7 +346,7 @@ def bench_symbols(
                       f"{u['drake_success_rate']:.1%}" if "drake_success_rate" in u else "-", f"{e['pipeline_s']:.0f}")
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
-    payload = {"robot": robot, "sizes": results, "kernels": kernels}
+    payload = {"robot": robot, "sizes": results, "kernels": kernels, "interrupted": False}
     if robot != "turtlebot" and rate_seconds > 0:
         payload["rate_test"] = symbol_rate_test(unseen[0], model, pairs, rate_seconds, seed)
     if json_path is not None:
