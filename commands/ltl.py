@@ -77,19 +77,21 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
 
 
 def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: int, planner: str = "auto"):
-    """Median planning time over ``repeats`` cold runs (the automaton and progression caches cleared)."""
+    """Median planning wall and CPU time over ``repeats`` cold runs (the automaton and progression caches
+    cleared), and the last run's result."""
     from ..planning.ltl import plan_ltl
     from ..planning.ltl.automaton import translate
     from ..planning.ltl.progression import geometric_progress, progress
 
-    times, result = [], None
+    times, cpu, result = [], [], None
     for _ in range(repeats):
         translate.cache_clear()
         geometric_progress.cache_clear()
         progress.cache_clear()
         result = plan_ltl(scenario, formula, semantics=semantics, mu=mu, planner=planner)
         times.append(result.planning_s)
-    return statistics.median(times), result
+        cpu.append(result.planning_cpu_s)
+    return statistics.median(times), statistics.median(cpu), result
 
 
 def bench_ltl(
@@ -123,36 +125,42 @@ def bench_ltl(
     with Progress(console=err_console, transient=True) as progress:
         task = progress.add_task("formulas", total=len(EXAMPLE_FORMULAS))
         for pattern, formula in EXAMPLE_FORMULAS:
-            exact_s, exact = _time_formula(cleanup, formula, "exact", mu, repeats)
-            gltl_s, gltl = _time_formula(cleanup, formula, "gltl", mu, gltl_repeats)
-            reference_s, reference = _time_formula(cleanup, formula, "gltl", mu, 1, planner="vi")
+            exact_s, exact_cpu, exact = _time_formula(cleanup, formula, "exact", mu, repeats)
+            gltl_s, gltl_cpu, gltl = _time_formula(cleanup, formula, "gltl", mu, gltl_repeats)
+            reference_s, reference_cpu, reference = _time_formula(cleanup, formula, "gltl", mu, 1, planner="vi")
             rows.append(dict(pattern=pattern, formula=formula, infix=str(exact.formula),
-                             exact_ms=exact_s * 1e3, exact_steps=len(exact.actions) if exact.found else None,
+                             exact_ms=exact_s * 1e3, exact_cpu_ms=exact_cpu * 1e3,
+                             exact_steps=len(exact.actions) if exact.found else None,
                              exact_satisfied=exact.satisfied, exact_message=exact.message,
-                             gltl_ms=gltl_s * 1e3, gltl_steps=len(gltl.actions) if gltl.found else None,
+                             gltl_ms=gltl_s * 1e3, gltl_cpu_ms=gltl_cpu * 1e3,
+                             gltl_steps=len(gltl.actions) if gltl.found else None,
                              gltl_satisfied=gltl.satisfied, gltl_reference_ms=reference_s * 1e3,
+                             gltl_reference_cpu_ms=reference_cpu * 1e3,
                              gltl_reference_same_actions=reference.actions == gltl.actions))
             progress.advance(task)
     table = Table(title=f"cleanup-4room: planning time (environment of {len(cleanup.compiled()):,} states "
                         f"compiled once in {_ms(compile_s)})", title_justify="left", box=box.SIMPLE_HEAD)
     for name, justify in (("pattern", "left"), ("formula", "left"), ("exact\nmedian", "right"),
                           ("exact\nsteps", "right"), ("sat", "center"), (f"GLTL mu={mu:g}\nmedian", "right"),
-                          ("GLTL\nsteps", "right"), ("sat ", "center"), ("GLTL reference\n(generic VI)", "right"),
+                          ("GLTL\nCPU", "right"), ("GLTL\nsteps", "right"), ("sat ", "center"),
+                          ("GLTL reference\n(generic VI)", "right"), ("reference\n/ GLTL", "right"),
                           ("same\nplan", "center")):
         table.add_column(name, justify=justify, no_wrap=True)
     for r in rows:
         exact_steps = "unsat" if r["exact_steps"] is None else str(r["exact_steps"])
         gltl_steps = "unsat" if r["gltl_steps"] is None else str(r["gltl_steps"])
+        ratio = r["gltl_reference_ms"] / r["gltl_ms"] if r["gltl_ms"] > 0 else float("nan")
         table.add_row(r["pattern"], r["infix"], f"{r['exact_ms']:.1f} ms", exact_steps, "✓" if r["exact_satisfied"] else "·",
-                      f"{r['gltl_ms']:.1f} ms", gltl_steps, "✓" if r["gltl_satisfied"] else "·",
-                      f"{r['gltl_reference_ms']:.1f} ms", "✓" if r["gltl_reference_same_actions"] else "✗")
+                      f"{r['gltl_ms']:.1f} ms", f"{r['gltl_cpu_ms']:.1f} ms", gltl_steps, "✓" if r["gltl_satisfied"] else "·",
+                      f"{r['gltl_reference_ms']:.1f} ms", f"{ratio:.0f}x", "✓" if r["gltl_reference_same_actions"] else "✗")
     console.print(table)
     worst = max(r["exact_ms"] for r in rows)
     mark = "[green]✓[/green]" if worst <= 100 else "[yellow]✗[/yellow]"
     console.print(f"  {mark} slowest exact formula: {worst:.1f} ms median (target <= 100 ms)")
     worst = max(r["gltl_ms"] for r in rows)
     mark = "[green]✓[/green]" if worst <= 100 else "[yellow]✗[/yellow]"
-    console.print(f"  {mark} slowest GLTL formula: {worst:.1f} ms median, sparse product (target <= 100 ms); "
+    console.print(f"  {mark} slowest GLTL formula: {worst:.1f} ms median, sparse product (target <= 100 ms; "
+                  f"{max(r['gltl_cpu_ms'] for r in rows):.1f} ms of CPU); "
                   f"the reference (value iteration on the product domain) "
                   f"{min(r['gltl_reference_ms'] for r in rows):.1f}-{max(r['gltl_reference_ms'] for r in rows):.1f} ms")
     console.print()

@@ -29,6 +29,16 @@ from .progression import satisfies
 EXACT, GLTL = "exact", "gltl"
 
 
+class _Clock:
+    """Wall and process CPU time since it was made (the CPU time tells planning apart from a busy machine)."""
+
+    def __init__(self):
+        self.wall, self.cpu = time.perf_counter(), time.process_time()
+
+    def spent(self) -> dict[str, float]:
+        return dict(planning_s=time.perf_counter() - self.wall, planning_cpu_s=time.process_time() - self.cpu)
+
+
 def parse_formula(text: str, propositions: Collection[str] | None = None) -> Formula:
     """Read prefix (``F & B F C``) or infix (``F(B & F C)``) notation, whichever parses.
 
@@ -51,6 +61,8 @@ class LTLPlanResult:
     semantics) or acceptance is unreachable (GLTL); ``found`` whether a
     plan or policy for it exists in this environment; ``satisfied`` whether
     the executed ``trace`` satisfies the formula on finite traces.
+    ``planning_s`` is wall time, ``planning_cpu_s`` the process's CPU time
+    over the same span (on a busy machine the two part).
     """
 
     formula: Formula
@@ -63,6 +75,7 @@ class LTLPlanResult:
     trace: list = field(default_factory=list)
     letters: list = field(default_factory=list)
     planning_s: float = 0.0
+    planning_cpu_s: float = 0.0
     compile_s: float = 0.0
     specification_states: int = 0
     product_states: int = 0
@@ -101,7 +114,7 @@ def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics
     compile_s = time.perf_counter() - t0
     steps = max_steps if max_steps is not None else scenario.max_steps
     rng = np.random.default_rng(seed)
-    t0 = time.perf_counter()
+    t0 = _Clock()
     if semantics == EXACT:
         result = _plan_exact(scenario, formula, planner, gamma, rng, steps, t0)
     else:
@@ -114,22 +127,22 @@ def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics
 
 
 def _plan_exact(scenario: LabelledScenario, formula: Formula, planner: str, gamma: float,
-                rng: np.random.Generator, steps: int, t0: float) -> LTLPlanResult:
+                rng: np.random.Generator, steps: int, t0: _Clock) -> LTLPlanResult:
     dfa = translate(formula)
     env = scenario.compiled()
     base = dict(formula=formula, semantics=EXACT, specification_states=dfa.states)
     if dfa.is_empty:
         return LTLPlanResult(**base, satisfiable=False, found=False, satisfied=False,
                              message=f"unsatisfiable: no finite trace satisfies {to_infix(formula)}",
-                             planning_s=time.perf_counter() - t0)
+                             **t0.spent())
     deterministic = all(len(outs) == 1 for per_action in env.outcomes for outs in per_action)
     if deterministic and planner == "auto":
         plan = breadth_first_plan(env, dfa, 0)
-        planning_s = time.perf_counter() - t0
+        spent = t0.spent()
         if plan is None:
-            return LTLPlanResult(**base, satisfiable=True, found=False, satisfied=False, planning_s=planning_s,
+            return LTLPlanResult(**base, satisfiable=True, found=False, satisfied=False, **spent,
                                  message=f"no trace of {scenario.name} from its start satisfies {to_infix(formula)}")
-        return LTLPlanResult(**base, satisfiable=True, found=True, satisfied=False, planning_s=planning_s,
+        return LTLPlanResult(**base, satisfiable=True, found=True, satisfied=False, **spent,
                              message=f"shortest plan: {len(plan.actions)} steps", actions=list(plan.actions),
                              trace=[env.states[s] for s in plan.states], product_states=plan.expanded)
     product = ProductDomain(env, dfa)
@@ -139,7 +152,7 @@ def _plan_exact(scenario: LabelledScenario, formula: Formula, planner: str, gamm
 
 
 def _plan_gltl(scenario: LabelledScenario, formula: Formula, mu: float, gamma: float, planner: str,
-               rng: np.random.Generator, steps: int, t0: float) -> LTLPlanResult:
+               rng: np.random.Generator, steps: int, t0: _Clock) -> LTLPlanResult:
     """GLTL: ``planner="auto"`` solves the product as sparse matrices (:mod:`.gltl_sparse`), ``"vi"`` with the
     planning core's value iteration on the product domain (the reference it is measured against). A formula no
     finite trace satisfies is reported unsatisfiable without planning (a geometric operator's expiry would
@@ -147,7 +160,7 @@ def _plan_gltl(scenario: LabelledScenario, formula: Formula, mu: float, gamma: f
     if translate(formula).is_empty:
         return LTLPlanResult(formula=formula, semantics=f"{GLTL}(mu={mu:g})", satisfiable=False, found=False,
                              satisfied=False, message=f"unsatisfiable: no finite trace satisfies {to_infix(formula)}",
-                             planning_s=time.perf_counter() - t0)
+                             **t0.spent())
     spec = SpecificationMDP(formula, mu)
     base = dict(formula=formula, semantics=f"{GLTL}(mu={mu:g})", specification_states=len(spec))
     product = GLTLProduct(scenario.compiled(), spec)
@@ -158,16 +171,16 @@ def _plan_gltl(scenario: LabelledScenario, formula: Formula, mu: float, gamma: f
     solution = solve_gltl(scenario.compiled(), spec, gamma)
     if not solution.accepts:
         return LTLPlanResult(**base, satisfiable=False, found=False, satisfied=False, message=unreachable,
-                             planning_s=time.perf_counter() - t0)
-    planning_s = time.perf_counter() - t0
+                             **t0.spent())
+    spent = t0.spent()
     task = SpecificationTask(spec)
     episode = run_episode(product, (0, 0), SolutionActor(solution), task.is_goal, rng, steps,
                           backups=lambda: solution.backups)
-    return _run_result(episode, scenario, base, planning_s, int(solution.reachable.sum()), lagging=True)
+    return _run_result(episode, scenario, base, spent, int(solution.reachable.sum()), lagging=True)
 
 
 def _solve_and_run(problem: Problem, scenario: LabelledScenario, base: dict[str, Any], steps: int,
-                   rng: np.random.Generator, t0: float, unreachable: str, lagging: bool = False) -> LTLPlanResult:
+                   rng: np.random.Generator, t0: _Clock, unreachable: str, lagging: bool = False) -> LTLPlanResult:
     """Value iteration on the product, then one sampled run. ``lagging``: the task state
     reads a state's letter on leaving it (GLTL), so the run's last state was never read."""
     planner = ValueIteration()
@@ -175,22 +188,22 @@ def _solve_and_run(problem: Problem, scenario: LabelledScenario, base: dict[str,
         policy = planner.plan(problem)
     except PlanningFailure:
         return LTLPlanResult(**base, satisfiable=False, found=False, satisfied=False, message=unreachable,
-                             planning_s=time.perf_counter() - t0)
-    planning_s = time.perf_counter() - t0
+                             **t0.spent())
+    spent = t0.spent()
     actor = PolicyActor(planner, problem)
     actor.policy = policy
     episode = run_episode(problem.domain, problem.initial_state, actor, problem.task.is_goal, rng, steps,
                           backups=lambda: planner.stats.backups)
-    return _run_result(episode, scenario, base, planning_s, planner.stats.backups, lagging)
+    return _run_result(episode, scenario, base, spent, planner.stats.backups, lagging)
 
 
-def _run_result(episode, scenario: LabelledScenario, base: dict[str, Any], planning_s: float, product_states: int,
+def _run_result(episode, scenario: LabelledScenario, base: dict[str, Any], spent: dict[str, float], product_states: int,
                 lagging: bool) -> LTLPlanResult:
     env = scenario.compiled()
     states, actions = [env.states[s] for s, _ in episode.trajectory], list(episode.actions)
     if lagging:  # the specification has read every state but the last: the run ends there
         states, actions = states[:-1] or states, actions[:-1]
     verdict = "specification met" if episode.success else episode.reason
-    return LTLPlanResult(**base, satisfiable=True, found=episode.success, satisfied=False, planning_s=planning_s,
+    return LTLPlanResult(**base, satisfiable=True, found=episode.success, satisfied=False, **spent,
                          message=f"{verdict} after {len(actions)} steps", actions=actions, trace=states,
                          product_states=product_states)
