@@ -227,6 +227,8 @@ def ground_with_parser(grounder, text: str, state: Optional[Path], plan: bool, s
             lines = [ln for ln in state.read_text(encoding="utf-8").splitlines() if ln.strip()]
         except OSError as err:
             fail(f"--state {state}: {err.strerror}", 2)
+        except UnicodeDecodeError as err:
+            fail(f"--state {state}: not UTF-8 text (byte {err.start})", 2)
         if len(lines) != 1:
             fail(f"--state {state}: one state on one line expected, found {len(lines)} lines", 2)
         try:

@@ -11,6 +11,7 @@ trained on, and the weights as tensors. It is read with
 
 from __future__ import annotations
 
+import pickle
 from pathlib import Path
 from typing import Sequence, Union
 
@@ -65,13 +66,18 @@ def save_classifier(model: Classifier, path: str | Path, corpus: str) -> Path:
 def read_model_file(path: str | Path) -> dict:
     """The checked plain data of any grounding model file (every kind); dispatch on ``payload["kind"]``."""
     path = Path(path)
+    if path.is_dir():
+        raise ModelFileError(f"model file {path} is a folder, not a file")
     if not path.is_file():
         raise ModelFileError(f"model file {path} does not exist")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # torch raises UnpicklingError, RuntimeError, EOFError, ... for foreign files
+    except pickle.UnpicklingError:  # torch's own text here suggests loading the file unsafely
+        raise ModelFileError(f"{path} is not a groundplan model file (not a torch file of plain tensors "
+                             f"and data)") from None
+    except Exception as err:  # torch raises RuntimeError, EOFError, ... for foreign files
         raise ModelFileError(f"{path} is not a groundplan model file ({type(err).__name__}: "
-                             f"{str(err).splitlines()[0] if str(err) else 'unreadable'})") from None
+                             f"{str(err).splitlines()[0][:120] if str(err) else 'unreadable'})") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise ModelFileError(f"{path} is not a groundplan grounding model file (no format {FORMAT!r} field)")
     version = payload.get("format_version")

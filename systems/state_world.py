@@ -31,6 +31,8 @@ def read_state(path: str | Path) -> dict:
         lines = [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.strip()]
     except OSError as err:
         raise ScenarioError(f"cannot read state {path}: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise ScenarioError(f"cannot read state {path}: not UTF-8 text (byte {err.start})") from None
     if len(lines) != 1:
         raise ScenarioError(f"{path}: one state on one line expected, found {len(lines)} lines")
     try:
