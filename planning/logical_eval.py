@@ -16,7 +16,7 @@ The constants of the semantic parser's logical forms (Williams et al., ICRA
 - ``and`` ``<t,<t,t>>``; the entity ``agent``; object names as entities;
 - ``the`` ``<<e,t>,e>`` (the one object satisfying a predicate) and
   ``argmax`` / ``argmin`` ``<<e,t>,e>`` by size (a room's interior area; a
-  ``large`` block 2, a ``small`` one 0, others 1).
+  ``large`` block 2, a ``small`` one 0, others 1), over two members or more.
 
 A goal condition is a term of type ``t``. Its references (``the``,
 ``argmax``, ``argmin``) are resolved in the start state
@@ -48,6 +48,46 @@ SIGNATURE: dict[str, Type] = {
     AND: ("t", ("t", "t")), THE: (ET, E), **{s: (ET, E) for s in SUPERLATIVES}, AGENT_ENTITY: E,
 }
 _OBJECT_NAME = re.compile(r"[A-Za-z_]+\d+")
+
+
+_SORT = {**{c: "class" for c in CLASSES}, **{s: "shape" for s in SHAPES},
+         **{c: "colour" for c in COLOURS + SIZES}}
+_IMPLIES_BLOCK = frozenset(SHAPES + SIZES + ("yellow",))
+
+
+def coherent(term: Term) -> bool:
+    """Whether no variable of ``term`` is asked to satisfy two unary predicates an object of the ontology
+    cannot both satisfy (two classes, two shapes, two colours, a block's attribute on a room or door, a
+    colour on a door) or the same predicate twice: the sortal constraints that keep the parser's chart free
+    of empty or redundant conjunctions (the ontology's types, as in Artzi and Zettlemoyer 2013)."""
+    seen: dict[int, set[str]] = {}
+    stack = [term]
+    while stack:
+        t = stack.pop()
+        tag = t[0]
+        if tag == "a":
+            f, x = t[1], t[2]
+            if f[0] == "c" and x[0] == "v" and f[1] in _SORT:
+                preds = seen.setdefault(x[1], set())
+                if f[1] in preds:
+                    return False
+                preds.add(f[1])
+                continue
+            stack.append(f)
+            stack.append(x)
+        elif tag == "l":
+            stack.append(t[3])
+    for preds in seen.values():
+        if len(preds) > 1:
+            sorts = [_SORT[p] for p in preds]
+            if len(sorts) != len(set(sorts)):
+                return False
+            cls = next((p for p in preds if _SORT[p] == "class"), None)
+            if cls is None and any(p in _IMPLIES_BLOCK for p in preds):
+                cls = BLOCK
+            if cls == DOOR or (cls == ROOM and any(p in _IMPLIES_BLOCK for p in preds)):
+                return False
+    return True
 
 
 def signature(name: str) -> Type:
@@ -117,8 +157,10 @@ class StateModel:
         return next(iter(members)) if len(members) == 1 else None
 
     def extreme(self, members: frozenset[str], largest: bool) -> str | None:
-        """The one member of greatest (least) size; None when there is none or a tie."""
-        if not members:
+        """The one member of greatest (least) size; None when there are fewer than two members to compare
+        (a superlative presupposes a comparison: "the largest room" of one room is no reference, which keeps
+        ``argmin`` apart from ``the``) or a tie."""
+        if len(members) < 2:
             return None
         sizes = sorted(((self.size[m], m) for m in members), reverse=largest)
         if len(sizes) > 1 and sizes[0][0] == sizes[1][0]:

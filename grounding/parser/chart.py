@@ -28,6 +28,7 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Mapping
 
+from ...planning.logical_eval import coherent
 from ...planning.logical_form import Term, constants
 from .categories import BACKWARD, COMBINATORS, FORWARD, N, NP, S, Category
 from .lexicon import Entry, Lexeme, entries_of
@@ -51,8 +52,11 @@ def skip_features(word: str) -> tuple[str, ...]:
     return (SKIP, f"skip|{word}")
 
 
+_NOT_PREDICATES = frozenset(("and", "the", "agent"))
+
+
 def root_features(semantics: Term) -> tuple[str, ...]:
-    names = sorted(set(constants(semantics)) - {"and"})
+    names = sorted(set(constants(semantics)) - _NOT_PREDICATES)
     return tuple(f"co|{a}|{b}" for a, b in itertools.combinations(names, 2))
 
 
@@ -122,7 +126,7 @@ def _combined(rule: str, lt: Item, rt: Item):
     if key in _COMBINED:
         return _COMBINED[key]
     out = COMBINATORS[rule](lt.category, _TERMS[lt.sem], rt.category, _TERMS[rt.sem])
-    _COMBINED[key] = out = None if out is None else (out[0], intern(out[1]))
+    _COMBINED[key] = out = None if out is None or not coherent(out[1]) else (out[0], intern(out[1]))
     return out
 
 
@@ -243,20 +247,21 @@ def _combine(left: list[Item], right: list[Item], offer) -> None:
     for lt in left:
         cat = lt.category
         for r in right_back_by_arg.get(cat, ()):
-            out = _combined("<", lt, r)
-            offer(out[0], out[1], lt.score + r.score, ("<", lt, r))
+            _offer_combined("<", lt, r, offer)
         if not isinstance(cat, tuple):
             continue
         if cat[1] == FORWARD:
             for r in right_by_cat.get(cat[2], ()):
-                out = _combined(">", lt, r)
-                offer(out[0], out[1], lt.score + r.score, (">", lt, r))
+                _offer_combined(">", lt, r, offer)
             if cat[0] == S:
                 for r in right_fwd_by_res.get(cat[2], ()):
-                    out = _combined(">B", lt, r)
-                    offer(out[0], out[1], lt.score + r.score, (">B", lt, r))
+                    _offer_combined(">B", lt, r, offer)
         elif cat[0] == S:
             for r in right_back_by_arg.get(cat[0], ()):
-                out = _combined("<B", lt, r)
-                if out is not None:
-                    offer(out[0], out[1], lt.score + r.score, ("<B", lt, r))
+                _offer_combined("<B", lt, r, offer)
+
+
+def _offer_combined(rule: str, lt: Item, rt: Item, offer) -> None:
+    out = _combined(rule, lt, rt)
+    if out is not None:
+        offer(out[0], out[1], lt.score + rt.score, (rule, lt, rt))

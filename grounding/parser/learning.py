@@ -18,6 +18,8 @@ order):
    scores within ``margin`` of the best valid one, the weights move by the
    best valid parse's features minus the best such invalid parse's.
 
+The model keeps the averaged weights (the mean over every command visited).
+
 Commands longer than ``settings.max_words`` are left out. Everything is
 deterministic given ``settings.seed``.
 """
@@ -90,7 +92,23 @@ def _genlex(model: ParserModel, ex: Example, index: int, valid: Validator) -> in
     return added
 
 
-def _update(model: ParserModel, parses: list[Parse], index: int, valid: Validator) -> bool:
+class _Average:
+    """The averaged perceptron (Collins 2002; Freund and Schapire 1999): the returned weights are the mean
+    of the weights after every command visited, kept lazily (``w - u / c``), so the last epoch's last few
+    updates cannot swing the model."""
+
+    def __init__(self):
+        self.steps = 1
+        self.scaled: dict[str, float] = {}
+
+    def record(self, feature: str, value: float) -> None:
+        self.scaled[feature] = self.scaled.get(feature, 0.0) + self.steps * value
+
+    def averaged(self, weights: dict[str, float]) -> dict[str, float]:
+        return {f: w - self.scaled.get(f, 0.0) / self.steps for f, w in weights.items()}
+
+
+def _update(model: ParserModel, parses: list[Parse], index: int, valid: Validator, average: _Average) -> bool:
     good = [p for p in parses if valid(p.semantics, index)]
     if not good:
         return False
@@ -103,6 +121,7 @@ def _update(model: ParserModel, parses: list[Parse], index: int, valid: Validato
     for feature, value in delta.items():
         if value:
             model.weights[feature] = model.weights.get(feature, 0.0) + value
+            average.record(feature, value)
     return True
 
 
@@ -120,6 +139,7 @@ def train(examples: list[Example], settings: ParserSettings = ParserSettings(), 
     log = TrainingLog(skipped=sum(len(e.words) > settings.max_words for e in examples))
     start, cpu_start = time.perf_counter(), time.process_time()
     total = settings.epochs * len(examples)
+    average = _Average()
     tried: dict[int, frozenset] = {}  # command -> its spans' lexemes when GENLEX last found nothing for it
     for epoch in range(settings.epochs):
         added = updates = parsed_valid = 0
@@ -140,7 +160,8 @@ def train(examples: list[Example], settings: ParserSettings = ParserSettings(), 
                 else:
                     tried[int(index)] = known
             parsed_valid += bool(parses) and valid(parses[0].semantics, int(index))
-            updates += _update(model, parses, int(index), valid)
+            updates += _update(model, parses, int(index), valid, average)
+            average.steps += 1
             if progress is not None:
                 progress(epoch * len(examples) + step + 1, total)
             if wall_cap_s is not None and time.perf_counter() - start > wall_cap_s:
@@ -152,6 +173,7 @@ def train(examples: list[Example], settings: ParserSettings = ParserSettings(), 
             on_epoch(log.epochs[-1])
         if log.cut_short:
             break
+    model.weights = average.averaged(model.weights)
     log.wall_s = time.perf_counter() - start
     log.cpu_s = time.process_time() - cpu_start
     return model, log

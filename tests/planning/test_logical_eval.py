@@ -8,7 +8,7 @@ import pytest
 
 from groundplan.datasets import ICRA2018_CORPUS
 from groundplan.planning.domains.cleanup_json import StateFormatError, state_from_json
-from groundplan.planning.logical_eval import StateModel, holds, resolve, validates
+from groundplan.planning.logical_eval import StateModel, coherent, holds, resolve, validates
 from groundplan.planning.logical_form import parse_term
 
 LINES = [json.loads(line) for line in ICRA2018_CORPUS.read_text().splitlines()]
@@ -53,3 +53,26 @@ def test_a_malformed_state_names_the_object_and_key():
     broken = {"objects": {**state["objects"], "agent0": {"class": "agent", "x": 1, "direction": "south"}}}
     with pytest.raises(StateFormatError, match="agent0.*'y'"):
         state_from_json(broken)
+
+
+@pytest.mark.parametrize("text, ok", [
+    ("(in agent (the (lambda $0 e (and (room $0) (red $0)))))", True),
+    ("(near agent (the (lambda $0 e (and (chair $0) (large $0)))))", True),
+    ("(in agent (the (lambda $0 e (and (room $0) (chair $0)))))", False),  # a room is no chair
+    ("(near agent (the (lambda $0 e (and (red $0) (blue $0)))))", False),  # one colour per object
+    ("(in agent (the (lambda $0 e (and (room $0) (yellow $0)))))", False),  # no room is yellow
+    ("(near agent (the (lambda $0 e (and (door $0) (red $0)))))", False),  # doors have no colour
+    ("(near agent (the (lambda $0 e (and (chair $0) (chair $0)))))", False),  # redundant
+    ("(in (the (lambda $0 e (and (chair $0) (red $0)))) (the (lambda $1 e (and (room $1) (blue $1)))))", True),
+])
+def test_sortal_constraints_reject_empty_and_redundant_conjunctions(text, ok):
+    assert coherent(parse_term(text)) is ok
+
+
+def test_a_superlative_needs_two_members_to_compare():
+    pre, _ = pairs_of("Move next to the red chair")[0]
+    assert len(pre.sets["chair"] & pre.sets["red"]) == 1
+    assert resolve(parse_term(f"(near agent {RED_CHAIR})"), pre) is not None
+    assert resolve(parse_term("(near agent (argmin (lambda $0 e (and (chair $0) (red $0)))))"), pre) is None
+    rooms, _ = pairs_of("Go to the smallest room")[0]
+    assert resolve(parse_term("(in agent (argmin room))"), rooms) is not None
