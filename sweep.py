@@ -65,7 +65,7 @@ def run_sweep(function: Callable[[Any], Any], jobs: Sequence[Any], workers: int 
     if not jobs:
         return iter(())
     if backend == "ray":
-        import_ray(private=address is None)  # not installed: refused before any work
+        import_ray(private=_on_this_machine(address))  # not installed: refused before any work
         return _on_ray(function, jobs, workers, address)
     if workers == 1:
         return ((i, function(job)) for i, job in enumerate(jobs))
@@ -98,7 +98,8 @@ def _in_pool(function, jobs, workers: int) -> Iterator[tuple[int, Any]]:
 
 def import_ray(private: bool):
     """The ``ray`` module, or :class:`BackendUnavailable` naming the install line. ``private``: this process
-    will start its own head, so Ray is told (before its first import) that this node's address is loopback."""
+    starts its own head or joins one on loopback, so Ray is told (before its first import) that this node's
+    address is loopback (else it takes the machine's network address, where a private head does not listen)."""
     if private:
         os.environ.setdefault(_RAY_LOOPBACK_ENV, "0")
     try:
@@ -106,6 +107,29 @@ def import_ray(private: bool):
     except ImportError:
         raise BackendUnavailable(f"--backend ray needs Ray, an optional extra: {RAY_INSTALL}") from None
     return ray
+
+
+def _on_this_machine(address: str | None) -> bool:
+    """A private head (``None``) or a cluster whose head is on loopback (``127.0.0.1:6379``, ``localhost:6379``)."""
+    if address is None:
+        return True
+    host = address.rsplit(":", 1)[0].strip("[]")
+    try:
+        return host == "localhost" or _is_loopback(host)
+    except ValueError:
+        return False
+
+
+def _check_reachable(address: str) -> None:
+    """A clear error at once when nothing listens at ``HOST:PORT`` (Ray itself retries for minutes)."""
+    import socket
+
+    host, _, port = address.rpartition(":")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=5.0).close()
+    except (OSError, ValueError) as error:
+        raise BackendUnavailable(f"no Ray head answers at {address} ({error}); start one with "
+                                 "ray start --head (README)") from None
 
 
 def _is_loopback(host: str) -> bool:
@@ -162,16 +186,20 @@ def start_private_head(workers: int) -> None:
 def _on_ray(function, jobs, workers: int, address: str | None) -> Iterator[tuple[int, Any]]:
     import logging
 
-    ray = import_ray(private=address is None)
+    ray = import_ray(private=_on_this_machine(address))
     owned = not ray.is_initialized()
     if owned:
         if address is None:
             start_private_head(workers)
         else:
+            if address != "auto":
+                _check_reachable(address)
             try:
                 ray.init(address=address, log_to_driver=False, logging_level=logging.ERROR)
             except (ConnectionError, ValueError, RuntimeError) as error:
-                raise BackendUnavailable(f"could not join the Ray cluster at {address}: {error}") from None
+                hint = ("" if os.environ.get("RAY_AUTH_MODE") else "; a head with token authentication (Ray's "
+                        "default where ~/.ray/auth_token exists) needs RAY_AUTH_MODE=token here too")
+                raise BackendUnavailable(f"could not join the Ray cluster at {address}: {error}{hint}") from None
     pending: dict = {}
     try:
         task = ray.remote(num_cpus=1, max_retries=0)(_call)

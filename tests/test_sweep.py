@@ -6,8 +6,12 @@ from __future__ import annotations
 import ipaddress
 import json
 import math
+import os
+import signal
+import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
@@ -68,10 +72,13 @@ def _ray_processes():
 
 
 def test_a_private_ray_head_listens_on_loopback_only_and_gives_the_local_records(
-        tmp_path, external_address_or_none, can_connect):
+        tmp_path, external_address_or_none, can_connect, monkeypatch):
     """The target of issue 17: a 2-worker Ray head on 127.0.0.1 runs a bench planning sweep whose records
     equal the local backend's (wall times aside); no port it opens answers on the network address."""
     import psutil
+
+    for name in ("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "RAY_AUTH_MODE"):  # what Ray's start sets, undone after
+        monkeypatch.delenv(name, raising=False)
 
     from groundplan.sweep import import_ray, ray_listeners, start_private_head
 
@@ -103,3 +110,62 @@ def test_a_private_ray_head_listens_on_loopback_only_and_gives_the_local_records
             break
         time.sleep(0.2)
     assert not _ray_processes(), "the head's processes outlived ray.shutdown()"
+
+
+def _groundplan(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "groundplan.cli", *args], capture_output=True, text=True,
+                          timeout=600, env={**os.environ, **ENV, **(env or {})})
+
+
+@pytest.mark.slow
+def test_a_cluster_started_by_the_user_is_joined_by_address(tmp_path):
+    """README's recipe on one machine: ``ray start --head --node-ip-address 127.0.0.1`` (token authentication
+    on), then ``--backend ray --address 127.0.0.1:PORT``: the local backend's records."""
+    pytest.importorskip("ray")
+    import socket
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    ray_cli = Path(sys.executable).with_name("ray")
+    head = subprocess.Popen([str(ray_cli), "start", "--head", "--block", "--node-ip-address", "127.0.0.1",
+                             "--port", str(port), "--num-cpus", "2", "--include-dashboard", "false",
+                             "--disable-usage-stats"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True,
+                            env={**os.environ, "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0", "RAY_AUTH_MODE": "token"})
+    try:
+        args = ["bench", "planning", "-d", "taxi", "-m", "amdp", "-b", "300", "-b", "3000", "-n", "4", "--workers", "2",
+                "--plots", str(tmp_path), "--no-progress"]
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            with socket.socket() as client:
+                if client.connect_ex(("127.0.0.1", port)) == 0:
+                    break
+            time.sleep(0.5)
+        joined = _groundplan(*args, "--backend", "ray", "--address", f"127.0.0.1:{port}", "--json",
+                             str(tmp_path / "ray.json"), env={"RAY_AUTH_MODE": "token"})
+        assert joined.returncode == 0, joined.stderr
+    finally:
+        os.killpg(head.pid, signal.SIGTERM)
+        head.wait(timeout=120)
+    local = _groundplan(*args, "--json", str(tmp_path / "local.json"))
+    assert local.returncode == 0, local.stderr
+
+    def records(name: str) -> list[dict]:
+        data = json.loads((tmp_path / name).read_text())
+        return [{k: v for k, v in r.items() if not k.startswith("wall")} for r in data["records"]]
+
+    assert records("ray.json") == records("local.json")
+    gone = _groundplan(*args, "--backend", "ray", "--address", f"127.0.0.1:{port}")
+    assert gone.returncode == 2 and "no Ray head answers" in gone.stderr, gone.stderr
+
+
+@pytest.mark.slow
+def test_a_head_that_would_listen_on_the_network_is_refused(tmp_path, external_address):
+    """Where Ray is told the node's address is the network's (as it would take by itself), the private head's
+    servers listen beyond loopback: the sweep stops it and exits 2, naming them."""
+    pytest.importorskip("ray")
+    done = _groundplan("bench", "planning", "-d", "taxi", "-m", "amdp", "-b", "300", "-n", "2", "--backend", "ray",
+                       "--plots", str(tmp_path), "--no-progress", env={"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "1"})
+    assert done.returncode == 2, done.stderr
+    assert "would listen beyond this machine" in done.stderr and "gcs_server" in done.stderr
