@@ -192,8 +192,7 @@ def _on_ray(function, jobs, workers: int, address: str | None) -> Iterator[tuple
         if address is None:
             start_private_head(workers)
         else:
-            if address != "auto":
-                _check_reachable(address)
+            _check_reachable(address)
             try:
                 ray.init(address=address, log_to_driver=False, logging_level=logging.ERROR)
             except (ConnectionError, ValueError, RuntimeError) as error:

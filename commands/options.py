@@ -101,13 +101,13 @@ def check_backend(value: str) -> str:
     return value
 
 
-_ADDRESS = re.compile(r"^(auto|\[[0-9A-Fa-f:.]+\]:\d{1,5}|[^\s:/\[\]]+:\d{1,5})$")
+_ADDRESS = re.compile(r"^(\[[0-9A-Fa-f:.]+\]|[^\s:/\[\]]+):\d{1,5}$")
 
 
 def check_address(value: Optional[str]) -> Optional[str]:
-    """A Ray cluster's ``HOST:PORT`` (or ``auto``: the cluster ``ray start`` left on this machine)."""
+    """A Ray cluster head's ``HOST:PORT``."""
     if value is not None and not _ADDRESS.match(value):
-        raise typer.BadParameter(f"{value!r} is not HOST:PORT (e.g. 10.0.0.5:6379) or auto")
+        raise typer.BadParameter(f"{value!r} is not HOST:PORT (e.g. 10.0.0.5:6379)")
     return value
 
 
