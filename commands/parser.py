@@ -122,6 +122,7 @@ def eval_parser(
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the scores here."),
 ) -> None:
     """Precision, recall and F1 (a command is right when its top parse validates on all its pairs)."""
+    from ..grounding.parser.ceiling import ceiling
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.evaluation import cross_validate, score
 
@@ -141,13 +142,16 @@ def eval_parser(
         console.print(_fold_table(fold_rows))
     wall = time.perf_counter() - start
     s = overall.to_dict()
+    reachable = ceiling(examples)
+    console.print(f"ceiling: {reachable} of {len(examples)} commands have a goal in the ontology's search space "
+                  f"that validates on all their pairs (recall at most {reachable / len(examples):.3f})")
     console.print(f"[bold]precision {s['precision']:.3f}  recall {s['recall']:.3f}  F1 {s['f1']:.3f}[/bold]  "
                   f"({s['correct']} of {s['total']} commands right, {s['parsed']} parsed; pairs = {pairs}); "
                   f"failures: {s['failures']}; median parse {1e3 * (s['parse_median_s'] or 0):.1f} ms; "
                   f"wall {wall:.1f} s")
     if json_path is not None:
         payload = {"precision": s["precision"], "recall": s["recall"], "f1": s["f1"], "folds": fold_rows,
-                   "wall_s": wall, "failures": s["failures"], "pairs": pairs, "epochs": epochs,
+                   "wall_s": wall, "failures": s["failures"], "ceiling": reachable, "pairs": pairs, "epochs": epochs,
                    "commands": s["total"], "parse_median_s": s["parse_median_s"],
                    "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None}
         write_json(json_path, payload, seeds={"seed": seed})
