@@ -88,8 +88,12 @@ def load_corpus(path: str | Path) -> list[Example]:
     if not path.is_file():
         raise CorpusError(f"no corpus file at {path}")
     examples = []
-    with path.open(encoding="utf-8") as lines:
-        for number, line in enumerate(lines, 1):
+    with path.open("rb") as lines:
+        for number, raw in enumerate(lines, 1):
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as err:
+                raise CorpusError(f"{path} line {number}: not UTF-8 text (byte {err.start})") from None
             if not line.strip():
                 continue
             try:
