@@ -103,9 +103,11 @@ def import_ray(private: bool):
     if private:
         os.environ.setdefault(_RAY_LOOPBACK_ENV, "0")
     try:
+        import psutil  # noqa: F401 - checks that a private head listens on loopback only
         import ray
-    except ImportError:
-        raise BackendUnavailable(f"--backend ray needs Ray, an optional extra: {RAY_INSTALL}") from None
+    except ImportError as missing:
+        raise BackendUnavailable(f"--backend ray needs {missing.name or 'Ray'}, of an optional extra: "
+                                 f"{RAY_INSTALL}") from None
     return ray
 
 
@@ -173,8 +175,11 @@ def start_private_head(workers: int) -> None:
 
     ray = import_ray(private=True)
     before = _listening(psutil.Process())
-    ray.init(address="local", num_cpus=workers, include_dashboard=False, _node_ip_address="127.0.0.1",
-             log_to_driver=False, logging_level=logging.ERROR)
+    try:
+        ray.init(address="local", num_cpus=workers, include_dashboard=False, _node_ip_address="127.0.0.1",
+                 log_to_driver=False, logging_level=logging.ERROR)
+    except (ConnectionError, OSError, ValueError, RuntimeError) as error:
+        raise BackendUnavailable(f"the private Ray head did not start: {error}") from None
     exposed = [entry for entry in ray_listeners(before) if not _is_loopback(entry[1])]
     if exposed:
         ray.shutdown()
