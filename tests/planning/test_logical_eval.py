@@ -63,6 +63,7 @@ def test_a_malformed_state_names_the_object_and_key():
     ("(in agent (the (lambda $0 e (and (room $0) (yellow $0)))))", False),  # no room is yellow
     ("(near agent (the (lambda $0 e (and (door $0) (red $0)))))", False),  # doors have no colour
     ("(near agent (the (lambda $0 e (and (chair $0) (chair $0)))))", False),  # redundant
+    ("(near agent (the (lambda $0 e (and (block $0) (chair $0)))))", False),  # a chair is a block
     ("(in (the (lambda $0 e (and (chair $0) (red $0)))) (the (lambda $1 e (and (room $1) (blue $1)))))", True),
 ])
 def test_sortal_constraints_reject_empty_and_redundant_conjunctions(text, ok):
