@@ -168,6 +168,8 @@ def eval_seq2seq(
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()},
+                "predictions": [{"run": f.run, "fold": f.fold, "line": i + 1, "prediction": p}
+                                for f in result.folds for i, p in zip(f.test_indices, f.predictions[decoding])],
                 "workers": workers, "backend": backend, "address": address, "interrupted": stopped is not None}
         if stopped is not None:
             data.update(folds_finished=len(result.folds), folds_total=stopped.jobs)
