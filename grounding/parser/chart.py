@@ -64,10 +64,11 @@ class Item:
     """A chart item: a category with semantics (an interned term id) over a span, its best score and how it
     was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child)`` or ``(rule, left, right)``)."""
 
-    __slots__ = ("category", "sem", "score", "back")
+    __slots__ = ("category", "sem", "score", "back", "sign")
 
-    def __init__(self, category: Category, sem: int, score: float, back: tuple):
-        self.category, self.sem, self.score, self.back = category, sem, score, back
+    def __init__(self, sign: int, score: float, back: tuple):
+        self.category, self.sem = _SIGNS[sign]
+        self.sign, self.score, self.back = sign, score, back
 
     @property
     def semantics(self) -> Term:
@@ -106,10 +107,15 @@ class Item:
 _THE = ("c", "the")
 _IDS: dict[Term, int] = {}
 _TERMS: list[Term] = []
-_COMBINED: dict[tuple, tuple | None] = {}
-"""Interned terms (a term's id is its index; hashing a nested tuple once, not at every chart lookup) and the
-results of combinations already made, keyed by rule and the ids and categories combined; emptied by a new
-parse once more than :data:`TABLE_LIMIT` terms are held (items of earlier parses then lose their terms)."""
+_SIGN_IDS: dict[tuple, int] = {}
+_SIGNS: list[tuple[Category, int]] = []
+_COMBINED: dict[tuple, int | None] = {}
+_SHIFTED: dict[int, int] = {}
+"""Interned terms (a term's id is its index; hashing a nested tuple once, not at every chart lookup), signs
+(a category with a term id), the results of combinations already made (keyed by rule and the signs
+combined; None where the rule does not apply or the result breaks a sortal constraint) and of bare-noun
+shifts; emptied by a new parse once more than :data:`TABLE_LIMIT` terms are held (items of earlier parses
+then lose their terms)."""
 TABLE_LIMIT = 400_000
 
 
@@ -121,13 +127,22 @@ def intern(term: Term) -> int:
     return found
 
 
-def _combined(rule: str, lt: Item, rt: Item):
-    key = (rule, lt.category, lt.sem, rt.category, rt.sem)
+def _sign(category: Category, term: Term) -> int:
+    key = (category, intern(term))
+    found = _SIGN_IDS.get(key)
+    if found is None:
+        found = _SIGN_IDS[key] = len(_SIGNS)
+        _SIGNS.append(key)
+    return found
+
+
+def _combined(rule: str, lt: Item, rt: Item) -> int | None:
+    key = (rule, lt.sign, rt.sign)
     if key in _COMBINED:
         return _COMBINED[key]
     out = COMBINATORS[rule](lt.category, _TERMS[lt.sem], rt.category, _TERMS[rt.sem])
-    _COMBINED[key] = out = None if out is None or not coherent(out[1]) else (out[0], intern(out[1]))
-    return out
+    _COMBINED[key] = sign = None if out is None or not coherent(out[1]) else _sign(*out)
+    return sign
 
 
 @dataclass
@@ -169,10 +184,10 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
     are reused as they are."""
     n = len(words)
     if base is None and len(_TERMS) > TABLE_LIMIT:
-        _IDS.clear()
-        _TERMS.clear()
-        _COMBINED.clear()
+        for table in (_IDS, _TERMS, _SIGN_IDS, _SIGNS, _COMBINED, _SHIFTED):
+            table.clear()
     cells: dict[tuple[int, int], list[Item]] = {}
+    indexes: dict[tuple[int, int], tuple] = {}
     extra = extra or {}
     for length in range(1, n + 1):
         for i in range(0, n - length + 1):
@@ -181,31 +196,32 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
                 if (i, j) in base.cells:
                     cells[(i, j)] = base.cells[(i, j)]
                 continue
-            found: dict[tuple, Item] = {}
+            found: dict[int, tuple] = {}
 
-            def offer(cat, sem, score, back):
-                key = (cat, sem)
-                old = found.get(key)
-                if old is None or score > old.score:
-                    found[key] = Item(cat, sem, score, back)
+            def offer(sign, score, back):
+                old = found.get(sign)
+                if old is None or score > old[0]:
+                    found[sign] = (score, back)
 
             for source in (lexemes, extra):
                 for lexeme in source.get((i, j), ()):
                     for entry in entries_of(lexeme):
-                        offer(entry.category, intern(entry.semantics), _weigh(weights, entry_features(entry)),
+                        offer(_sign(entry.category, entry.semantics), _weigh(weights, entry_features(entry)),
                               ("lex", entry))
             if length > 1:
                 skips = [((i + 1, j), words[i])] + ([((i, j - 1), words[j - 1])] if j == n else [])
                 for child_span, word in skips:
                     penalty = _weigh(weights, skip_features(word))
                     for child in cells.get(child_span, ()):
-                        offer(child.category, child.sem, child.score + penalty, ("skip", word, child))
+                        offer(child.sign, child.score + penalty, ("skip", word, child))
                 for k in range(i + 1, j):
-                    _combine(cells.get((i, k), ()), cells.get((k, j), ()), offer)
+                    left = cells.get((i, k))
+                    if left and (k, j) in cells:
+                        _combine(left, _index(cells, indexes, (k, j)), offer)
             if found:
                 _shift_nouns(found, offer, weights.get(SHIFT, 0.0))
-                items = sorted(found.values(), key=lambda it: -it.score)
-                cells[(i, j)] = items[:beam]
+                ranked = sorted(found.items(), key=lambda kv: -kv[1][0])[:beam]
+                cells[(i, j)] = [Item(sign, score, back) for sign, (score, back) in ranked]
     parses = []
     for item in cells.get((0, n), ()):
         if item.category == S:
@@ -224,44 +240,49 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
 
 def _shift_nouns(found: dict, offer, weight: float) -> None:
     """The bare-noun type shift ``N => NP : the f`` ("move to blue room"), feature ``shift|N->NP``."""
-    for item in [it for it in found.values() if it.category == N]:
-        offer(NP, intern(("a", _THE, item.semantics)), item.score + weight, ("shift", item))
+    for sign, (score, back) in [kv for kv in found.items() if _SIGNS[kv[0]][0] == N]:
+        shifted = _SHIFTED.get(sign)
+        if shifted is None:
+            shifted = _SHIFTED[sign] = _sign(NP, ("a", _THE, _TERMS[_SIGNS[sign][1]]))
+        offer(shifted, score + weight, ("shift", Item(sign, score, back)))
 
 
-def _combine(left: list[Item], right: list[Item], offer) -> None:
-    """Every rule over an item of ``left`` and an adjacent item of ``right``; composition only into a goal
-    (``S/PP  PP/NP => S/NP``: composing modifiers only repeats what application derives)."""
-    if not left or not right:
-        return
-    right_by_cat: dict = {}
-    right_back_by_arg: dict = {}
-    right_fwd_by_res: dict = {}
-    for r in right:
-        right_by_cat.setdefault(r.category, []).append(r)
-        cat = r.category
-        if isinstance(cat, tuple):
-            if cat[1] == BACKWARD:
-                right_back_by_arg.setdefault(cat[2], []).append(r)
-            else:
-                right_fwd_by_res.setdefault(cat[0], []).append(r)
+def _index(cells: dict, indexes: dict, span: tuple[int, int]) -> tuple[dict, dict, dict]:
+    """A cell's items by category, backward functors by argument and forward functors by result (made once
+    per cell and parse: a cell is the right side of every split that ends at it)."""
+    found = indexes.get(span)
+    if found is None:
+        by_cat: dict = {}
+        back_by_arg: dict = {}
+        fwd_by_res: dict = {}
+        for r in cells[span]:
+            by_cat.setdefault(r.category, []).append(r)
+            cat = r.category
+            if isinstance(cat, tuple):
+                if cat[1] == BACKWARD:
+                    back_by_arg.setdefault(cat[2], []).append(r)
+                else:
+                    fwd_by_res.setdefault(cat[0], []).append(r)
+        found = indexes[span] = (by_cat, back_by_arg, fwd_by_res)
+    return found
+
+
+def _combine(left: list[Item], right: tuple[dict, dict, dict], offer) -> None:
+    """Every rule over an item of ``left`` and an adjacent item of ``right`` (its :func:`_index`); composition
+    only into a goal (``S/PP  PP/NP => S/NP``: composing modifiers only repeats what application derives)."""
+    right_by_cat, right_back_by_arg, right_fwd_by_res = right
     for lt in left:
         cat = lt.category
-        for r in right_back_by_arg.get(cat, ()):
-            _offer_combined("<", lt, r, offer)
-        if not isinstance(cat, tuple):
-            continue
-        if cat[1] == FORWARD:
-            for r in right_by_cat.get(cat[2], ()):
-                _offer_combined(">", lt, r, offer)
-            if cat[0] == S:
-                for r in right_fwd_by_res.get(cat[2], ()):
-                    _offer_combined(">B", lt, r, offer)
-        elif cat[0] == S:
-            for r in right_back_by_arg.get(cat[0], ()):
-                _offer_combined("<B", lt, r, offer)
-
-
-def _offer_combined(rule: str, lt: Item, rt: Item, offer) -> None:
-    out = _combined(rule, lt, rt)
-    if out is not None:
-        offer(out[0], out[1], lt.score + rt.score, (rule, lt, rt))
+        pairs = [("<", r) for r in right_back_by_arg.get(cat, ())]
+        if isinstance(cat, tuple):
+            if cat[1] == FORWARD:
+                pairs += [(">", r) for r in right_by_cat.get(cat[2], ())]
+                if cat[0] == S:
+                    pairs += [(">B", r) for r in right_fwd_by_res.get(cat[2], ())]
+            elif cat[0] == S:
+                pairs += [("<B", r) for r in right_back_by_arg.get(cat[0], ())]
+        for rule, rt in pairs:
+            key = (rule, lt.sign, rt.sign)
+            sign = _COMBINED[key] if key in _COMBINED else _combined(rule, lt, rt)
+            if sign is not None:
+                offer(sign, lt.score + rt.score, (rule, lt, rt))
