@@ -93,13 +93,32 @@ def record_set(scenarios, per_behaviour: int, out: Path, seed: int, count: Optio
     return total
 
 
-def load_demos_or_exit(folder: Path):
-    from ..symbols.demos import DemoError, load_demos
+def load_demos_or_exit(folder: Path, profile=None):
+    """The demonstrations in ``folder``; with a robot ``profile``, also refused (exit 2) unless they are its
+    scanner's width and rate and its demonstrator's twist rate (another robot's demonstrations train nonsense)."""
+    from ..symbols.demos import RATE_TOLERANCE, DemoError, load_demos
+    from ..symbols.robots import DEMO_ROBOTS
 
     try:
-        return load_demos(folder)
+        demos = load_demos(folder)
     except DemoError as err:
         fail(str(err), 2)
+    if profile is not None:
+        width = demos[0].observations.shape[1]
+        scan_hz = float(np.median([d.observation_rate_hz for d in demos]))
+        twist_hz = float(np.median([d.action_rate_hz for d in demos]))
+
+        def fits(robot) -> bool:
+            scanner, twist = robot.scanner, robot.expert.control_hz
+            return (width == scanner.rays and abs(scan_hz - scanner.rate_hz) <= RATE_TOLERANCE * scanner.rate_hz
+                    and abs(twist_hz - twist) <= RATE_TOLERANCE * twist)
+
+        if not fits(profile):
+            other = [r.name for r in DEMO_ROBOTS.values() if fits(r)]
+            fail(f"{folder}: scans {width} wide at {scan_hz:.1f} Hz and twists at {twist_hz:.1f} Hz, but the {profile.name}'s "
+                 f"scanner gives {profile.scanner.rays} at {profile.scanner.rate_hz:.1f} Hz and its twists come at "
+                 f"{profile.expert.control_hz:.1f} Hz" + (f" (these fit --robot {other[0]})" if other else ""), 2)
+    return demos
 
 
 def record_demos(
@@ -183,7 +202,11 @@ def read_commands(path: Path) -> list[tuple[str, str]]:
     if not path.is_file():
         fail(f"--commands {path}: no such file", 2)
     out = []
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        fail(f"--commands {path}: not UTF-8 text (byte {err.start})", 2)
+    for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
             continue
         parts = line.split("\t")
@@ -215,25 +238,34 @@ def train_symbols(
     """Learn skills, symbols and the translator from demonstrations (unsupervised; labels only score)."""
     import torch
 
+    from ..grounding.embeddings import EmbeddingError
     from ..symbols.model import save_symbol_model
-    from ..symbols.pipeline import train_symbol_model
+    from ..symbols.pipeline import NoSymbolsLearned, train_symbol_model
 
     if kernel not in ("rbf", "sigmoid"):
         fail(f"--kernel must be rbf or sigmoid, not {kernel!r}", 2)
     profile = robot_or_exit(robot)
     torch.set_num_threads(1)
-    loaded = load_demos_or_exit(demos)
+    loaded = load_demos_or_exit(demos, profile)
+    longest = max(float(d.t_actions[-1] - d.t_actions[0]) for d in loaded)
+    if min_skill_s is not None and min_skill_s >= longest:
+        fail(f"--min-skill-s {min_skill_s:g}: no skill can be that long (the longest demonstration is {longest:.1f} s)", 2)
     embeddings = None
     if glove is not None:
         from ..grounding.seq2seq.pretrained import glove_embeddings
 
         if not glove.is_file():
             fail(f"--glove {glove}: no such file", 2)
-        embeddings = glove_embeddings(glove, seed)
+        embeddings = glove_embeddings(glove, seed)  # read when the translator's vocabulary is known
     config = profile.pipeline_config(seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs)
     with console.status("training") as status:
-        model, report = train_symbol_model(loaded, config, profile.scanner, embeddings=embeddings,
-                                           on_stage=status.update)
+        try:
+            model, report = train_symbol_model(loaded, config, profile.scanner, embeddings=embeddings,
+                                               on_stage=status.update)
+        except EmbeddingError as err:
+            fail(f"--glove: {err}", 2)
+        except NoSymbolsLearned as err:
+            fail(f"{demos}: {err}", 1)
     save_symbol_model(model, out, str(demos))
     summary = describe_training(loaded, model, report)
     console.print(f"saved {out}")

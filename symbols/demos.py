@@ -137,7 +137,10 @@ def load_demo(path: Path) -> Demonstration:
     text_path = path.with_suffix(".txt")
     if not text_path.exists():
         raise DemoError(f"{path}: its instruction sidecar {text_path.name} is missing")
-    instruction = text_path.read_text().strip()
+    try:
+        instruction = text_path.read_text(encoding="utf-8").strip()
+    except UnicodeDecodeError as err:
+        raise DemoError(f"{text_path}: not UTF-8 text (byte {err.start})") from None
     if not instruction:
         raise DemoError(f"{text_path}: the instruction is empty")
     return Demonstration(path.stem, arrays["observations"], arrays["t_observations"], arrays["actions"],
@@ -152,6 +155,10 @@ def load_demos(folder: Path) -> list[Demonstration]:
     paths = sorted(folder.glob("*.npz"))
     if not paths:
         raise DemoError(f"{folder}: no demonstrations (*.npz) in it")
+    for label in sorted(folder.glob("*.label.json")):
+        if not label.with_name(label.name.removesuffix(".label.json") + ".npz").exists():
+            raise DemoError(f"{label}: a demonstration's label with no {label.name.removesuffix('.label.json')}.npz "
+                            f"beside it (its trajectory is missing)")
     demos = [load_demo(p) for p in paths]
     for what in ("observations", "actions"):
         widths = {getattr(d, what).shape[1] for d in demos}

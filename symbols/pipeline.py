@@ -31,6 +31,10 @@ from .segmentation import Segmentation, segment_demos, segmentation_f1
 from .translator import SymbolTranslator
 
 
+class NoSymbolsLearned(ValueError):
+    """Training found no symbol any demonstration ends in (too few, or too unlike, demonstrations)."""
+
+
 @dataclass(frozen=True)
 class PipelineConfig:
     hmm: StickyHmmConfig = StickyHmmConfig()
@@ -115,7 +119,7 @@ def train_symbol_model(demos: Sequence[Demonstration], config: PipelineConfig = 
     t0 = time.perf_counter()
     usable = [i for i, s in enumerate(sequences) if s]
     if not usable:
-        raise ValueError("no demonstration ends in a learned symbol: too few demonstrations per place "
+        raise NoSymbolsLearned("no demonstration ends in a learned symbol: too few demonstrations per place "
                          f"(DBSCAN needs {config.symbols.min_samples} alike ends)")
     translator = SymbolTranslator.fit([demos[i].instruction for i in usable], [sequences[i] for i in usable],
                                       config.training, config.attention, embeddings)
