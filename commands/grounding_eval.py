@@ -61,6 +61,9 @@ def eval_grounding(
                                               help="With --tune: keep the embeddings and lowest N transformer "
                                                    "layers frozen (their states computed once; default: "
                                                    "minilm-ft's setting)."),
+    tune_bf16: Optional[bool] = typer.Option(None, "--tune-bf16/--tune-fp32",
+                                             help="With --tune: train in bfloat16 mixed precision where the CPU has "
+                                                  "it natively, or in float32 (default: minilm-ft's setting)."),
 ) -> None:
     """Cross-validated level selection and reward grounding accuracy (the tables of Arumugam et al. 2017).
 
@@ -86,7 +89,7 @@ def eval_grounding(
     if folds > len(examples):
         _fail(f"--folds {folds}: the corpus {path} has only {len(examples)} commands", code=2)
     if tune is not None:
-        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path, tune_frozen)
+        _tune(tune, tune_epochs, examples, labels, folds, seed, json_path, tune_frozen, tune_bf16)
         return
     bound = ceiling(examples)
     console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
@@ -151,7 +154,7 @@ TUNE_BASELINES = ("single-rnn+minilm", "single-rnn")
 
 
 def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: int, json_path,
-          frozen: Optional[int] = None) -> None:
+          frozen: Optional[int] = None, bf16: Optional[bool] = None) -> None:
     """``eval grounding --tune``: minilm-ft's learning rate and epochs from one training fold's validation split."""
     from dataclasses import replace
 
@@ -168,9 +171,11 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
     if not rates or any(r <= 0 for r in rates):
         raise typer.BadParameter("learning rates must be positive", param_hint="'--tune'")
     train, held = selection_split(examples, folds, seed, 0.1)
-    base = FineTuneSettings() if frozen is None else replace(FineTuneSettings(), frozen_layers=frozen)
+    base = FineTuneSettings()
+    base = replace(base, frozen_layers=base.frozen_layers if frozen is None else frozen,
+                   bf16=base.bf16 if bf16 is None else bf16)
     console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out; "
-                  f"{base.frozen_layers} lowest layers frozen")
+                  f"{base.frozen_layers} lowest layers frozen, {'bfloat16 mixed precision' if base.bf16 else 'float32'}")
     _threads(2)
     table = Table(title="held-out accuracy by learning rate and epochs", title_justify="left", box=box.SIMPLE_HEAD)
     for name in ("learning rate", "epochs", "train loss", "level", "reward"):

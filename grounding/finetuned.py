@@ -51,6 +51,7 @@ class FineTuneSettings:
     max_length: int = 48
     seed: int = 0
     frozen_layers: int = 0
+    bf16: bool = False
 
     def __post_init__(self) -> None:
         for name in ("epochs", "batch_size", "max_length"):
@@ -129,6 +130,12 @@ class FineTunedNetwork(nn.Module):
         return hidden
 
 
+def bf16_available() -> bool:
+    """Whether this CPU computes in bfloat16 natively (AVX-512 BF16 or AMX); elsewhere bf16 is emulated, slower."""
+    probe = getattr(torch.cpu, "_is_avx512_bf16_supported", None)
+    return bool(probe and probe())
+
+
 def _padded(rows: Sequence[torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor]:
     """Per-command (tokens x width) states padded into one batch, and its attention mask."""
     lengths = torch.tensor([len(r) for r in rows])
@@ -180,6 +187,7 @@ class FineTunedGrounder:
         lengths = np.array([int(ids.shape[1]) for ids, _ in pieces])
         frozen = min(settings.frozen_layers, len(network.transformer.encoder.layer))
         cached = model._frozen_states(pieces, lengths, frozen) if frozen else None
+        mixed = settings.bf16 and bf16_available()
         body = [p for n, p in network.named_parameters() if not n.startswith("head.") and p.requires_grad]
         optimiser = torch.optim.AdamW([{"params": body, "lr": settings.learning_rate},
                                        {"params": network.head.parameters(), "lr": settings.head_learning_rate}],
@@ -193,12 +201,14 @@ class FineTunedGrounder:
             network.train()
             total = 0.0
             for rows in _batches(lengths, settings.batch_size, rng):
-                if cached is None:
-                    ids, mask = model._encode([texts[i] for i in rows])
-                    loss = loss_fn(network(ids, mask), targets[rows])
-                else:
-                    hidden, mask = _padded([cached[i] for i in rows])
-                    loss = loss_fn(network.upper(hidden, mask, frozen), targets[rows])
+                with torch.autocast("cpu", dtype=torch.bfloat16, enabled=mixed):
+                    if cached is None:
+                        ids, mask = model._encode([texts[i] for i in rows])
+                        log_probabilities = network(ids, mask)
+                    else:
+                        hidden, mask = _padded([cached[i] for i in rows])
+                        log_probabilities = network.upper(hidden, mask, frozen)
+                loss = loss_fn(log_probabilities.float(), targets[rows])
                 optimiser.zero_grad()
                 loss.backward()
                 optimiser.step()

@@ -42,8 +42,9 @@ def test_frozen_lower_layers_stay_pretrained_and_their_cached_states_are_the_ful
     examples = list(corpus.examples)[::4]
     before = load_transformer().state_dict()
     model = FineTunedGrounder.fit(examples, corpus.labels,
-                                  FineTuneSettings(epochs=1, batch_size=len(examples), frozen_layers=4))
+                                  FineTuneSettings(epochs=1, batch_size=len(examples), frozen_layers=4, bf16=True))
     after = model.network.transformer.state_dict()
+    assert all(p.dtype == torch.float32 for p in model.network.parameters())  # mixed precision: weights stay fp32
     for name in ("embeddings.word_embeddings.weight", "encoder.layer.3.output.dense.weight"):
         assert torch.equal(before[name], after[name])
     assert not torch.equal(before["encoder.layer.4.output.dense.weight"], after["encoder.layer.4.output.dense.weight"])
