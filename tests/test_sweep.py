@@ -65,6 +65,26 @@ def _bench(tmp_path, backend: str) -> list[dict]:
     return [{k: v for k, v in r.items() if not k.startswith("wall")} for r in data["records"]]
 
 
+def _eval_grounding(tmp_path, backend: str) -> dict:
+    """eval grounding's tables (timings aside) on a small cut of the shipped corpus, its folds on ``backend``."""
+    import groundplan
+
+    corpus = tmp_path / "corpus"
+    if not corpus.exists():
+        corpus.mkdir()
+        shipped = Path(groundplan.__file__).resolve().parent / "datasets" / "cleanup-rss2017"
+        for name in ("L0.en", "L0.ml", "L1.en", "L1.ml", "L2.en", "L2.ml"):
+            (corpus / name).write_text("\n".join((shipped / name).read_text().splitlines()[:40]) + "\n")
+    out = tmp_path / f"grounding-{backend}.json"
+    result = runner.invoke(app, ["eval", "grounding", "--corpus", str(corpus), "-m", "ibm2", "--folds", "3", "--runs",
+                                 "2", "--workers", "2", "--backend", backend, "--json", str(out),
+                                 "--confusion", str(tmp_path / f"confusion-{backend}.json")], env=ENV)
+    assert result.exit_code == 0, result.output
+    data = json.loads(out.read_text())
+    return {"models": {n: {k: v for k, v in m.items() if not k.startswith("train_")} for n, m in data["models"].items()},
+            "levels": data["train_on_one_level"]}
+
+
 def _ray_processes():
     import psutil
 
@@ -169,3 +189,11 @@ def test_a_head_that_would_listen_on_the_network_is_refused(tmp_path, external_a
                        "--plots", str(tmp_path), "--no-progress", env={"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "1"})
     assert done.returncode == 2, done.stderr
     assert "would listen beyond this machine" in done.stderr and "gcs_server" in done.stderr
+
+
+@pytest.mark.slow
+def test_eval_grounding_gives_the_same_tables_on_its_own_ray_head_and_local(tmp_path):
+    """The command starts a private head for its folds and stops it: the tables equal the local backend's."""
+    pytest.importorskip("ray")
+    assert _eval_grounding(tmp_path, "ray") == _eval_grounding(tmp_path, "local")
+    assert not _ray_processes()
