@@ -122,7 +122,7 @@ def _on_this_machine(address: str | None) -> bool:
         return False
 
 
-def _check_reachable(address: str) -> None:
+def check_reachable(address: str) -> None:
     """A clear error at once when nothing listens at ``HOST:PORT`` (Ray itself retries for minutes)."""
     import socket
 
@@ -197,7 +197,7 @@ def _on_ray(function, jobs, workers: int, address: str | None) -> Iterator[tuple
         if address is None:
             start_private_head(workers)
         else:
-            _check_reachable(address)
+            check_reachable(address)
             try:
                 ray.init(address=address, log_to_driver=False, logging_level=logging.ERROR)
             except (ConnectionError, ValueError, RuntimeError) as error:

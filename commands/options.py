@@ -131,9 +131,15 @@ def workers_option(default: int, help: str = "Jobs run at once (processes, or Ra
 
 
 def check_sweep(backend: str, address: Optional[str]) -> None:
-    """``--address`` names a Ray cluster: a usage error with ``--backend local``."""
+    """``--address`` names a Ray cluster: a usage error with ``--backend local``, and one where no head answers
+    (checked before the command's work starts)."""
     if address is not None and backend != "ray":
         raise typer.BadParameter("--address names a Ray cluster: add --backend ray", param_hint="'--address'")
+    if address is not None:
+        from ..sweep import check_reachable
+
+        with backend_errors():
+            check_reachable(address)
 
 
 @contextlib.contextmanager
