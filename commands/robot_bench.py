@@ -61,6 +61,16 @@ def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
     console.print(f"wrote {path}")
 
 
+def formula_episode(job: tuple) -> list[dict]:
+    """A sweep's unit of work: one seeded start of ``bench formulas`` (the scenario rebuilt once per worker)."""
+    from ..systems.formula_bench import formula_benchmark
+
+    name, spec, seed, start_outside = job
+    if name not in _WORKER_SCENARIOS:
+        _WORKER_SCENARIOS[name] = load_scenario_or_exit(name)
+    return formula_benchmark(_WORKER_SCENARIOS[name], [spec], [seed], start_outside=start_outside)
+
+
 def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     """The whole station paced at real-time rate 1.0 for ``seconds``, every command timed; with
     ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
@@ -240,6 +250,8 @@ def bench_formulas(
                                        help="A formula over the world's room letters; repeat for several."),
     episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded starts per formula."),
     scenario_name: str = typer.Option("cleanup-4room", "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every episode as JSON."),
 ) -> None:
     """LTL tasks in continuous space: success, satisfaction on the true trajectory, keep-out violations.
@@ -247,11 +259,14 @@ def bench_formulas(
     Each episode starts the robot at a seeded random pose outside the red
     room and clear of every room the formula forbids for good; the continuous
     trajectory's region trace is checked against the formula, and the
-    robot's footprint against the forbidden rooms' floors.
+    robot's footprint against the forbidden rooms' floors. Episodes run
+    --workers at a time (--backend, --address); Ctrl-C writes those that
+    finished to --json, marked interrupted (exit 1).
     """
     from ..planning.task_spec import TaskSpecError, parse_formula_spec
-    from ..systems.formula_bench import formula_benchmark
+    from ..sweep import run_sweep
 
+    check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
     scenario = load_scenario_or_exit(scenario_name)
     labels = scenario.world_data.labels
@@ -260,13 +275,20 @@ def bench_formulas(
     except (TaskSpecError, ValueError) as err:
         fail(f"--ltl: {err}", 2)
     red = tuple(room for letter, room in labels.items() if letter == "R")
-    rows = []
+    _WORKER_SCENARIOS[scenario_name] = scenario  # in this process (workers 1): the scenario already loaded
+    jobs = [(scenario_name, spec, seed, red) for spec in specs for seed in range(episodes)]
+    done: dict[int, list] = {}
+    interrupted = False
     with Progress(console=console, transient=True) as progress:
-        for spec in specs:
-            task = progress.add_task(str(spec), total=episodes)
-            for seed in range(episodes):
-                rows += formula_benchmark(scenario, [spec], [seed], start_outside=red)
-                progress.advance(task)
+        tasks = [progress.add_task(str(spec), total=episodes) for spec in specs]
+        try:
+            with backend_errors(), closing(run_sweep(formula_episode, jobs, workers, backend, address)) as finished:
+                for index, episode_rows in finished:
+                    done[index] = episode_rows
+                    progress.advance(tasks[index // episodes])
+        except KeyboardInterrupt:
+            interrupted = True
+    rows = [row for index in sorted(done) for row in done[index]]
     table = Table(title=f"bench formulas: {scenario.name}, {episodes} seeded starts per formula", box=box.SIMPLE_HEAVY,
                   caption="satisfied: the true trajectory's room trace satisfies the formula; violations: episodes "
                           "whose footprint touched a forbidden room; sim and wall s are medians")
@@ -275,6 +297,8 @@ def bench_formulas(
     summary = []
     for spec in specs:
         mine = [r for r in rows if r["formula"] == str(spec)]
+        if not mine:  # interrupted before any of its episodes finished
+            continue
         entry = {"formula": str(spec), "episodes": len(mine), "successes": sum(r["success"] for r in mine),
                  "satisfied": sum(r["satisfied"] for r in mine),
                  "episodes_with_violations": sum(r["violations"] > 0 for r in mine),
@@ -285,8 +309,11 @@ def bench_formulas(
                       str(entry["episodes_with_violations"]), f"{entry['sim_s_median']:.1f}",
                       f"{entry['wall_s_median']:.2f}")
     console.print(table)
-    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows}, origin)
-    if any(e["successes"] < e["episodes"] or e["satisfied"] < e["episodes"] for e in summary):
+    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows, "workers": workers,
+                            "backend": backend, "address": address, "interrupted": interrupted}, origin)
+    if interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished")
+    if interrupted or any(e["successes"] < e["episodes"] or e["satisfied"] < e["episodes"] for e in summary):
         raise typer.Exit(1)
 
 
