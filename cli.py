@@ -32,8 +32,8 @@ app = typer.Typer(
         "Exit codes (every command): 0 success; 1 the task failed (no plan, unsatisfiable, goal not reached, a "
         "command not understood, interrupted by Ctrl-C); 2 bad input (an option, a file, a formula, a scenario), "
         "named in one line. A benchmark reports failed trials as data and exits 0; interrupted, a sweep (bench "
-        "planning, eval grounding, eval seq2seq, bench turtlebot, formulas, baxter, symbols) first writes what finished to "
-        "--json, marked interrupted. Sweeps run on --backend local|ray (README)."
+        "planning, eval grounding, eval seq2seq, bench turtlebot, formulas, baxter, symbols) first writes what "
+        "finished to --json, marked interrupted. Sweeps run on --backend local|ray (README)."
     ),
     no_args_is_help=True,
     add_completion=False,
