@@ -339,10 +339,12 @@ def _print_summary(summary: "Summary") -> None:
         table.add_row(m.domain, m.method, where, format_seconds(m.wall_s_median))
     console.print(table)
     if not summary.ratios:
-        if any(m.method == summary.baseline for m in summary.methods):
-            console.print(f"(no wall-time ratios: {summary.baseline} completed no trial)")
-        else:
+        if not any(m.method == summary.baseline for m in summary.methods):
             console.print(f"(no {summary.baseline} runs to compare wall times with)")
+        elif all(m.method == summary.baseline for m in summary.methods):
+            console.print(f"(no wall-time ratios: no other method ran beside {summary.baseline})")
+        else:
+            console.print(f"(no wall-time ratios: {summary.baseline} completed no trial)")
         return
     console.print(Text(f"wall time against {summary.baseline} at the same completion rate "
                        f"(the ICAPS 2017 claim: a flat planner needs at least {summary.claim_factor:g}x):",
