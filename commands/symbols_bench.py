@@ -233,6 +233,8 @@ def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
 
 
 DEFAULT_OUT = Path("out/symbols")
+MAX_SET = 5000
+"""The most demonstrations bench symbols records for one set (the published sets are 26 and 150)."""
 PUBLISHED_SYMBOLS = {"turtlebot": 4, "movo": 5}
 """How many symbols the dissertation's DBSCAN found (7.4)."""
 PUBLISHED_TRANSLATION = {"turtlebot": "52.8% +- 4.6 on 26", "movo": "75.7%"}
@@ -272,23 +274,26 @@ def bench_symbols(
     from ..symbols.demos import load_demos
     from ..symbols.evaluation import cross_validate_translation
     from ..symbols.model import save_symbol_model
-    from ..symbols.pipeline import train_symbol_model
+    from ..symbols.pipeline import NoSymbolsLearned, train_symbol_model
     from ..symbols.planning import symbol_regions
     from ..symbols.plots import plot_regions, plot_segments
     from ..symbols.segmentation import ruptures_f1
 
     profile = robot_or_exit(robot)
     check_sweep(backend, address)
+    default_sizes = "26,150" if robot == "turtlebot" else str(profile.demonstrations)
+    try:
+        counts = [int(n) for n in (default_sizes if sizes is None else sizes).split(",")]
+    except ValueError:
+        fail(f"--sizes {sizes!r}: give comma-separated whole numbers", 2)
+    if not all(folds <= n <= MAX_SET for n in counts):
+        fail(f"--sizes {sizes!r}: a set holds at least --folds {folds} and at most {MAX_SET} demonstrations", 2)
     torch.set_num_threads(1)
     training, unseen = corridor_scenarios(TRAINING_WORLDS, robot), corridor_scenarios(UNSEEN_WORLDS, robot)
     if out == DEFAULT_OUT and robot != "turtlebot":
         out = out / robot
     commands_file = write_commands(out / "commands.tsv", 6, seed, profile.behaviours)
     pairs = read_commands(commands_file)
-    try:
-        counts = [int(n) for n in (sizes or ("26,150" if robot == "turtlebot" else str(profile.demonstrations))).split(",")]
-    except ValueError:
-        fail(f"--sizes {sizes!r}: give comma-separated whole numbers", 2)
     results = {}
     try:
         for n in counts:
@@ -300,8 +305,11 @@ def bench_symbols(
             demos = load_demos(folder)
             t0 = time.perf_counter()
             with console.status(f"training on {n} demonstrations") as status:
-                model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
-                                                   on_stage=status.update)
+                try:
+                    model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
+                                                       on_stage=status.update)
+                except NoSymbolsLearned as err:
+                    fail(f"{n} demonstrations: {err}", 1)
             train_s = time.perf_counter() - t0
             save_symbol_model(model, out / f"model{n}.pt", str(folder))
             console.rule(f"{n} demonstrations")
