@@ -185,7 +185,13 @@ def eval_symbols(
         model = load_symbol_model(model_path)
     except ModelFileError as err:
         fail(str(err), 2)
-    robot_or_exit(robot)
+    profile = robot_or_exit(robot)
+    if model.scanner != profile.scanner:
+        from ..symbols.robots import DEMO_ROBOTS
+
+        own = [name for name, r in DEMO_ROBOTS.items() if r.scanner == model.scanner]
+        fail(f"{model_path}: its symbols were learned from another robot's scans than the {robot}'s"
+             + (f" (the {own[0]}'s: --robot {own[0]})" if own else ""), 2)
     pairs = read_commands(commands)
     scenarios = corridor_scenarios(worlds, robot)
     try:
