@@ -11,14 +11,22 @@ the Single-RNN's joint decision, and every weight moves with the loss
 (Devlin et al. 2019's fine-tuning recipe: AdamW, a short linear warm-up, a
 larger rate for the new head). On the CPU, with commands bucketed by length.
 
+For speed the embeddings and the lowest ``frozen_layers`` layers can stay
+at their pretrained weights: their states are computed once per command and
+each epoch runs only the layers above, in bfloat16 mixed precision where the
+CPU has it natively (``bf16``).
+
 Its settings (:class:`FineTuneSettings`) were chosen once, on a validation
 split of one training fold (:mod:`.finetune_selection`), and are fixed for
-every fold: ``groundplan eval grounding --tune 1e-4 --tune-epochs 4`` (2468
-commands to train, 274 held out) gave held-out reward grounding of 60.2%,
-61.7%, 65.0% and 75.9% after epochs 1-4 (level 94.5% to 96.7%), against
-79.6% for the frozen-encoder ``single-rnn+minilm`` and 78.8% for Single-RNN
-on the same split: still rising at the grid's last epoch, so more epochs (at
-about 5 CPU-minutes each on this machine) are the next thing to try.
+every fold. On that split (2468 commands to train, 274 held out), the whole
+network fine-tuned (``groundplan eval grounding --tune 1e-4 --tune-epochs
+4``) reached 75.9% held-out reward grounding after 4 epochs, in 42 minutes;
+with 4 layers frozen (``--tune 1e-4,3e-4 --tune-epochs 6 --tune-frozen 4``)
+the best was 73.7% (rate 3e-4, epoch 4; 72.3% at 1e-4), in bf16 73.4% (one
+command apart), trained in under 5 minutes; the frozen-encoder
+``single-rnn+minilm`` scores 79.6% and Single-RNN 78.8% on the same split.
+The 2.2 points to full fine-tuning are within one standard error of 274
+commands (2.6), so the fast setting is the default.
 """
 
 from __future__ import annotations
@@ -41,7 +49,7 @@ ARCHITECTURE = "minilm-ft"
 class FineTuneSettings:
     """Training settings of the fine-tuned encoder (chosen on one training fold's validation split)."""
 
-    learning_rate: float = 1e-4
+    learning_rate: float = 3e-4
     head_learning_rate: float = 2e-3
     epochs: int = 4
     batch_size: int = 32
@@ -50,8 +58,8 @@ class FineTuneSettings:
     dropout: float = 0.1
     max_length: int = 48
     seed: int = 0
-    frozen_layers: int = 0
-    bf16: bool = False
+    frozen_layers: int = 4
+    bf16: bool = True
 
     def __post_init__(self) -> None:
         for name in ("epochs", "batch_size", "max_length"):

@@ -22,7 +22,8 @@ def test_one_step_moves_every_layer_and_the_file_round_trips(tmp_path, tiny_clea
     corpus = load_multilevel_corpus(tiny_cleanup_corpus)
     examples = list(corpus.examples)[::4]
     before = load_transformer().state_dict()
-    model = FineTunedGrounder.fit(examples, corpus.labels, FineTuneSettings(epochs=1, batch_size=len(examples)))
+    model = FineTunedGrounder.fit(examples, corpus.labels,
+                                  FineTuneSettings(epochs=1, batch_size=len(examples), frozen_layers=0))
     after = model.network.transformer.state_dict()
     first_layer = "encoder.layer.0.attention.self.query.weight"
     assert not torch.equal(before[first_layer], after[first_layer])  # end to end: the bottom layer moved too
