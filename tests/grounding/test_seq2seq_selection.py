@@ -107,5 +107,7 @@ def test_cli_validate_reports_ceiling_and_equivalence(tmp_path: Path):
     data = json.loads(out.read_text())
     assert data["ceiling"]["unreachable"] == 1 and data["members"] == 2
     assert len(data["fold_accuracies"]) == 1 and 0.0 <= data["equivalent_mean"] <= 1.0
+    _, held = validation_rows(25, 5, 0, 0.3)
+    assert sorted(p["line"] for p in data["predictions"]) == [int(i) + 1 for i in held]
     bad = runner.invoke(app, ["eval", "seq2seq", "-c", str(tmp_path), "--validate", "1.5"])
     assert bad.exit_code == 2 and "--validate" in bad.output
