@@ -12,7 +12,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.markup import escape
 from rich.table import Table
 
-from ..console import console, err_console
+from ..console import console, err_console, fail
 from ..provenance import write_json
 from . import Apps
 from .demo import SCENARIO_HELP, load_scenario_or_exit
@@ -42,6 +42,9 @@ def bench_soak(
     from ..systems.soak import SoakReport, resident_mb, run_soak
 
     scenario = load_scenario_or_exit(scenario_name)
+    if scenario.robot != "turtlebot" or not getattr(scenario.world_data, "rooms", None):
+        fail(f"--scenario {scenario_name}: bench soak drives the Turtlebot among a Cleanup world's rooms; this is "
+             f"the {scenario.robot} in a world without rooms", 2)
     sim_s = sim_hours * 3600.0
     report = SoakReport()
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} sim s"),
