@@ -113,8 +113,10 @@ def bench_baxter(
     conditions: str = typer.Option(",".join(CONDITIONS), "--conditions", metavar="LIST",
                                    help=f"Comma-separated, of {', '.join(CONDITIONS)}."),
     mu: float = typer.Option(0.99, "--gltl-mu", help="GLTL's expiry parameter for gltl_all_but_red."),
-    placements: int = typer.Option(100, "--tag-placements", min=0, help="Seeded scenes for the tag test (0: skip)."),
-    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, help="Paced 10 Hz test length (0: skip)."),
+    placements: int = typer.Option(100, "--tag-placements", min=0, max=100_000,
+                                   help="Seeded scenes for the tag test (0: skip)."),
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, max=86_400.0,
+                                       help="Paced 10 Hz test length (0: skip)."),
     quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
                                                        "scenes, a 5 s paced test."),
     workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
@@ -139,6 +141,8 @@ def bench_baxter(
     unknown = [c for c in chosen if c not in CONDITIONS]
     if unknown:
         fail(f"--conditions: {', '.join(unknown)} unknown (choose from {', '.join(CONDITIONS)})", 2)
+    if not chosen:
+        fail(f"--conditions {conditions!r}: name at least one of {', '.join(CONDITIONS)}", 2)
     if not 0.0 < mu < 1.0:
         fail(f"--gltl-mu must lie in (0, 1), got {mu}", 2)
     check_sweep(backend, address)
