@@ -70,6 +70,12 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
 
     table = isinstance(scenario.world_data, TabletopWorld)
     grounder = cli_grounder(grounder_kind, model, recipe=_table_translator() if table and model is None else None)
+    if grounder.kind == "symbols":
+        from ..symbols.robots import DEMO_ROBOTS
+
+        profile = DEMO_ROBOTS.get(scenario.robot)
+        if profile is not None and grounder.model.scanner != profile.scanner:
+            fail(f"--model {model}: its symbols were learned from another robot's scans than the {scenario.robot}'s", 2)
     world_state = None if table else state_template(scenario.world_data)
     specs = []
     for text in commands:
