@@ -168,8 +168,8 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
         rates = [float(r) for r in rates_text.split(",") if r.strip()]
     except ValueError:
         raise typer.BadParameter(f"{rates_text!r} is not a comma-separated list of numbers", param_hint="'--tune'") from None
-    if not rates or any(r <= 0 for r in rates):
-        raise typer.BadParameter("learning rates must be positive", param_hint="'--tune'")
+    if not rates or not all(0.0 < r <= 1.0 for r in rates):  # NaN fails the comparison too
+        raise typer.BadParameter(f"{rates_text!r}: learning rates lie in (0, 1]", param_hint="'--tune'")
     train, held = selection_split(examples, folds, seed, 0.1)
     base = FineTuneSettings()
     base = replace(base, frozen_layers=base.frozen_layers if frozen is None else frozen,

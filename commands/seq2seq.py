@@ -92,6 +92,7 @@ ENCODERS = ("none", "glove:FILE", "minilm", "minilm-ft")
 
 def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
     """``LtlTranslator.fit`` options for ``--encoder`` (``--glove FILE`` is ``--encoder glove:FILE``)."""
+    from ..grounding.embeddings import EmbeddingError, load_glove
     from ..grounding.seq2seq.pretrained import glove_embeddings, sentence_encoder_embeddings
 
     if glove is not None:
@@ -103,6 +104,10 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
         path = Path(encoder[len("glove:"):])
         if not path.is_file():
             raise typer.BadParameter(f"{path} does not exist", param_hint="'--encoder'")
+        try:
+            load_glove(path, ())  # every line's shape and encoding checked before training reads it
+        except EmbeddingError as err:
+            raise typer.BadParameter(str(err), param_hint="'--encoder'") from None
         return {"embeddings": glove_embeddings(path, seed)}
     if encoder == "minilm":
         return {"embeddings": sentence_encoder_embeddings()}
