@@ -243,7 +243,7 @@ def solve_gltl(env: CompiledDomain, spec: SpecificationMDP, gamma: float, start:
             sweeps += layer_sweeps
             backups += layer_sweeps * int(live[:, layer].sum())
         target = moves.per_letter(entering + gamma * values, [step.T for _, step in groups])
-        q = np.stack([moves.apply(a, target) for a in range(moves.k)])
+        q = moves.apply_all(target)
     greedy = np.argmax(q >= q.max(axis=0) - 1e-12, axis=0)  # the first action within 1e-12 of the best
     greedy[~live] = -1
     return GLTLSolution(spec, reachable[rank], values[rank], greedy[rank], env.action_names, sweeps, backups)
@@ -286,12 +286,22 @@ class LetterMoves:
         joined = table @ np.hstack(steps)
         return joined.reshape(self.n * self.letters, -1)
 
-    def apply(self, a: int, table: np.ndarray) -> np.ndarray:
-        """``sum_t P_a(s, t) table[t * L + letter(s)]`` for every state ``s``."""
+    def apply(self, a: int, table: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """``sum_t P_a(s, t) table[t * L + letter(s)]`` for every state ``s`` (into ``out`` when given)."""
         if self.index is not None:
-            return np.take(table, self.index[a], axis=0)  # np.take: a fraction of table[index]'s time
+            return np.take(table, self.index[a], axis=0, out=out)  # np.take: a fraction of table[index]'s time
         moved = (self.matrices[a] @ table.reshape(self.n, -1)).reshape(self.n, self.letters, -1)
-        return moved[np.arange(self.n), self.letter]
+        if out is None:
+            return moved[np.arange(self.n), self.letter]
+        out[...] = moved[np.arange(self.n), self.letter]
+        return out
+
+    def apply_all(self, table: np.ndarray) -> np.ndarray:
+        """:meth:`apply` for every action, as a ``k x N x width`` array."""
+        q = np.empty((self.k, self.n, table.shape[1]), dtype=table.dtype)
+        for a in range(self.k):
+            self.apply(a, table, out=q[a])
+        return q
 
     def outcomes(self, actions: np.ndarray, states: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Every outcome of taking ``actions[x]`` in ``states[x]``, flattened: ``(x, t, p)`` arrays."""
@@ -350,7 +360,7 @@ class _LayerBackup:
                  gamma: float):
         self.moves = moves
         exits = moves.per_letter(outside, [step_t[:, layer] for step_t in steps_t])
-        fixed = np.stack([moves.apply(a, exits) for a in range(moves.k)])
+        fixed = moves.apply_all(exits)
         self.inner = [gamma * step_t[layer][:, layer] for step_t in steps_t]
         joined = np.hstack(self.inner)
         self.fixed = {np.float64: fixed, np.float32: fixed.astype(np.float32)}
@@ -372,7 +382,7 @@ class _LayerBackup:
         """``Q_a`` for every action (``k x N x c``), double precision."""
         moves = self.moves
         u = (v @ self.joined[np.float64]).reshape(moves.n * moves.letters, -1)
-        return self.fixed[np.float64] + np.stack([moves.apply(a, u) for a in range(moves.k)])
+        return self.fixed[np.float64] + moves.apply_all(u)
 
 
 def _policy_iteration(backup: _LayerBackup, here: np.ndarray, v: np.ndarray) -> np.ndarray:
