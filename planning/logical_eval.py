@@ -16,7 +16,7 @@ The constants of the semantic parser's logical forms (Williams et al., ICRA
 - ``and`` ``<t,<t,t>>``; the entity ``agent``; object names as entities;
 - ``the`` ``<<e,t>,e>`` (the one object satisfying a predicate) and
   ``argmax`` / ``argmin`` ``<<e,t>,e>`` by size (a room's interior area; a
-  ``large`` block 2, a ``small`` one 0, others 1), over two members or more.
+  ``large`` block 2, a ``small`` one 0, others 1).
 
 A goal condition is a term of type ``t``. Its references (``the``,
 ``argmax``, ``argmin``) are resolved in the start state
@@ -159,10 +159,8 @@ class StateModel:
         return next(iter(members)) if len(members) == 1 else None
 
     def extreme(self, members: frozenset[str], largest: bool) -> str | None:
-        """The one member of greatest (least) size; None when there are fewer than two members to compare
-        (a superlative presupposes a comparison: "the largest room" of one room is no reference, which keeps
-        ``argmin`` apart from ``the``) or a tie."""
-        if len(members) < 2:
+        """The one member of greatest (least) size; None when there is none or a tie."""
+        if not members:
             return None
         sizes = sorted(((self.size[m], m) for m in members), reverse=largest)
         if len(sizes) > 1 and sizes[0][0] == sizes[1][0]:

@@ -9,6 +9,10 @@ The linear model of Zettlemoyer and Collins (2005) and Artzi and Zettlemoyer
 - skipped words (``skip`` and ``skip|word``): crowd-sourced commands carry
   words no entry should explain ("please", "yourself");
 - bare-noun type shifts ``N => NP : the f`` (``shift|N->NP``: "move to blue room");
+- verbless goals over the whole command (``shift|NP->S|in``, ``shift|NP->S|near``,
+  ``shift|PP->S``): ``NP => S : (in agent x)`` or ``(near agent x)`` and
+  ``PP => S : (f agent)``, so a command whose verb the lexicon does not know
+  ("relocate to the blue room", "robot into green room") still parses;
 - co-occurring constant pairs of its logical form (``co|near|chair``),
   scored on the complete parse, so "go to" learns to mean ``near`` before a
   chair and ``in`` before a room.
@@ -29,11 +33,12 @@ from dataclasses import dataclass
 from typing import Mapping
 
 from ...planning.logical_eval import coherent
-from ...planning.logical_form import Term, constants
-from .categories import BACKWARD, COMBINATORS, FORWARD, N, NP, S, Category
+from ...planning.logical_form import Term, beta_reduce, canonical, constants
+from .categories import BACKWARD, COMBINATORS, FORWARD, N, NP, PP, S, Category
 from .lexicon import Entry, Lexeme, entries_of
 
 SKIP, SHIFT = "skip", "shift|N->NP"
+ROOT_SHIFTS = ("shift|NP->S|in", "shift|NP->S|near", "shift|PP->S")
 _WORD = re.compile(r"[a-z0-9]+")
 
 
@@ -62,7 +67,7 @@ def root_features(semantics: Term) -> tuple[str, ...]:
 
 class Item:
     """A chart item: a category with semantics (an interned term id) over a span, its best score and how it
-    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child)`` or ``(rule, left, right)``)."""
+    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child, feature)`` or ``(rule, left, right)``)."""
 
     __slots__ = ("category", "sem", "score", "back", "sign")
 
@@ -87,7 +92,7 @@ class Item:
                 counts.update(skip_features(item.back[1]))
                 stack.append(item.back[2])
             elif kind == "shift":
-                counts[SHIFT] += 1
+                counts[item.back[2]] += 1
                 stack.append(item.back[1])
             else:
                 stack.extend(item.back[1:])
@@ -104,7 +109,7 @@ class Item:
         return self.back[1].entries() + self.back[2].entries()
 
 
-_THE = ("c", "the")
+_THE, _AGENT, _IN, _NEAR = ("c", "the"), ("c", "agent"), ("c", "in"), ("c", "near")
 _IDS: dict[Term, int] = {}
 _TERMS: list[Term] = []
 _SIGN_IDS: dict[tuple, int] = {}
@@ -227,6 +232,10 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
         if item.category == S:
             semantics = item.semantics
             parses.append(Parse(semantics, item.score + _weigh(weights, root_features(semantics)), item))
+        elif item.category in (NP, PP):
+            for shifted in _root_shifts(item, weights):
+                semantics = shifted.semantics
+                parses.append(Parse(semantics, shifted.score + _weigh(weights, root_features(semantics)), shifted))
     parses.sort(key=lambda p: -p.score)
     partial = []
     if not parses:
@@ -238,13 +247,28 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
     return ChartResult(words, parses, partial, cells)
 
 
+def _root_shifts(item: Item, weights: Mapping[str, float]) -> list[Item]:
+    """The goals of a verbless command: ``NP => S`` as being in or near it, ``PP => S`` as the agent in it."""
+    x = _TERMS[item.sem]
+    if item.category == PP:
+        shifts = ((ROOT_SHIFTS[2], ("a", x, _AGENT)),)
+    else:
+        shifts = ((ROOT_SHIFTS[0], ("a", ("a", _IN, _AGENT), x)), (ROOT_SHIFTS[1], ("a", ("a", _NEAR, _AGENT), x)))
+    out = []
+    for feature, term in shifts:
+        term = canonical(beta_reduce(term))
+        if coherent(term):
+            out.append(Item(_sign(S, term), item.score + weights.get(feature, 0.0), ("shift", item, feature)))
+    return out
+
+
 def _shift_nouns(found: dict, offer, weight: float) -> None:
     """The bare-noun type shift ``N => NP : the f`` ("move to blue room"), feature ``shift|N->NP``."""
     for sign, (score, back) in [kv for kv in found.items() if _SIGNS[kv[0]][0] == N]:
         shifted = _SHIFTED.get(sign)
         if shifted is None:
             shifted = _SHIFTED[sign] = _sign(NP, ("a", _THE, _TERMS[_SIGNS[sign][1]]))
-        offer(shifted, score + weight, ("shift", Item(sign, score, back)))
+        offer(shifted, score + weight, ("shift", Item(sign, score, back), SHIFT))
 
 
 def _index(cells: dict, indexes: dict, span: tuple[int, int]) -> tuple[dict, dict, dict]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-from .chart import SHIFT, SKIP, ChartResult, parse, tokenize
+from .chart import ROOT_SHIFTS, SHIFT, SKIP, ChartResult, parse, tokenize
 from .lexicon import SEED, Lexicon
 
 
@@ -29,6 +29,8 @@ class ParserSettings:
     skip_weight: float = -1.0
     seed_weight: float = 0.5
     shift_weight: float = -0.5
+    root_shift_weight: float = -1.0
+    """A verbless goal costs as much as a skipped word (the verb it lacks)."""
     seed: int = 0
 
     def to_dict(self) -> dict:
@@ -51,7 +53,8 @@ class ParserModel:
     @classmethod
     def initial(cls, settings: ParserSettings) -> "ParserModel":
         """The seed lexicon; seed lexemes start at ``seed_weight``, a skipped word costs ``skip_weight``."""
-        weights = {SKIP: settings.skip_weight, SHIFT: settings.shift_weight}
+        weights = {SKIP: settings.skip_weight, SHIFT: settings.shift_weight,
+                   **{f: settings.root_shift_weight for f in ROOT_SHIFTS}}
         for lexeme in SEED:
             weights[f"lexeme|{' '.join(lexeme.words)}|{','.join(lexeme.constants)}"] = settings.seed_weight
         return cls(Lexicon(SEED), weights, settings)

@@ -68,12 +68,3 @@ def test_a_malformed_state_names_the_object_and_key():
 ])
 def test_sortal_constraints_reject_empty_and_redundant_conjunctions(text, ok):
     assert coherent(parse_term(text)) is ok
-
-
-def test_a_superlative_needs_two_members_to_compare():
-    pre, _ = pairs_of("Move next to the red chair")[0]
-    assert len(pre.sets["chair"] & pre.sets["red"]) == 1
-    assert resolve(parse_term(f"(near agent {RED_CHAIR})"), pre) is not None
-    assert resolve(parse_term("(near agent (argmin (lambda $0 e (and (chair $0) (red $0)))))"), pre) is None
-    rooms, _ = pairs_of("Go to the smallest room")[0]
-    assert resolve(parse_term("(in agent (argmin room))"), rooms) is not None

@@ -52,11 +52,20 @@ def test_an_unknown_word_is_skipped_at_a_cost():
 
 
 def test_no_parse_gives_the_closest_partial_parses():
-    words = tokenize("the red wibble")
+    words = tokenize("next to wibble")
     result = parse(words, Lexicon(SEED).spans(words), {}, beam=10)
     assert not result.parses
     assert result.partial and all(span == (0, 3) for span, _ in result.partial)  # "wibble" skipped at the end
-    assert "red" in to_text(result.partial[0][1].semantics) and result.partial[0][1].category != "S"
+    assert "(lambda" in to_text(result.partial[0][1].semantics) and result.partial[0][1].category != "S"
+
+
+def test_a_verbless_command_is_a_goal_of_being_in_or_near_its_noun_phrase():
+    words = tokenize("robot into the red room")
+    result = parse(words, Lexicon(SEED).spans(words), ParserModel.initial(ParserSettings()).weights, beam=10)
+    forms = {to_text(p.semantics) for p in result.parses}
+    assert "(in agent (the (lambda $0 e (and (room $0) (red $0)))))" in forms
+    shifted = [p for p in result.parses if p.features()["shift|PP->S"]]
+    assert shifted and all(p.semantics[1][1] == ("c", "in") for p in shifted)
 
 
 def test_genlex_candidates_cover_every_ngram_and_constant():
