@@ -16,7 +16,7 @@ state is ever a Python object.
 :class:`~groundplan.planning.planners.ValueIteration` gives on the
 :class:`~.gltl.GLTLProduct` domain (the reference path, ``plan_ltl(...,
 planner="vi")``): values over the product states reachable from the start
-(:func:`reachable_states`, breadth first with each environment state's
+(:func:`.gltl_reachable.reachable_states`, breadth first with each environment state's
 specification states as the bits of one integer), reward 1 on entering
 acceptance, and the greedy policy keeping the first action of a tie. It
 solves the specification's states in layers (:func:`spec_layers`: an
@@ -47,14 +47,13 @@ from threadpoolctl import ThreadpoolController
 
 from ..mdp import Action
 from .gltl import GLTLState, SpecificationMDP
+from .gltl_reachable import reachable_states
 from .labelled import CompiledDomain
 
 
 MAX_POLICY_ITERATIONS = 100
 """Policy iteration's bound per layer (it ends in a handful: each step improves the policy strictly)."""
 
-MASK_BITS = 64
-"""Specifications of up to this many states are searched with one machine word per environment state."""
 
 
 @dataclass
@@ -117,66 +116,6 @@ def letter_groups(env: CompiledDomain, spec: SpecificationMDP) -> tuple[np.ndarr
         groups.append((slice(lo, lo + int(count)), step))
         lo += int(count)
     return order, groups
-
-
-def reachable_states(moves: sparse.csr_matrix, groups, m: int, start: tuple[int | slice, int]) -> np.ndarray:
-    """``[s, i]`` (``s`` in letter order): product state ``(s, i)`` is reachable from ``start`` (``s`` a
-    slice: from each of those states); ``moves`` has ``moves[s, s'] > 0`` where some action can move ``s`` to
-    ``s'``.
-
-    Breadth first over the product: with at most :data:`MASK_BITS`
-    specification states, each environment state's reached ones are the bits
-    of one integer, a letter's step of a mask is an OR of table lookups by
-    byte, and a level moves every mask to its environment successors at
-    once; larger specifications step a boolean ``N x M`` table by matrix
-    products."""
-    n = moves.shape[0]
-    if m > MASK_BITS:
-        return _reachable_by_products(moves, groups, (n, m), start)
-    nbytes = (m + 7) // 8
-    bit = np.left_shift(np.uint64(1), np.arange(m, dtype=np.uint64))
-    values = np.arange(256)
-    tables = np.zeros((len(groups), nbytes, 256), dtype=np.uint64)  # [letter, byte, value]: the step's mask
-    letter = np.empty(n, dtype=np.intp)
-    for g, (rows, step) in enumerate(groups):
-        letter[rows] = g
-        after = np.bitwise_or.reduce(np.where(step > 0, bit[None, :], np.uint64(0)), axis=1)  # per state i
-        for i in range(m):
-            tables[g, i // 8] |= np.where(values >> (i % 8) & 1, after[i], np.uint64(0))
-    flat = tables.ravel()
-    base = [letter * (nbytes * 256) + b * 256 for b in range(nbytes)]  # each state's letter's table, by byte
-    shifts, low = [np.uint64(8 * b) for b in range(nbytes)], np.uint64(255)
-    into = moves.T.tocsr()  # into[s', s] > 0: s can move to s'
-    sources = into.indices.astype(np.intp)
-    has_source = np.diff(into.indptr) > 0
-    heads = into.indptr[:-1][has_source]
-    seen = np.zeros(n, dtype=np.uint64)
-    seen[start[0]] = bit[start[1]]
-    frontier, arrived = seen.copy(), np.zeros(n, dtype=np.uint64)
-    while frontier.any():
-        stepped = np.take(flat, base[0] + (frontier & low).astype(np.intp))
-        for b in range(1, nbytes):
-            stepped |= np.take(flat, base[b] + ((frontier >> shifts[b]) & low).astype(np.intp))
-        arrived[has_source] = np.bitwise_or.reduceat(np.take(stepped, sources), heads)
-        frontier = arrived & ~seen
-        seen |= frontier
-    return (seen[:, None] & bit[None, :]) != 0
-
-
-def _reachable_by_products(moves: sparse.csr_matrix, groups, shape: tuple[int, int],
-                           start: tuple[int | slice, int]) -> np.ndarray:
-    """:func:`reachable_states` for any number of specification states: boolean tables stepped by products."""
-    seen = np.zeros(shape, dtype=bool)
-    seen[start] = True
-    frontier = seen.copy()
-    into = moves.T.tocsr()
-    read = np.zeros(shape)
-    while frontier.any():
-        for rows, step in groups:
-            read[rows] = frontier[rows].astype(np.float64) @ (step > 0)
-        frontier = ((into @ read) > 0) & ~seen
-        seen |= frontier
-    return seen
 
 
 def spec_layers(spec: SpecificationMDP) -> list[np.ndarray]:

@@ -5,8 +5,8 @@ import pytest
 
 from groundplan.planning.ltl import plan_ltl
 from groundplan.planning.ltl.gltl import GLTLProduct, SpecificationMDP, SpecificationTask
-from groundplan.planning.ltl.gltl_sparse import (LetterMoves, _reachable_by_products, letter_groups, reachable_states,
-                                               solve_gltl, spec_layers)
+from groundplan.planning.ltl.gltl_reachable import _reachable_by_products, reachable_states
+from groundplan.planning.ltl.gltl_sparse import LetterMoves, letter_groups, solve_gltl, spec_layers
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.scenarios import labelled_scenario
 from groundplan.planning.mdp import Problem
