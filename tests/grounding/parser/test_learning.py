@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from groundplan.grounding.parser.corpus import grouped_folds, load_corpus
 from groundplan.grounding.parser.evaluation import score
-from groundplan.grounding.parser.learning import form_validator, train
+from groundplan.grounding.parser.learning import _Average, form_validator, train
 from groundplan.grounding.parser.model import ParserModel, ParserSettings
 from groundplan.grounding.parser.planning_validation import planning_validator
 from groundplan.planning.logical_form import parse_term
@@ -50,3 +50,17 @@ def test_both_validators_accept_the_right_form_and_reject_a_wrong_one(corpus_sli
     by_planning = planning_validator(examples, horizon=20)
     assert not by_planning(wrong, index)
     assert not planning_validator(examples, horizon=1)(right, index)
+
+
+def test_the_averaged_perceptron_keeps_the_mean_weight_over_the_commands_visited():
+    average = _Average()
+    weights = {"a": 0.0, "b": 0.5}
+    for step in range(4):  # "a" gains 1 after the first command and loses it again after the third
+        if step in (0, 2):
+            value = 1.0 if step == 0 else -1.0
+            weights["a"] += value
+            average.record("a", value)
+        average.steps += 1
+    mean = average.averaged(weights)
+    assert mean["b"] == 0.5  # never updated: its seed weight
+    assert abs(mean["a"] - 0.4) < 1e-12  # held 1 over 2 of the 5 visits counted (the start included)
