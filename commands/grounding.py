@@ -37,7 +37,7 @@ DEFAULT_CORPUS = Path(os.environ.get(CORPUS_ENV, RSS2017_CORPUS))
 DEFAULT_MODEL = Path("out/grounding/model.pt")
 CORPUS_HELP = f"Corpus directory (L0.en/L0.ml, ...). Default: the shipped cleanup-rss2017 (or ${CORPUS_ENV})."
 GROUNDER_OPTION = typer.Option(None, "--grounder", "-g", metavar="KIND",
-                               help="classifier or seq2seq (parser and symbols are not built yet); without --model, "
+                               help="classifier, seq2seq, parser or symbols; without --model, "
                                     "its default model, trained on first use and cached. Default: classifier.")
 MODEL_FILE_OPTION = typer.Option(None, "--model", metavar="FILE",
                                  help="A trained model file (`train grounding`, `train seq2seq`); its kind is read "
