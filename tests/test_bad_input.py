@@ -431,3 +431,21 @@ def test_a_bad_glove_file_is_refused_before_training(tmp_path, content, words):
     for verb in (["train", "seq2seq", "--out", str(tmp_path / "s.pt")], ["eval", "seq2seq", "--folds", "2"]):
         result = invoke(*verb, "--corpus", str(tmp_path / "L"), "--encoder", f"glove:{vectors}", "--epochs", "1")
         assert result.exit_code == 2 and words in result.output, result.output
+
+
+@pytest.mark.slow
+def test_a_symbol_model_of_another_robot_is_refused_by_eval_and_demo(tmp_path):
+    """Symbols learned from the Turtlebot's scans (25 recorded demonstrations) are not the Movo's."""
+    from groundplan.commands.symbols import TRAINING_WORLDS, corridor_scenarios, record_set
+
+    demos = tmp_path / "demos"
+    record_set(corridor_scenarios(TRAINING_WORLDS), 5, demos, seed=0)
+    model = tmp_path / "turtlebot.pt"
+    assert invoke("train", "symbols", "--demos", str(demos), "--epochs", "5", "--out", str(model)).exit_code == 0
+    (tmp_path / "c.tsv").write_text("turn left\tturn_left\n")
+    result = invoke("eval", "symbols", "--model", str(model), "--commands", str(tmp_path / "c.tsv"), "--robot", "movo",
+                    "--drake", "0")
+    assert result.exit_code == 2 and "--robot turtlebot" in result.output, result.output
+    result = invoke("demo", "--headless", "--robot", "movo", "--grounder", "symbols", "--model", str(model),
+                    "--command", "turn left", "--out", str(tmp_path))
+    assert result.exit_code == 2 and "another robot's scans" in result.output, result.output
