@@ -26,7 +26,12 @@ the best was 73.7% (rate 3e-4, epoch 4; 72.3% at 1e-4), in bf16 73.4% (one
 command apart), trained in under 5 minutes; the frozen-encoder
 ``single-rnn+minilm`` scores 79.6% and Single-RNN 78.8% on the same split.
 The 2.2 points to full fine-tuning are within one standard error of 274
-commands (2.6), so the fast setting is the default.
+commands (2.6), so the fast setting is the default. With it, 10-fold cross
+validation (1 run) gives 95.96% level / 73.91% reward grounding in 14.4
+minutes on this 2-core machine under load (fine-tuning does not beat the
+frozen-encoder rows); one command grounds in 16.4 ms median CPU time. Dynamic
+int8 quantisation of the Linear layers halves that (9.1 ms) but changes 7.7%
+of held-out predictions (reward 73.4% -> 71.9%), so it is not used.
 """
 
 from __future__ import annotations
