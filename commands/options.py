@@ -115,7 +115,7 @@ def backend_option() -> Any:
     """``--backend local|ray``: where a sweep's jobs run (local processes by default)."""
     return typer.Option("local", "--backend", metavar="local|ray", callback=check_backend,
                         help="Where the jobs run: local processes, or Ray (a private head on 127.0.0.1, or the "
-                             "cluster at --address); pip install -e '.[ray]' for Ray.")
+                             "cluster at --address); pip install -e '.\\[ray]' for Ray.")
 
 
 def address_option() -> Any:
