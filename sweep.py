@@ -88,10 +88,12 @@ def _in_pool(function, jobs, workers: int) -> Iterator[tuple[int, Any]]:
     pool = multiprocessing.get_context("spawn").Pool(min(workers, len(jobs)), initializer=_ignore_interrupts)
     try:
         yield from pool.imap_unordered(_call, [(function, i, job) for i, job in enumerate(jobs)])
-        pool.close()
-    finally:
+    except BaseException:  # Ctrl-C, an error in a job, or the caller closing the generator early
         pool.terminate()
         pool.join()
+        raise
+    pool.close()  # workers end on their own, so the resource tracker sees their semaphores released
+    pool.join()
 
 
 # --------------------------------------------------------------------------- Ray
