@@ -98,7 +98,7 @@ def test_an_unknown_robot_exits_2(tmp_path):
 
 
 def test_the_movo_turns_in_place_in_drake_planning_from_its_icp_estimate(movo_model):
-    from groundplan.commands.symbols_bench import drake_run
+    from groundplan.commands.symbol_maps import drake_run
 
     (scenario,) = corridor_scenarios("corridor-unseen-3", "movo")
     spec = movo_model.ground("turn to your left").spec
