@@ -17,8 +17,8 @@ from itertools import combinations
 from pathlib import Path
 from typing import Collection, Iterable
 
-from ...planning.ltl.formula import (OPERATORS, PROPOSITION_PATTERN, Atom, Binary, Formula, FormulaError, Unary,
-                                     parse_prefix)
+from ...planning.ltl.formula import (FALSE_TOKEN, OPERATORS, PROPOSITION_PATTERN, TRUE_TOKEN, Atom, Binary, Formula,
+                                     FormulaError, Unary, parse_prefix)
 from ..corpus import CorpusError, find_parallel_files, read_lines
 
 SIDECAR_SUFFIX = ".props"
@@ -27,12 +27,23 @@ _PLACEHOLDER = "declared__{}"
 
 
 def parse_propositions(text: str, where: str = "--propositions") -> tuple[str, ...]:
-    """``"X,Z"`` -> ``("X", "Z")``; a name that is not a proposition name is an error naming it."""
-    names = tuple(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
-    for name in names:
-        if not PROPOSITION_PATTERN.match(name):
-            raise CorpusError(f"{where}: {name!r} is not a proposition name (letters, digits, _)")
-    return names
+    """``"X,Z"`` -> ``("X", "Z")``; an empty entry, a constant (``true``, ``false``) or a name that is not a
+    proposition name is an error naming it."""
+    if not text.strip():
+        return ()
+    names = tuple(n.strip() for n in text.split(","))
+    for position, name in enumerate(names, start=1):
+        _check_name(name, f"{where}: name {position} of {text!r}")
+    return tuple(dict.fromkeys(names))
+
+
+def _check_name(name: str, where: str) -> None:
+    if not name:
+        raise CorpusError(f"{where} is empty (names are separated by single commas)")
+    if name in (TRUE_TOKEN, FALSE_TOKEN):
+        raise CorpusError(f"{where}: {name!r} is a constant of the formula language, not a proposition")
+    if not PROPOSITION_PATTERN.match(name):
+        raise CorpusError(f"{where}: {name!r} is not a proposition name (letters, digits, _)")
 
 
 def sidecar_propositions(corpus: str | Path) -> tuple[str, ...]:
@@ -46,8 +57,7 @@ def sidecar_propositions(corpus: str | Path) -> tuple[str, ...]:
             name = line.strip()
             if not name:
                 continue
-            if not PROPOSITION_PATTERN.match(name):
-                raise CorpusError(f"{sidecar}:{number}: {name!r} is not a proposition name (letters, digits, _)")
+            _check_name(name, f"{sidecar}:{number}")
             names.setdefault(name, None)
     return tuple(names)
 

@@ -13,7 +13,8 @@ from groundplan.grounding.corpus import CorpusError
 from groundplan.grounding.seq2seq.errors import classify_error
 from groundplan.grounding.seq2seq.evaluation import corpus_propositions, load_ltl_corpus
 from groundplan.grounding.seq2seq.grammar import PrefixGrammar
-from groundplan.grounding.seq2seq.propositions import operator_letters_as_propositions, parse_declared
+from groundplan.grounding.seq2seq.propositions import (operator_letters_as_propositions, parse_declared,
+                                                       parse_propositions, sidecar_propositions)
 from groundplan.grounding.seq2seq.training import TrainingConfig
 from groundplan.grounding.seq2seq.translator import LtlTranslator, load_translator, save_translator
 from groundplan.grounding.seq2seq.vocabulary import SPECIALS, Vocabulary
@@ -52,6 +53,18 @@ def test_declared_names_are_read_as_propositions():
     assert operator_letters_as_propositions("& F X G ! B") == [("X",), ("G",), ("F",)]
     assert operator_letters_as_propositions("F X") == [("X",)]
     assert operator_letters_as_propositions("F &") == []
+
+
+def test_a_declaration_with_an_empty_name_or_a_constant_is_refused_by_position(tmp_path):
+    assert parse_propositions(" X, Z,X ") == ("X", "Z") and parse_propositions("") == ()
+    for text, position, why in [("B,,C", 2, "empty"), ("X,", 2, "empty"), ("true", 1, "constant"),
+                                ("Z,false", 2, "constant"), ("X,1a", 2, "not a proposition name")]:
+        with pytest.raises(CorpusError, match=f"name {position} of .*{why}"):
+            parse_propositions(text)
+    corpus = write(tmp_path / "c", pairs())
+    (corpus / "cleanup.props").write_text("X\ntrue\n")
+    with pytest.raises(CorpusError, match=r"cleanup\.props:2: 'true' is a constant"):
+        sidecar_propositions(corpus)
 
 
 def test_an_undeclared_clash_says_which_letter_and_how_to_declare_it(tmp_path):
