@@ -70,6 +70,11 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
 
     table = isinstance(scenario.world_data, TabletopWorld)
     grounder = cli_grounder(grounder_kind, model, recipe=_table_translator() if table and model is None else None)
+    corridor = getattr(scenario.world_data, "corridor_map", None) is not None
+    if corridor != (grounder.kind == "symbols"):
+        fail(f"the {grounder.kind} grounder cannot ground commands in scenario {scenario.name}: "
+             + ("a corridor world has no rooms or objects to name; use --grounder symbols --model MODEL" if corridor
+                else "learned symbols are for corridor worlds; choose a corridor scenario or another grounder"), 2)
     if grounder.kind == "symbols":
         from ..symbols.robots import DEMO_ROBOTS
 

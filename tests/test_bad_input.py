@@ -329,6 +329,13 @@ def test_a_command_with_no_parse_is_a_failed_task(parser_files, tmp_path):
         assert result.exit_code == 1 and "no parse" in result.output, result.output
 
 
+def test_demo_refuses_a_grounder_that_cannot_name_anything_in_the_world(parser_files, tmp_path):
+    """A parser (rooms and objects) in a corridor world, which has neither: refused before anything is built."""
+    result = invoke("demo", "--headless", "--robot", "movo", "--grounder", "parser", "--model",
+                    str(parser_files[0] / "parser.pt"), "--command", "go to the largest room", "--out", str(tmp_path))
+    assert result.exit_code == 2 and "use --grounder symbols" in result.output, result.output
+
+
 @pytest.mark.parametrize("line, words", [(b"{not json", "line 2: not JSON"), (b"\xff\xfe{}", "line 2: not UTF-8 text"),
                                          (b'{"command": "", "demos": []}', "line 2, key 'command'"),
                                          (b"[1, 2]", "line 2: a line is an object")])
