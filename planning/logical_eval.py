@@ -58,8 +58,9 @@ _IMPLIES_BLOCK = frozenset(SHAPES + SIZES + ("yellow",))
 def coherent(term: Term) -> bool:
     """Whether no variable of ``term`` is asked to satisfy two unary predicates an object of the ontology
     cannot both satisfy (two classes, two shapes, two colours, a block's attribute on a room or door, a
-    colour on a door) or one implied by another (a shape is a block) or the same predicate twice: the sortal constraints that keep the parser's chart free
-    of empty or redundant conjunctions (the ontology's types, as in Artzi and Zettlemoyer 2013)."""
+    colour on a door), one implied by another (a shape is a block) or the same predicate twice: the sortal
+    constraints that keep the parser's chart free of empty or redundant conjunctions (the ontology's types,
+    as in Artzi and Zettlemoyer 2013)."""
     seen: dict[int, set[str]] = {}
     stack = [term]
     while stack:

@@ -67,7 +67,8 @@ def root_features(semantics: Term) -> tuple[str, ...]:
 
 class Item:
     """A chart item: a category with semantics (an interned term id) over a span, its best score and how it
-    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child, feature)`` or ``(rule, left, right)``)."""
+    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child, feature)`` or
+    ``(rule, left, right)``)."""
 
     __slots__ = ("category", "sem", "score", "back", "sign")
 
