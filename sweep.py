@@ -4,8 +4,9 @@ A sweep (the ICAPS 2017 planning benchmark's episodes, the cross-validation
 folds of the grounding models, a robot benchmark's seeded episodes) is a list
 of independent jobs, each carrying its own seed, and one module-level
 function run on each. :func:`run_sweep` yields ``(index, result)`` as jobs
-finish, in whatever order they finish; callers place results by index, so
-the same seeds give the same records on every backend and worker count.
+finish, in whatever order they finish; :func:`collect_sweep` gathers them by
+index (and what finished before a Ctrl-C), so the same seeds give the same
+records on every backend and worker count.
 
 Backends:
 
@@ -34,6 +35,7 @@ from __future__ import annotations
 import ipaddress
 import os
 import signal
+from contextlib import closing
 from typing import Any, Callable, Iterator, Sequence
 
 BACKENDS = ("local", "ray")
@@ -70,6 +72,23 @@ def run_sweep(function: Callable[[Any], Any], jobs: Sequence[Any], workers: int 
     if workers == 1:
         return ((i, function(job)) for i, job in enumerate(jobs))
     return _in_pool(function, jobs, workers)
+
+
+def collect_sweep(function: Callable[[Any], Any], jobs: Sequence[Any], workers: int = 1, backend: str = "local",
+                  address: str | None = None,
+                  on_result: Callable[[int, Any], None] | None = None) -> tuple[dict[int, Any], bool]:
+    """Every finished job's result by index (``on_result(index, result)`` sees each as it finishes), and whether
+    Ctrl-C stopped the sweep first: the pool is stopped and the results so far are kept for a partial report."""
+    results: dict[int, Any] = {}
+    try:
+        with closing(run_sweep(function, jobs, workers, backend, address)) as finished:
+            for index, result in finished:
+                results[index] = result
+                if on_result is not None:
+                    on_result(index, result)
+    except KeyboardInterrupt:
+        return results, True
+    return results, False
 
 
 def _call(task: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:

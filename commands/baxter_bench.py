@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from contextlib import closing
 from pathlib import Path
 from typing import Optional
 
@@ -133,7 +132,7 @@ def bench_baxter(
     a time (--backend, --address); Ctrl-C writes the episodes that finished
     to --json, marked interrupted (exit 1).
     """
-    from ..sweep import run_sweep
+    from ..sweep import collect_sweep
     from ..systems.scenario import load_scenario
     from ..systems.tabletop_detection_bench import measure_detection_accuracy
 
@@ -154,22 +153,20 @@ def bench_baxter(
     result = {"scenario": scenario.name, "blocks_per_episode": blocks, "workers": workers, "backend": backend,
               "address": address, "interrupted": False}
     jobs = [(condition, mu, seed, blocks) for condition in chosen for seed in range(episodes)]
-    done: dict[int, object] = {}
     with Progress(console=console, transient=True) as progress:
         tasks = {condition: progress.add_task(condition, total=episodes) for condition in chosen}
-        try:
-            with backend_errors(), closing(run_sweep(table_episode, jobs, workers, backend, address)) as finished:
-                for index, episode in finished:
-                    done[index] = episode
-                    condition, _, seed, _ = jobs[index]
-                    binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
-                    progress.console.print(
-                        f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
-                        f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
-                        f"{ {c: episode.count(c) for c in binned} }")
-                    progress.advance(tasks[condition])
-        except KeyboardInterrupt:
-            result["interrupted"] = True
+
+        def finished(index: int, episode) -> None:
+            condition, _, seed, _ = jobs[index]
+            binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
+            progress.console.print(
+                f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
+                f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
+                f"{ {c: episode.count(c) for c in binned} }")
+            progress.advance(tasks[condition])
+
+        with backend_errors():
+            done, result["interrupted"] = collect_sweep(table_episode, jobs, workers, backend, address, finished)
         rows = []
         for condition in chosen:
             mine = sorted(k for k in done if jobs[k][0] == condition)

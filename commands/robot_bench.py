@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import json
-from contextlib import closing
 from pathlib import Path
 from typing import List, Optional
 
@@ -125,7 +124,7 @@ def bench_turtlebot(
     same rows); Ctrl-C writes the episodes that finished to --json, marked
     interrupted (exit 1).
     """
-    from ..sweep import run_sweep
+    from ..sweep import collect_sweep
 
     if perturb not in ("off", "on", "both"):
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
@@ -135,23 +134,20 @@ def bench_turtlebot(
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
     jobs = [(scenario_name, with_perturbation, i) for with_perturbation in conditions for i in range(episodes)]
     _WORKER_SCENARIOS[scenario_name] = base  # in this process (workers 1): the scenario already loaded
-    done: dict[int, object] = {}
-    interrupted = False
     with Progress(console=console, transient=True) as progress:
         tasks = {p: progress.add_task("perturbed" if p else "nominal", total=episodes) for p in conditions}
-        try:
-            with backend_errors(), closing(run_sweep(turtlebot_episode, jobs, workers, backend, address)) as finished:
-                for index, report in finished:
-                    done[index] = report
-                    _, with_perturbation, i = jobs[index]
-                    label = "perturbed" if with_perturbation else "nominal"
-                    progress.console.print(
-                        f"  {label} seed {i:>2}: {'success' if report.success else 'FAILURE'} in "
-                        f"{report.sim_s:5.1f} s sim, {report.wall_s:5.1f} s wall"
-                        + ("" if report.success else f" ({report.reason})"))
-                    progress.advance(tasks[with_perturbation])
-        except KeyboardInterrupt:
-            interrupted = True
+
+        def finished(index: int, report) -> None:
+            _, with_perturbation, i = jobs[index]
+            label = "perturbed" if with_perturbation else "nominal"
+            progress.console.print(
+                f"  {label} seed {i:>2}: {'success' if report.success else 'FAILURE'} in "
+                f"{report.sim_s:5.1f} s sim, {report.wall_s:5.1f} s wall"
+                + ("" if report.success else f" ({report.reason})"))
+            progress.advance(tasks[with_perturbation])
+
+        with backend_errors():
+            done, interrupted = collect_sweep(turtlebot_episode, jobs, workers, backend, address, finished)
     rows = []
     for with_perturbation in conditions:
         mine = sorted(k for k in done if jobs[k][1] == with_perturbation)
@@ -264,7 +260,7 @@ def bench_formulas(
     finished to --json, marked interrupted (exit 1).
     """
     from ..planning.task_spec import TaskSpecError, parse_formula_spec
-    from ..sweep import run_sweep
+    from ..sweep import collect_sweep
 
     check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
@@ -277,17 +273,11 @@ def bench_formulas(
     red = tuple(room for letter, room in labels.items() if letter == "R")
     _WORKER_SCENARIOS[scenario_name] = scenario  # in this process (workers 1): the scenario already loaded
     jobs = [(scenario_name, spec, seed, red) for spec in specs for seed in range(episodes)]
-    done: dict[int, list] = {}
-    interrupted = False
     with Progress(console=console, transient=True) as progress:
         tasks = [progress.add_task(str(spec), total=episodes) for spec in specs]
-        try:
-            with backend_errors(), closing(run_sweep(formula_episode, jobs, workers, backend, address)) as finished:
-                for index, episode_rows in finished:
-                    done[index] = episode_rows
-                    progress.advance(tasks[index // episodes])
-        except KeyboardInterrupt:
-            interrupted = True
+        with backend_errors():
+            done, interrupted = collect_sweep(formula_episode, jobs, workers, backend, address,
+                                              lambda index, _rows: progress.advance(tasks[index // episodes]))
     rows = [row for index in sorted(done) for row in done[index]]
     table = Table(title=f"bench formulas: {scenario.name}, {episodes} seeded starts per formula", box=box.SIMPLE_HEAVY,
                   caption="satisfied: the true trajectory's room trace satisfies the formula; violations: episodes "

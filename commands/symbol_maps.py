@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import time
-from contextlib import closing
 from typing import Optional
 
 import numpy as np
@@ -56,7 +55,7 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, r
     """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs
     (``workers`` at a time, on ``backend``: :func:`groundplan.sweep.run_sweep`). Ctrl-C during the Drake runs
     raises :class:`MapsInterrupted` with the result over those that finished."""
-    from ..sweep import run_sweep
+    from ..sweep import collect_sweep
 
     from ..robots import robot_module
     from ..symbols.evaluation import map_success, success_table, unseen_phrasing_accuracy
@@ -86,24 +85,20 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, r
             else:
                 placed[k] = MapRun(run.world, run.behaviour, run.command, spec.symbols, run.translated_right,
                                    False, None, "no symbol")
-        found: dict[int, list] = {}
         with progress_bar("Drake station runs", limit) as advance:
             for _ in range(limit - len(jobs)):
                 advance()
-            try:
-                with backend_errors(), closing(run_sweep(symbol_drake_job, jobs, workers, backend, address)) as done:
-                    for index, (end, report, scan_errors) in done:
-                        k, run = where[index], runs[where[index]]
-                        found[k] = scan_errors
-                        sim_total, wall_total = sim_total + report.sim_s, wall_total + report.wall_s
-                        ok = by_name[run.world].behaviours[run.behaviour].region().holds(*end)
-                        placed[k] = MapRun(run.world, run.behaviour, run.command, specs[k].symbols,
-                                           run.translated_right, ok, end, report.reason)
-                        advance()
-            except KeyboardInterrupt:
-                interrupted = True
+            with backend_errors():
+                done, interrupted = collect_sweep(symbol_drake_job, jobs, workers, backend, address,
+                                                  lambda _index, _result: advance())
+        for index, (end, report, scan_errors) in sorted(done.items()):
+            k, run = where[index], runs[where[index]]
+            errors += scan_errors
+            sim_total, wall_total = sim_total + report.sim_s, wall_total + report.wall_s
+            ok = by_name[run.world].behaviours[run.behaviour].region().holds(*end)
+            placed[k] = MapRun(run.world, run.behaviour, run.command, specs[k].symbols, run.translated_right, ok,
+                               end, report.reason)
         drake_runs = [r for r in placed if r is not None]
-        errors = [e for k in sorted(found) for e in found[k]]
         limit = len(drake_runs)
         drake_table = success_table(drake_runs)
         result.update({"drake_runs": limit, "drake_success_rate": drake_table["success_rate"],

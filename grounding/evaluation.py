@@ -20,14 +20,13 @@ from __future__ import annotations
 
 import time
 from collections import Counter
-from contextlib import closing
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
 
 from ..planning.oomdp import OOState
-from ..sweep import run_sweep
+from ..sweep import collect_sweep
 from .dataset import corpus_world
 from .embeddings import SentenceEncoder
 from .lifting import bind, lift
@@ -105,20 +104,9 @@ class EvaluationInterrupted(KeyboardInterrupt):
         self.partial, self.finished, self.jobs = partial, finished, jobs
 
 
-def _run_all(jobs: list[Job], workers: int, on_done: Callable[[Job], None] | None, backend: str = "local",
-             address: str | None = None) -> tuple[list, bool]:
-    """Every job's result in job order, whichever order they finish in (``on_done`` sees each as it does), and
-    whether Ctrl-C stopped the sweep (the unfinished jobs' results are then ``None``)."""
-    results = [None] * len(jobs)
-    try:
-        with closing(run_sweep(run_job, jobs, workers, backend, address)) as finished:
-            for index, result in finished:
-                results[index] = result
-                if on_done:
-                    on_done(jobs[index])
-    except KeyboardInterrupt:
-        return results, True
-    return results, False
+def _announcing(on_done: Callable[[Job], None] | None, jobs: list[Job]):
+    """``on_done`` as :func:`groundplan.sweep.collect_sweep` calls back (with the job's index and result)."""
+    return None if on_done is None else (lambda index, _result: on_done(jobs[index]))
 
 
 def fold_indices(n: int, folds: int, seed: int) -> list[np.ndarray]:
@@ -160,11 +148,11 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
                 where.append(run)
     scores = {name: ModelScores(name) for name in names}
     hits: dict[tuple[str, int], list[int]] = {}
-    results, stopped = _run_all(jobs, workers, on_done, backend, address)
-    for job, result, run in zip(jobs, results, where):
-        if result is None:
+    done, stopped = collect_sweep(run_job, jobs, workers, backend, address, _announcing(on_done, jobs))
+    for k, (job, run) in enumerate(zip(jobs, where)):
+        if k not in done:
             continue
-        predicted, (wall, cpu) = result
+        predicted, (wall, cpu) = done[k]
         s = scores[job.name]
         s.train_s += wall
         s.train_cpu_s += cpu
@@ -178,12 +166,8 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
         scores[name].level_runs.append(level_ok / n)
         scores[name].reward_runs.append(reward_ok / n)
     if stopped:
-        raise EvaluationInterrupted({n: s for n, s in scores.items() if s.level_runs}, _count(results), len(jobs))
+        raise EvaluationInterrupted({n: s for n, s in scores.items() if s.level_runs}, len(done), len(jobs))
     return scores
-
-
-def _count(results: list) -> int:
-    return sum(r is not None for r in results)
 
 
 @dataclass
@@ -235,11 +219,11 @@ def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Se
             jobs.append(Job(name, tuple(own), tuple(tests), spaces[train_level], seed, epochs, vectors))
             keys.append((train_level, tuple(others)))
     table: dict[str, dict[tuple[int, int], LevelCell]] = {n: {} for n in names}
-    results, stopped = _run_all(jobs, workers, on_done, backend, address)
-    for job, result, (train_level, test_levels) in zip(jobs, results, keys):
-        if result is None:
+    done, stopped = collect_sweep(run_job, jobs, workers, backend, address, _announcing(on_done, jobs))
+    for k, (job, (train_level, test_levels)) in enumerate(zip(jobs, keys)):
+        if k not in done:
             continue
-        predicted, _wall = result
+        predicted, _wall = done[k]
         for test_level, gold_set, predictions in zip(test_levels, job.tests, predicted):
             cell = table[job.name].setdefault((train_level, test_level), LevelCell())
             for gold, (level, lifted) in zip(gold_set, predictions):
@@ -248,5 +232,5 @@ def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Se
             if test_level != train_level:
                 cell.excluded = len(by_level[test_level]) - len(gold_set)
     if stopped:
-        raise EvaluationInterrupted(table, _count(results), len(jobs))
+        raise EvaluationInterrupted(table, len(done), len(jobs))
     return table

@@ -23,11 +23,10 @@ import math
 import statistics
 import time
 from collections import Counter
-from contextlib import closing
 from dataclasses import asdict, dataclass, field
 from typing import Any, Iterable, Sequence
 
-from ..sweep import run_sweep
+from ..sweep import collect_sweep
 from .domains import load_scenario
 from .scenario import PlanningScenario
 
@@ -228,19 +227,20 @@ def run_planning_benchmark(
 
     in_process = workers == 1 and backend == "local"  # the scenarios as given (objects too), not rebuilt by name
     episode = (lambda job: _run_trial(scenarios[job[0]], *job[1:])) if in_process else _episode
-    try:
-        sweep = closing(run_sweep(episode, jobs, workers, backend, address))
-        with _Progress(progress, len(jobs)) as bar, sweep as trials_done:
-            bar.describe(f"{len(jobs)} episodes on {workers} {backend} worker{'s' if workers > 1 else ''}")
-            for index, trial in trials_done:
-                spec, m, b, s = jobs[index]
-                results[(spec, m, b)][s - seed] = trial
-                bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
-                bar.advance(finished((spec, m, b)))
-    except KeyboardInterrupt:
+    with _Progress(progress, len(jobs)) as bar:
+        bar.describe(f"{len(jobs)} episodes on {workers} {backend} worker{'s' if workers > 1 else ''}")
+
+        def placed(index: int, trial: _Trial) -> None:
+            spec, m, b, s = jobs[index]
+            results[(spec, m, b)][s - seed] = trial
+            bar.describe(f"{scenarios[spec].name} {m} @ {format_budget(b)}")
+            bar.advance(finished((spec, m, b)))
+
+        _done, stopped = collect_sweep(episode, jobs, workers, backend, address, placed)
+    if stopped:
         kept = [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells
                 if not left[(spec, m, b)]]
-        raise BenchmarkInterrupted(kept, len(cells)) from None
+        raise BenchmarkInterrupted(kept, len(cells))
 
     return [_record(scenarios[spec].name, m, b, seed, results[(spec, m, b)]) for spec, m, b in cells]
 

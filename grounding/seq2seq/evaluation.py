@@ -14,7 +14,6 @@ such a choice on a held-out share of one training fold, never a test fold.
 from __future__ import annotations
 
 import time
-from contextlib import closing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Optional, Sequence
@@ -22,7 +21,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 import torch
 
-from ...sweep import run_sweep
+from ...sweep import collect_sweep
 from ..corpus import Example, load_parallel
 from .canonical import equivalent
 from .ensemble import TranslatorVote, expanded_training_pairs
@@ -176,16 +175,16 @@ def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int 
             jobs.append((threads, (tuple(commands), tuple(formulas), train, test, attention, config, members,
                                    expand, run, fold), fit_options))
     result = CrossValidation(tuple(formulas))
-    try:
-        with closing(run_sweep(_fold_job, jobs, workers, backend, address)) as finished:
-            for _index, outcome in finished:
-                result.folds.append(outcome)
-                if on_fold is not None:
-                    on_fold(outcome, result)
-    except KeyboardInterrupt:
-        result.folds.sort(key=lambda f: (f.run, f.fold))
-        raise CrossValidationInterrupted(result, len(jobs)) from None
+
+    def finished(_index: int, outcome) -> None:
+        result.folds.append(outcome)
+        if on_fold is not None:
+            on_fold(outcome, result)
+
+    _done, stopped = collect_sweep(_fold_job, jobs, workers, backend, address, finished)
     result.folds.sort(key=lambda f: (f.run, f.fold))
+    if stopped:
+        raise CrossValidationInterrupted(result, len(jobs))
     return result
 
 
