@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Optional
 
@@ -57,20 +58,21 @@ def summarise(condition: str, episodes: list) -> dict:
     }
 
 
-_WORKER_SCENARIO: list = []
+@functools.lru_cache(maxsize=None)
+def _table_scenario():
+    """Baxter's table scenario, loaded once per process (the bench's own and each sweep worker's)."""
+    from ..systems.scenario import load_scenario
+
+    return load_scenario("baxter-table")
 
 
 def table_episode(job: tuple[str, float, int, int]):
-    """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) at Baxter's table, the
-    scenario loaded once per worker."""
-    from ..systems.scenario import load_scenario
+    """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) at Baxter's table."""
     from ..systems.station import build_station
     from ..systems.table_episode import run_table_episode
 
     condition, mu, seed, blocks = job
-    if not _WORKER_SCENARIO:
-        _WORKER_SCENARIO.append(load_scenario("baxter-table"))
-    return run_table_episode(build_station(_WORKER_SCENARIO[0], seed=seed), condition_spec(condition, mu), seed=seed,
+    return run_table_episode(build_station(_table_scenario(), seed=seed), condition_spec(condition, mu), seed=seed,
                              blocks=blocks, max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
 
 
@@ -133,7 +135,6 @@ def bench_baxter(
     to --json, marked interrupted (exit 1).
     """
     from ..sweep import collect_sweep
-    from ..systems.scenario import load_scenario
     from ..systems.tabletop_detection_bench import measure_detection_accuracy
 
     chosen = [c.strip() for c in conditions.split(",") if c.strip()]
@@ -148,8 +149,7 @@ def bench_baxter(
     if quick:
         episodes, blocks, chosen, placements, rate_seconds = 1, 2, ["all_but_red"], 10, 5.0
     origin = provenance({"episodes": list(range(episodes))})
-    scenario = load_scenario("baxter-table")
-    _WORKER_SCENARIO[:] = [scenario]  # in this process (workers 1): the scenario already loaded
+    scenario = _table_scenario()
     result = {"scenario": scenario.name, "blocks_per_episode": blocks, "workers": workers, "backend": backend,
               "address": address, "interrupted": False}
     jobs = [(condition, mu, seed, blocks) for condition in chosen for seed in range(episodes)]

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 from typing import List, Optional
@@ -36,18 +37,19 @@ def _summarise(label: str, reports: list, seeds: list[int]) -> dict:
     }
 
 
-_WORKER_SCENARIOS: dict = {}
+@functools.lru_cache(maxsize=None)
+def _scenario(name: Optional[str]):
+    """The scenario ``name`` names, loaded once per process: the bench's own and each sweep worker's (a scenario
+    holds Drake objects that do not pickle, so jobs carry its name)."""
+    return load_scenario_or_exit(name)
 
 
 def turtlebot_episode(job: tuple) -> object:
-    """A sweep's unit of work: episode ``seed`` of the scenario ``name`` names (rebuilt once per worker: a
-    scenario holds Drake objects that do not pickle), with or without the perturbation."""
+    """A sweep's unit of work: episode ``seed`` of the scenario ``name`` names, with or without the perturbation."""
     from ..systems.episode import random_starts, run_episode
 
     name, perturb, seed = job
-    if name not in _WORKER_SCENARIOS:
-        _WORKER_SCENARIOS[name] = load_scenario_or_exit(name)
-    return run_episode(random_starts(_WORKER_SCENARIOS[name], seed), seed=seed, perturb=perturb)
+    return run_episode(random_starts(_scenario(name), seed), seed=seed, perturb=perturb)
 
 
 def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
@@ -61,13 +63,11 @@ def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
 
 
 def formula_episode(job: tuple) -> list[dict]:
-    """A sweep's unit of work: one seeded start of ``bench formulas`` (the scenario rebuilt once per worker)."""
+    """A sweep's unit of work: one seeded start of ``bench formulas`` in the scenario ``name`` names."""
     from ..systems.formula_bench import formula_benchmark
 
     name, spec, seed, start_outside = job
-    if name not in _WORKER_SCENARIOS:
-        _WORKER_SCENARIOS[name] = load_scenario_or_exit(name)
-    return formula_benchmark(_WORKER_SCENARIOS[name], [spec], [seed], start_outside=start_outside)
+    return formula_benchmark(_scenario(name), [spec], [seed], start_outside=start_outside)
 
 
 def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
@@ -130,10 +130,9 @@ def bench_turtlebot(
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
     check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
-    base = load_scenario_or_exit(scenario_name)
+    base = _scenario(scenario_name)
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
     jobs = [(scenario_name, with_perturbation, i) for with_perturbation in conditions for i in range(episodes)]
-    _WORKER_SCENARIOS[scenario_name] = base  # in this process (workers 1): the scenario already loaded
     with Progress(console=console, transient=True) as progress:
         tasks = {p: progress.add_task("perturbed" if p else "nominal", total=episodes) for p in conditions}
 
@@ -264,14 +263,13 @@ def bench_formulas(
 
     check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
-    scenario = load_scenario_or_exit(scenario_name)
+    scenario = _scenario(scenario_name)
     labels = scenario.world_data.labels
     try:
         specs = [parse_formula_spec(f, tuple(labels)) for f in formulas]
     except (TaskSpecError, ValueError) as err:
         fail(f"--ltl: {err}", 2)
     red = tuple(room for letter, room in labels.items() if letter == "R")
-    _WORKER_SCENARIOS[scenario_name] = scenario  # in this process (workers 1): the scenario already loaded
     jobs = [(scenario_name, spec, seed, red) for spec in specs for seed in range(episodes)]
     with Progress(console=console, transient=True) as progress:
         tasks = [progress.add_task(str(spec), total=episodes) for spec in specs]

@@ -19,6 +19,7 @@ crosses processes, and each episode carries its own seed.
 
 from __future__ import annotations
 
+import functools
 import math
 import statistics
 import time
@@ -254,16 +255,14 @@ class BenchmarkInterrupted(KeyboardInterrupt):
         self.cells = cells
 
 
-_WORKER_SCENARIOS: dict[str, PlanningScenario] = {}
+_scenario_named = functools.lru_cache(maxsize=None)(load_scenario)
+"""A domain's scenario rebuilt by name once per worker process."""
 
 
 def _episode(job: tuple[str, str, int | None, int]) -> _Trial:
-    """A sweep's unit of work: the scenario rebuilt once per worker process (by name), one seeded episode."""
+    """A sweep's unit of work: one seeded episode of the scenario ``job`` names."""
     spec, method, budget, seed = job
-    scen = _WORKER_SCENARIOS.get(spec)
-    if scen is None:
-        scen = _WORKER_SCENARIOS[spec] = load_scenario(spec)
-    return _run_trial(scen, method, budget, seed)
+    return _run_trial(_scenario_named(spec), method, budget, seed)
 
 
 class _Progress:
