@@ -111,7 +111,8 @@ def train_grounding(
     corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
     model: str = typer.Option("single-rnn", "--model", "-m", metavar="NAME",
                               help="ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder; "
-                                   "minilm-ft fine-tunes MiniLM end to end (slow)."),
+                                   "minilm-ft fine-tunes MiniLM end to end (slow); NAME*N trains N seeds whose "
+                                   "probabilities are averaged."),
     out: Path = output_file_option(DEFAULT_MODEL, "--out", "-o", metavar="FILE", help="Model file to write."),
     epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
     seed: int = seed_option(0, help="Seed for initialisation, dropout and batches."),
@@ -125,20 +126,21 @@ def train_grounding(
     from ..grounding.classifiers import Hyperparameters
     from ..grounding.finetuned import FineTuneSettings
     from ..grounding.model_file import save_classifier
-    from ..grounding.training import check_model_name, display_name, train_classifier
+    from ..grounding.training import check_model_name, display_name, split_members, train_classifier
 
     try:
         check_model_name(model)
     except ValueError as err:
         raise typer.BadParameter(str(err), param_hint="'--model'") from None
+    single, members = split_members(model)
     path, examples, labels = _corpus(corpus)
     vectors = None
     if glove is not None:
         from ..grounding.embeddings import EmbeddingError, load_glove
         from ..grounding.vocabulary import tokenize
 
-        if not model.endswith("rnn"):
-            raise typer.BadParameter(f"--glove initialises an RNN's word embeddings; {model} has none",
+        if not single.endswith("rnn"):
+            raise typer.BadParameter(f"--glove initialises an RNN's word embeddings; {single} has none",
                                      param_hint="'--glove'")
         try:
             vectors = load_glove(glove, vocabulary={w for e in examples for w in tokenize(e.text)})
@@ -146,8 +148,8 @@ def train_grounding(
             _fail(str(err), code=2)
         console.print(f"word vectors: {len(vectors.words)} corpus words found in {glove} ({vectors.dim} dimensions)")
     _threads(threads)
-    default_epochs = FineTuneSettings().epochs if model == "minilm-ft" else Hyperparameters().epochs
-    total = 1 if model == "ibm2" else (epochs or default_epochs)
+    default_epochs = FineTuneSettings().epochs if single == "minilm-ft" else Hyperparameters().epochs
+    total = 1 if single == "ibm2" else (epochs or default_epochs) * members
     console.print(f"training [bold]{display_name(model)}[/bold] on {len(examples)} commands, {len(labels)} labels")
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console, transient=False) as progress:

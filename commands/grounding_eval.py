@@ -42,7 +42,9 @@ def eval_grounding(
     model: Optional[List[str]] = typer.Option(None, "--model", "-m", metavar="NAME",
                                               help="Model to evaluate; repeat for several (default: the four "
                                                    "published ones and single-rnn+minilm when its package is installed; "
-                                                   "minilm-ft, fine-tuned end to end, only when named)."),
+                                                   "minilm-ft, fine-tuned end to end, only when named). NAME*N: N seeds "
+                                                   "of NAME, probabilities averaged (quote it in the shell); its "
+                                                   "first member gives NAME's row at no cost."),
     tables: str = typer.Option("both", "--tables", "-t", metavar="WHICH",
                                help="models (table 1), levels (train on one level: IBM2 and Single-RNN, "
                                     "one run of folds), or both."),
@@ -73,7 +75,7 @@ def eval_grounding(
 
     from ..grounding.embeddings import SentenceEncoder
     from ..grounding.error_analysis import ceiling, error_table
-    from ..grounding.evaluation import EvaluationInterrupted, cross_level, cross_validate, label_text
+    from ..grounding.evaluation import EvaluationInterrupted, cross_level, cross_validate, label_text, trained_models
     from ..grounding.training import MODEL_NAMES, check_model_name
 
     check_sweep(backend, address)
@@ -102,7 +104,7 @@ def eval_grounding(
         try:
             with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                           console=console) as progress, backend_errors():
-                task = progress.add_task("folds", total=folds * runs * len(names))
+                task = progress.add_task("folds", total=folds * runs * len(trained_models(names)))
                 scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
                                         on_done=lambda job: progress.advance(task), backend=backend, address=address)
         except EvaluationInterrupted as stop:

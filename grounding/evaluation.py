@@ -32,7 +32,8 @@ from .embeddings import SentenceEncoder
 from .lifting import bind, lift
 from .prediction import LiftedExample
 from .reward_functions import across_levels
-from .training import ENCODER_SUFFIX, train_classifier
+from .classifier_ensemble import ClassifierEnsemble
+from .training import ENCODER_SUFFIX, split_members, train_classifier
 from .vocabulary import LabelSpace
 
 
@@ -84,16 +85,28 @@ class Job:
     sentence_vectors: tuple[tuple[str, ...], np.ndarray] | None
 
 
-def run_job(job: Job) -> tuple[list[list[tuple[int, str]]], tuple[float, float]]:
-    """Worker: the predicted (level, lifted goal) per test set, and the training wall and CPU time."""
+def run_job(job: Job) -> tuple[dict[str, list[list[tuple[int, str]]]], dict[str, tuple[float, float]]]:
+    """Worker: per model name, the predicted (level, lifted goal) per test set and the training wall and CPU time.
+
+    An ensemble ``X*N`` also gives its first member's predictions and times under ``X``: member 0 is the
+    model ``X`` trained with the job's seed, so one job fills both rows."""
     import torch
 
     torch.set_num_threads(1)
     encoder = SentenceEncoder.from_vectors(*job.sentence_vectors) if job.sentence_vectors else None
-    t0, c0 = time.perf_counter(), time.process_time()
-    model = train_classifier(job.name, job.train, job.labels, seed=job.seed, epochs=job.epochs, encoder=encoder)
-    times = (time.perf_counter() - t0, time.process_time() - c0)
-    return [[(p.level, p.lifted) for p in model.predict([e.text for e in test])] for test in job.tests], times
+    single, members = split_members(job.name)
+    trained, times = [], []
+    for i in range(members):
+        t0, c0 = time.perf_counter(), time.process_time()
+        trained.append(train_classifier(single, job.train, job.labels, seed=job.seed + i, epochs=job.epochs,
+                                        encoder=encoder))
+        times.append((time.perf_counter() - t0, time.process_time() - c0))
+    models = {job.name: ClassifierEnsemble(trained) if members > 1 else trained[0]}
+    spent = {job.name: (sum(w for w, _ in times), sum(c for _, c in times))}
+    if members > 1:
+        models[single], spent[single] = trained[0], times[0]
+    return {name: [[(p.level, p.lifted) for p in model.predict([e.text for e in test])] for test in job.tests]
+            for name, model in models.items()}, spent
 
 
 class EvaluationInterrupted(KeyboardInterrupt):
@@ -120,10 +133,17 @@ def fold_indices(n: int, folds: int, seed: int) -> list[np.ndarray]:
 def sentence_vectors_for(names: Sequence[str], examples: Sequence[LiftedExample],
                          encoder: SentenceEncoder | None) -> tuple[tuple[str, ...], np.ndarray] | None:
     """The frozen encoder's vectors for every text, computed once, if any model uses it."""
-    if not any(n.endswith(ENCODER_SUFFIX) for n in names):
+    if not any(split_members(n)[0].endswith(ENCODER_SUFFIX) for n in names):
         return None
     texts = tuple(sorted({e.text for e in examples}))
     return texts, (encoder or SentenceEncoder()).encode(list(texts))
+
+
+def trained_models(names: Sequence[str]) -> list[str]:
+    """The names of ``names`` that :func:`cross_validate` trains per fold: all but a single model whose
+    ensemble (``X*N``) is also named, which trains it as its first member."""
+    covered = {split_members(n)[0] for n in names if split_members(n)[1] > 1}
+    return [n for n in names if n not in covered]
 
 
 def label_text(level: int, lifted: str) -> str:
@@ -137,31 +157,36 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
     """Table 1: level selection and reward grounding accuracy of each model (``workers``, ``backend`` and
     ``address`` as :func:`groundplan.sweep.run_sweep` takes them)."""
     vectors = sentence_vectors_for(names, examples, encoder)
+    covered = set(names) - set(trained_models(names))
     jobs, where = [], []
     for run in range(runs):
         for k, test_idx in enumerate(fold_indices(len(examples), folds, seed + run)):
             test = set(test_idx.tolist())
             train = tuple(e for i, e in enumerate(examples) if i not in test)
             for name in names:
-                jobs.append(Job(name, train, (tuple(examples[i] for i in test_idx),), labels,
-                                seed + 1000 * run + k, epochs, vectors))
-                where.append(run)
+                if name not in covered:  # an ensemble of it in ``names`` trains it as its first member
+                    jobs.append(Job(name, train, (tuple(examples[i] for i in test_idx),), labels,
+                                    seed + 1000 * run + k, epochs, vectors))
+                    where.append(run)
     scores = {name: ModelScores(name) for name in names}
     hits: dict[tuple[str, int], list[int]] = {}
     done, stopped = collect_sweep(run_job, jobs, workers, backend, address, _announcing(on_done, jobs))
     for k, (job, run) in enumerate(zip(jobs, where)):
         if k not in done:
             continue
-        predicted, (wall, cpu) = done[k]
-        s = scores[job.name]
-        s.train_s += wall
-        s.train_cpu_s += cpu
-        tally = hits.setdefault((job.name, run), [0, 0, 0])
-        for gold, (level, lifted) in zip(job.tests[0], predicted[0]):
-            tally[0] += level == gold.level
-            tally[1] += level == gold.level and lifted == gold.lifted
-            tally[2] += 1
-            s.confusion[((gold.level, gold.lifted), (level, lifted))] += 1
+        predicted, spent = done[k]
+        for name, per_test in predicted.items():
+            if name not in scores:
+                continue
+            s = scores[name]
+            s.train_s += spent[name][0]
+            s.train_cpu_s += spent[name][1]
+            tally = hits.setdefault((name, run), [0, 0, 0])
+            for gold, (level, lifted) in zip(job.tests[0], per_test[0]):
+                tally[0] += level == gold.level
+                tally[1] += level == gold.level and lifted == gold.lifted
+                tally[2] += 1
+                s.confusion[((gold.level, gold.lifted), (level, lifted))] += 1
     for (name, _run), (level_ok, reward_ok, n) in sorted(hits.items(), key=lambda kv: kv[0][1]):
         scores[name].level_runs.append(level_ok / n)
         scores[name].reward_runs.append(reward_ok / n)
@@ -223,8 +248,8 @@ def cross_level(examples: Sequence[LiftedExample], labels: LabelSpace, names: Se
     for k, (job, (train_level, test_levels)) in enumerate(zip(jobs, keys)):
         if k not in done:
             continue
-        predicted, _wall = done[k]
-        for test_level, gold_set, predictions in zip(test_levels, job.tests, predicted):
+        predicted, _spent = done[k]
+        for test_level, gold_set, predictions in zip(test_levels, job.tests, predicted[job.name]):
             cell = table[job.name].setdefault((train_level, test_level), LevelCell())
             for gold, (level, lifted) in zip(gold_set, predictions):
                 cell.correct += lifted == gold.lifted

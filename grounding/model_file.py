@@ -5,7 +5,8 @@ A file is a ``torch.save`` of plain data: ``format``, ``format_version``,
 :mod:`.seq2seq.translator`; :func:`.grounders.load_grounder` dispatches on
 it), ``architecture``, the vocabulary, the
 label space and its fingerprint, the hyperparameters, the corpus it was
-trained on, and the weights as tensors. It is read with
+trained on, and the weights as tensors (an ensemble, ``architecture``
+``ensemble``, holds its members' payloads in ``members`` instead). It is read with
 ``torch.load(weights_only=True)``, so an untrusted file cannot run code.
 """
 
@@ -17,6 +18,7 @@ from typing import Sequence, Union
 
 import torch
 
+from .classifier_ensemble import ENSEMBLE, MAX_MEMBERS, ClassifierEnsemble
 from .classifiers import Hyperparameters, NeuralGrounder
 from .finetuned import ARCHITECTURE as FINE_TUNED, FineTunedGrounder, FineTuneSettings
 from .ibm2 import IBM2Grounder, IBM2Settings
@@ -26,7 +28,7 @@ FORMAT = "groundplan.grounding-model"
 FORMAT_VERSION = 1
 CLASSIFIER = "classifier"
 
-Classifier = Union[NeuralGrounder, IBM2Grounder, FineTunedGrounder]
+Classifier = Union[NeuralGrounder, IBM2Grounder, FineTunedGrounder, ClassifierEnsemble]
 
 
 class ModelFileError(ValueError):
@@ -37,12 +39,15 @@ def classifier_payload(model: Classifier, corpus: str) -> dict:
     """The plain-data form of a trained classifier."""
     payload = {
         "format": FORMAT, "format_version": FORMAT_VERSION, "kind": CLASSIFIER,
-        "architecture": model.architecture, "corpus": corpus,
+        "architecture": ENSEMBLE if isinstance(model, ClassifierEnsemble) else model.architecture, "corpus": corpus,
         "vocabulary": list(model.vocabulary.words),
         "labels": [[level, goal] for level, goal in model.labels.labels],
         "label_fingerprint": model.labels.fingerprint(),
     }
-    if isinstance(model, IBM2Grounder):
+    if isinstance(model, ClassifierEnsemble):
+        payload["hyperparameters"] = {"members": len(model.members), "member_architecture": model.architecture}
+        payload["members"] = [classifier_payload(m, corpus) for m in model.members]
+    elif isinstance(model, IBM2Grounder):
         payload["hyperparameters"] = model.settings.to_dict()
         payload["sources"] = list(model.sources)
         payload["weights"] = {"t": torch.from_numpy(model.t), "a": torch.from_numpy(model.a),
@@ -84,15 +89,34 @@ def read_model_file(path: str | Path) -> dict:
     if version != FORMAT_VERSION:
         raise ModelFileError(f"{path} has model format version {version!r}; this groundplan reads version "
                              f"{FORMAT_VERSION}: retrain it with `groundplan train grounding`")
-    for key in ("kind", "architecture", "vocabulary", "labels", "hyperparameters", "weights"):
+    _check_fields(payload, path)
+    return payload
+
+
+def _check_fields(payload: dict, path: str | Path) -> None:
+    """Refuse a payload (or an ensemble's member) without the fields its architecture reads."""
+    parts = "members" if payload.get("architecture") == ENSEMBLE else "weights"
+    for key in ("kind", "architecture", "vocabulary", "labels", "hyperparameters", parts):
         if key not in payload:
             raise ModelFileError(f"{path} lacks the field {key!r}")
-    return payload
+    if parts == "members":
+        members = payload["members"]
+        if not isinstance(members, list) or not 1 <= len(members) <= MAX_MEMBERS:
+            raise ModelFileError(f"{path}: an ensemble's 'members' must be a list of 1 to {MAX_MEMBERS} models")
+        for member in members:
+            if not isinstance(member, dict) or member.get("architecture") == ENSEMBLE:
+                raise ModelFileError(f"{path}: an ensemble's members must be single models")
+            _check_fields(member, path)
 
 
 def classifier_from_payload(payload: dict, path: str | Path = "<model>") -> Classifier:
     if payload["kind"] != CLASSIFIER:
         raise ModelFileError(f"{path} holds a {payload['kind']!r} model, not a reward-function classifier")
+    if payload["architecture"] == ENSEMBLE:
+        try:
+            return ClassifierEnsemble([classifier_from_payload(m, path) for m in payload["members"]])
+        except ValueError as err:
+            raise ModelFileError(f"{path}: inconsistent ensemble ({err})") from None
     try:
         vocabulary = Vocabulary(tuple(payload["vocabulary"]))
         labels = LabelSpace(tuple((int(level), str(goal)) for level, goal in payload["labels"]))
