@@ -74,7 +74,7 @@ def eval_grounding(
     import time
 
     from ..grounding.embeddings import SentenceEncoder
-    from ..grounding.error_analysis import ceiling, error_table
+    from ..grounding.error_analysis import ceiling, error_table, ltl_reading_accuracy
     from ..grounding.evaluation import EvaluationInterrupted, cross_level, cross_validate, label_text, trained_models
     from ..grounding.training import MODEL_NAMES, check_model_name
 
@@ -138,7 +138,8 @@ def eval_grounding(
         data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, "workers": workers,
                 "backend": backend, "address": address, "interrupted": stopped is not None,
                 "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
-                "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)]}
+                "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)],
+                               "ltl_reading": dict(zip(("right", "commands"), ltl_reading_accuracy(s.confusion)))}
                            for n, s in scores.items()}}
         if stopped is not None:
             data.update(folds_finished=stopped.finished, folds_total=stopped.jobs)
@@ -211,23 +212,29 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
 
 
 def _print_scores(scores, folds: int, runs: int, wall_s: float, bound) -> None:
+    from ..grounding.error_analysis import ltl_reading_accuracy
     from ..grounding.training import display_name
 
     table = Table(title=f"{folds}-fold cross validation, {runs} runs (mean ± std over runs)", title_justify="left",
                   box=box.SIMPLE_HEAD)
     for name, justify in (("model", "left"), ("level selection", "right"), ("reward grounding", "right"),
-                          ("training wall", "right"), ("training CPU", "right")):
+                          ("LTL reading", "right"), ("training wall", "right"), ("training CPU", "right")):
         table.add_column(name, justify=justify)
     for name, s in scores.items():
+        right, total = ltl_reading_accuracy(s.confusion)
         table.add_row(display_name(name), f"{100 * s.level_accuracy:.2f}% ± {100 * s.level_std:.2f}",
-                      f"{100 * s.reward_accuracy:.2f}% ± {100 * s.reward_std:.2f}", _fmt_seconds(s.train_s),
+                      f"{100 * s.reward_accuracy:.2f}% ± {100 * s.reward_std:.2f}",
+                      f"{100 * right / total:.2f}%" if total else "—", _fmt_seconds(s.train_s),
                       _fmt_seconds(s.train_cpu_s))
     table.add_section()
     table.add_row("[italic]ceiling[/italic] (best any model of the text can do)", f"{100 * bound.level_accuracy:.2f}%",
-                  f"{100 * bound.accuracy:.2f}%", "", "")
+                  f"{100 * bound.accuracy:.2f}%", "", "", "")
     console.print(table)
     console.print(f"ceiling: {bound.ambiguous_texts} texts have several gold labels; {bound.unreachable} of "
                   f"{bound.commands} commands ({100 * (1 - bound.accuracy):.2f}%) cannot be right for any model")
+    console.print("LTL reading: on the commands whose gold goal reads as an LTL formula (those of "
+                  "datasets/cleanup-rss2017-ltl), the share whose predicted goal reads as the same formula, "
+                  "levels aside: what eval seq2seq scores on that corpus")
     console.print(f"cross-validation wall time {_fmt_seconds(wall_s)}")
 
 

@@ -12,6 +12,11 @@
   4.5: crowd workers disagreed on which way the robot faced), the agent for
   the block (or a conjunction for one of its parts), the room or doorway,
   or only the level of a goal that exists at both.
+- :func:`ltl_reading_accuracy`: a classifier scored as the seq2seq is on
+  the derived LTL corpus (:mod:`.ltl_from_goals`): on the commands whose
+  gold goal has an LTL reading, is the predicted goal's reading the same
+  formula (levels disappear)? The two kinds of model then meet on the
+  same commands and the same labels.
 """
 
 from __future__ import annotations
@@ -21,6 +26,7 @@ from dataclasses import dataclass
 from typing import Iterable, Mapping, Sequence
 
 from ..planning.task_spec import STEPS, parse_reward_function
+from .ltl_from_goals import formula_of
 from .reward_functions import ACROSS_LEVELS
 
 # Error kinds, in the order the table shows them.
@@ -138,3 +144,15 @@ def _text(label: tuple[int, str]) -> str:
 def errors_of(golds: Sequence, predictions: Sequence[tuple[int, str]]) -> Counter:
     """The ``{(gold, predicted): count}`` confusion of examples (``level``, ``lifted``) and their predictions."""
     return Counter(((g.level, g.lifted), p) for g, p in zip(golds, predictions))
+
+
+def ltl_reading_accuracy(confusion: Mapping[tuple[tuple[int, str], tuple[int, str]], int]) -> tuple[int, int]:
+    """(commands whose predicted goal reads as the gold goal's LTL formula, commands whose gold goal has one)
+    over ``{(gold, predicted): count}``; a predicted step or doorway is wrong."""
+    right = total = 0
+    for (gold, predicted), n in confusion.items():
+        formula = formula_of(gold[1])
+        if formula is not None:
+            total += n
+            right += n if formula_of(predicted[1]) == formula else 0
+    return right, total

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections import Counter
 
 from groundplan.grounding.error_analysis import (AGENT_VS_BLOCK, DIRECTION, KINDS, LEVEL_ONLY, ROOM, STEP_VS_GOAL,
-                                                 ceiling, error_kind, error_table)
+                                                 ceiling, error_kind, error_table, ltl_reading_accuracy)
 from groundplan.grounding.prediction import LiftedExample
 
 
@@ -43,3 +43,17 @@ def test_error_table_counts_kinds_and_level_errors():
     assert rows[ROOM].count == 4 and rows[ROOM].level_wrong == 1
     assert rows[ROOM].example == (f"L2 {red}", f"L2 {blue}")
     assert rows[DIRECTION].count == 2 and rows[AGENT_VS_BLOCK].count == 0 and rows[AGENT_VS_BLOCK].example is None
+
+
+def test_ltl_reading_accuracy_scores_goals_as_their_formulas_levels_aside():
+    green, chair_blue = "agentInRegion roomIsGreen", "blockInRegion blockIsChair roomIsBlue"
+    confusion = {
+        ((2, green), (1, green)): 4,                    # level wrong, same formula: right
+        ((2, green), (0, "agentInRoom roomIsGreen")): 1,  # L0 spelling of the same goal: right
+        ((2, chair_blue), (2, green)): 2,               # another formula: wrong
+        ((1, green), (0, "goNorth")): 3,                # a step has no formula: wrong
+        ((0, "goSouth"), (0, "goNorth")): 7,            # gold without a formula: not counted
+        ((1, "agentInRegion doorJoinsBlueRed"), (1, green)): 5,
+    }
+    assert ltl_reading_accuracy(confusion) == (5, 10)
+    assert ltl_reading_accuracy({}) == (0, 0)

@@ -54,6 +54,8 @@ def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
     errors = {row["kind"]: row["count"] for row in data["models"]["ibm2"]["errors"]}
     assert sum(errors.values()) == round(33 * (1 - data["models"]["ibm2"]["reward_accuracy"]))
     assert sum(row["count"] for row in json.loads(confusion.read_text())["ibm2"]) == 33
+    assert "LTL reading" in result.output
+    assert data["models"]["ibm2"]["ltl_reading"]["commands"] == 27  # the tiny corpus's 33 less its 6 single steps
 
 
 def test_clear_errors(tmp_path, tiny_cleanup_corpus):
