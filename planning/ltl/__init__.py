@@ -1,6 +1,6 @@
 """Temporal task specifications: LTL on finite traces and geometric LTL (dissertation ch. 5).
 
-Formulas (``formula``): an immutable syntax tree over propositions with
+Formulas (``formula``, ``infix``): an immutable syntax tree over propositions with
 ``! F G X`` and ``& | U``, read and written in the corpora's prefix notation
 and in infix::
 
@@ -25,7 +25,8 @@ Scenarios by name: ``cleanup-4room`` and ``pick-place`` (``scenarios``).
 """
 
 from .formula import (ALWAYS, AND, BINARY, EVENTUALLY, NEXT, NOT, OPERATORS, OR, UNARY, UNTIL, Atom, Binary, Constant,
-                      Formula, FormulaError, Unary, atoms, depth, parse_infix, parse_prefix, to_infix, to_prefix)
+                      Formula, FormulaError, Unary, atoms, depth, parse_prefix, to_infix, to_prefix)
+from .infix import parse_infix
 from .labelled import LabelledScenario
 from .planner import LTLPlanResult, parse_formula, plan_ltl
 

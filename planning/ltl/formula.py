@@ -1,4 +1,4 @@
-"""LTL formulas: the syntax tree, its prefix and infix readers and writers.
+"""LTL formulas: the syntax tree, its prefix reader and writer, its infix writer (the reader: :mod:`.infix`).
 
 Operators are those of the published grounding corpora (Gopalan et al.,
 RSS 2018; dissertation ch. 5): unary ``! F G X`` and binary ``& | U`` over
@@ -65,7 +65,8 @@ class FormulaDepthError(FormulaError):
     """A formula nested deeper than :data:`MAX_DEPTH` operators."""
 
 
-def _too_deep(where: str = "") -> FormulaDepthError:
+def too_deep(where: str = "") -> FormulaDepthError:
+    """The error of a formula past :data:`MAX_DEPTH` (placed at its token by :func:`at_token`)."""
     return FormulaDepthError(f"the formula nests more than {MAX_DEPTH} operators{where} (the depth limit "
                              f"MAX_DEPTH = {MAX_DEPTH})", 0, None)
 
@@ -128,7 +129,7 @@ class Binary(Formula):
 
 def _set_depth(node: Formula, value: int) -> None:
     if value > MAX_DEPTH:
-        raise _too_deep()
+        raise too_deep()
     object.__setattr__(node, "depth", value)
 
 
@@ -215,12 +216,12 @@ class _PrefixReader:
             self.index += 1
             if token in UNARY or token in BINARY:
                 if len(frames) == MAX_DEPTH:
-                    raise _at(_too_deep(), self.index - 1, token)
+                    raise at_token(too_deep(), self.index - 1, token)
                 frames.append((token, []))
                 need = f"the operand of {token!r} (token {self.index - 1})" if token in UNARY else \
                     f"the first operand of {token!r} (token {self.index - 1})"
                 continue
-            node = _leaf(token, self.index - 1, self.propositions, need)
+            node = read_leaf(token, self.index - 1, self.propositions, need)
             while frames:
                 op, done = frames[-1]
                 done.append(node)
@@ -234,12 +235,14 @@ class _PrefixReader:
                 return node
 
 
-def _at(error: FormulaError, position: int, token: str | None) -> FormulaError:
+def at_token(error: FormulaError, position: int, token: str | None) -> FormulaError:
     """``error`` placed at token ``position``."""
     return type(error)(f"{error} at token {position} ({token!r})", position, token)
 
 
-def _leaf(token: str, position: int, propositions: Collection[str] | None, expected: str) -> Formula:
+def read_leaf(token: str, position: int, propositions: Collection[str] | None, expected: str) -> Formula:
+    """The constant or proposition ``token`` (at token ``position``) names; anything else, or a proposition
+    not among ``propositions`` when they are given, is a :class:`FormulaError` saying what was ``expected``."""
     if token == TRUE_TOKEN:
         return TRUE
     if token == FALSE_TOKEN:
@@ -254,9 +257,8 @@ def _leaf(token: str, position: int, propositions: Collection[str] | None, expec
     return Atom(token)
 
 
-# --------------------------------------------------------------------------- infix
+# --------------------------------------------------------------------------- infix writer (reader: .infix)
 
-_INFIX_TOKEN = re.compile(r"\s*(?:([A-Za-z_][A-Za-z0-9_]*)|([!&|()]))")
 _LOOSENESS = {OR: 3, AND: 2, UNTIL: 1}
 
 
@@ -293,117 +295,6 @@ def _wrapped(text: str) -> bool:
         if depth_ == 0:
             return i == len(text) - 1
     return False
-
-
-def parse_infix(text: str, propositions: Collection[str] | None = None) -> Formula:
-    """Read an infix formula such as ``F(B & F C)`` or ``F B & G !R``."""
-    tokens, columns = _infix_tokens(text)
-    reader = _InfixReader(tokens, columns, propositions)
-    try:
-        formula = reader.disjunction()
-    except FormulaDepthError as deep:
-        if deep.position or deep.token is not None:
-            raise
-        at = min(reader.index, len(tokens)) - 1
-        raise _at(deep, at, tokens[at] if at >= 0 else None) from None
-    if reader.index < len(tokens):
-        reader.fail("an operator '&', '|' or 'U', or the end")
-    return formula
-
-
-def _infix_tokens(text: str) -> tuple[list[str], list[int]]:
-    tokens, columns = [], []
-    at = 0
-    while at < len(text):
-        if text[at:].strip() == "":
-            break
-        match = _INFIX_TOKEN.match(text, at)
-        if match is None:
-            column = len(text[at:]) - len(text[at:].lstrip()) + at
-            raise FormulaError(f"unexpected character {text[column]!r} at column {column} (token {len(tokens)}): "
-                               "expected a proposition, ( ) or one of " + " ".join(OPERATORS),
-                               len(tokens), text[column])
-        tokens.append(match.group(1) or match.group(2))
-        columns.append(match.start(1) if match.group(1) else match.start(2))
-        at = match.end()
-    return tokens, columns
-
-
-class _InfixReader:
-    """Precedence climbing: disjunction > conjunction > until > unary > primary.
-
-    ``nesting`` counts the operators and parentheses open around the token
-    being read; past :data:`MAX_DEPTH` the reader stops (a depth error at
-    that token) long before the interpreter's recursion limit.
-    """
-
-    def __init__(self, tokens: list[str], columns: list[int], propositions: Collection[str] | None):
-        self.tokens = tokens
-        self.columns = columns
-        self.propositions = propositions
-        self.index = 0
-        self.nesting = 0
-
-    def enter(self) -> None:
-        self.nesting += 1
-        if self.nesting > MAX_DEPTH:
-            raise _at(_too_deep(), self.index, self.peek())
-
-    def peek(self) -> str | None:
-        return self.tokens[self.index] if self.index < len(self.tokens) else None
-
-    def fail(self, expected: str) -> None:
-        token = self.peek()
-        if token is None:
-            raise FormulaError(f"the formula ends after token {self.index - 1}: expected {expected}", self.index, None)
-        raise FormulaError(f"unexpected {token!r} at token {self.index} (column {self.columns[self.index]}): "
-                           f"expected {expected}", self.index, token)
-
-    def disjunction(self) -> Formula:
-        node = self.conjunction()
-        while self.peek() == OR:
-            self.index += 1
-            node = Binary(OR, node, self.conjunction())
-        return node
-
-    def conjunction(self) -> Formula:
-        node = self.until()
-        while self.peek() == AND:
-            self.index += 1
-            node = Binary(AND, node, self.until())
-        return node
-
-    def until(self) -> Formula:
-        node = self.unary()
-        if self.peek() == UNTIL:
-            self.index += 1
-            self.enter()
-            right = self.until()
-            self.nesting -= 1
-            return Binary(UNTIL, node, right)
-        return node
-
-    def unary(self) -> Formula:
-        token = self.peek()
-        if token in UNARY:
-            self.index += 1
-            self.enter()
-            operand = self.unary()
-            self.nesting -= 1
-            return Unary(token, operand)
-        if token == "(":
-            self.index += 1
-            self.enter()
-            node = self.disjunction()
-            if self.peek() != ")":
-                self.fail("')' or an operator '&', '|' or 'U'")
-            self.index += 1
-            self.nesting -= 1
-            return node
-        if token is None or token in (")", AND, OR, UNTIL):
-            self.fail("a proposition, '(' or one of ! F G X")
-        self.index += 1
-        return _leaf(token, self.index - 1, self.propositions, "a proposition")
 
 
 # --------------------------------------------------------------------------- generation

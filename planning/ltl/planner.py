@@ -19,7 +19,8 @@ from ..execution import PolicyActor, run_episode
 from ..mdp import Problem
 from ..planners import PlanningFailure, ValueIteration
 from .automaton import translate
-from .formula import Formula, FormulaError, atoms, parse_infix, parse_prefix, to_infix
+from .formula import Formula, FormulaError, atoms, parse_prefix, to_infix
+from .infix import parse_infix
 from .gltl import GLTLProduct, SpecificationMDP, SpecificationTask
 from .gltl_sparse import SolutionActor, solve_gltl
 from .labelled import LabelledScenario
