@@ -1,10 +1,11 @@
 """Several seeds of one reward-function classifier, their probabilities averaged.
 
 Seeds of the RSS 2017 classifiers (Arumugam et al.; dissertation 4.4)
-trained on the same commands disagree on a tenth of held-out commands:
-on one validation split of a training fold (2468 commands to train, 274
-held out), three seeds of Single-RNN scored 83.9%, 85.4% and 86.1% reward
-grounding. Averaging the members' probabilities of every (level, lifted
+trained on the same commands disagree: on one validation split of a
+training fold (2468 commands to train, 274 held out), two seeds of
+Single-RNN, Single-RNN + MiniLM or Multi-RNN + MiniLM gave different
+labels to 7-10% of the held-out commands, and three seeds of Single-RNN
+scored 83.9%, 85.4% and 86.1% reward grounding. Averaging the members' probabilities of every (level, lifted
 goal) (the usual combination of classifiers, Dietterich 2000, "Ensemble
 methods in machine learning") and deciding once, by the members' own rule
 (the multi-level models' two stages, or the most probable joint label), is
