@@ -73,3 +73,17 @@ def test_clear_errors(tmp_path, tiny_cleanup_corpus):
     (tiny_cleanup_corpus / "L1.ml").write_text("agentInRegion agent0 room0\n")
     result = invoke("eval", "grounding", "--corpus", str(tiny_cleanup_corpus))
     assert result.exit_code == 2 and "L1.en has 9 lines but" in result.output
+
+
+def test_an_ensemble_trains_grounds_and_is_refused_when_malformed(tmp_path, tiny_cleanup_corpus):
+    model = tmp_path / "ensemble.pt"
+    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "single-rnn*2", "--epochs", "30",
+                    "--out", str(model))
+    assert result.exit_code == 0, result.output
+    assert "Single-RNN, 2 seeds" in result.output and "60/60" in result.output
+    result = invoke("ground", "--model", str(model), "go up one step", "--plan")
+    assert result.exit_code == 0, result.output
+    assert "goNorth" in result.output and "goal reached" in result.output
+    for bad in ("single-rnn*1", "ibm2*2", "single-rnn*x"):
+        result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", bad, "--out", str(model))
+        assert result.exit_code == 2 and "--model" in result.output, result.output
