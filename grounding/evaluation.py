@@ -27,12 +27,12 @@ import numpy as np
 
 from ..planning.oomdp import OOState
 from ..sweep import collect_sweep
+from .classifier_ensemble import ClassifierEnsemble
 from .dataset import corpus_world
 from .embeddings import SentenceEncoder
 from .lifting import bind, lift
 from .prediction import LiftedExample
 from .reward_functions import across_levels
-from .classifier_ensemble import ClassifierEnsemble
 from .training import ENCODER_SUFFIX, split_members, train_classifier
 from .vocabulary import LabelSpace
 
