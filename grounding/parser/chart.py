@@ -67,7 +67,7 @@ def root_features(semantics: Term) -> tuple[str, ...]:
 
 class Item:
     """A chart item: a category with semantics (an interned term id) over a span, its best score and how it
-    was derived (``("lex", entry)``, ``("skip", words, child)``, ``("shift", child, feature)`` or
+    was derived (``("lex", entry)``, ``("skip", word, child)``, ``("shift", child, feature)`` or
     ``(rule, left, right)``)."""
 
     __slots__ = ("category", "sem", "score", "back", "sign")
@@ -90,8 +90,7 @@ class Item:
             if kind == "lex":
                 counts.update(entry_features(item.back[1]))
             elif kind == "skip":
-                for word in item.back[1]:
-                    counts.update(skip_features(word))
+                counts.update(skip_features(item.back[1]))
                 stack.append(item.back[2])
             elif kind == "shift":
                 counts[item.back[2]] += 1
@@ -184,10 +183,8 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
           base: ChartResult | None = None) -> ChartResult:
     """CKY over ``words`` with the lexemes of each span (and ``extra`` candidates, GENLEX's), beam ``beam``.
 
-    A skipped word attaches to the constituent on its right; the words after
-    the command's last constituent are skipped together, attached to it on
-    its left ("go to the room in front of you"); a cell keeps one derivation
-    per sign, so skip patterns do not multiply the beam's items.
+    A skipped word attaches to the constituent on its right (at the end of
+    the command, on its left), so each skip pattern has one derivation.
     ``base`` is a parse of the same words with the same lexemes, weights and
     beam but no ``extra``: its cells over spans that hold no ``extra`` span
     are reused as they are."""
@@ -218,12 +215,11 @@ def parse(words: tuple[str, ...], lexemes: Mapping[tuple[int, int], list[Lexeme]
                         offer(_sign(entry.category, entry.semantics), _weigh(weights, entry_features(entry)),
                               ("lex", entry))
             if length > 1:
-                skips = [((i + 1, j), words[i:i + 1])] + ([((i, k), words[k:]) for k in range(i + 1, j)]
-                                                          if j == n else [])
-                for child_span, skipped in skips:
-                    penalty = sum(_weigh(weights, skip_features(word)) for word in skipped)
+                skips = [((i + 1, j), words[i])] + ([((i, j - 1), words[j - 1])] if j == n else [])
+                for child_span, word in skips:
+                    penalty = _weigh(weights, skip_features(word))
                     for child in cells.get(child_span, ()):
-                        offer(child.sign, child.score + penalty, ("skip", skipped, child))
+                        offer(child.sign, child.score + penalty, ("skip", word, child))
                 for k in range(i + 1, j):
                     left = cells.get((i, k))
                     if left and (k, j) in cells:

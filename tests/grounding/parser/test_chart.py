@@ -51,17 +51,6 @@ def test_an_unknown_word_is_skipped_at_a_cost():
     assert padded.parses[0].score < plain.parses[0].score
 
 
-def test_the_words_after_the_last_constituent_are_skipped_together():
-    model = ParserModel.initial(ParserSettings())
-    plain = model.parse("go to the blue room")
-    trailing = model.parse("go to the blue room wibble wobble wubble")
-    assert trailing.parses, "three unknown words at the end still leave a parse"
-    assert to_text(trailing.parses[0].semantics) == to_text(plain.parses[0].semantics)
-    features = trailing.parses[0].features()
-    assert features["skip"] == 3 and features["skip|wobble"] == 1
-    assert trailing.parses[0].score < plain.parses[0].score
-
-
 def test_no_parse_gives_the_closest_partial_parses():
     words = tokenize("next to wibble")
     result = parse(words, Lexicon(SEED).spans(words), {}, beam=10)

@@ -66,9 +66,9 @@ def test_ground_prints_parses_goal_and_plan(trained, state_file):
 
 
 def test_no_parse_shows_the_partial_parses_and_exits_1(trained, state_file):
-    result = invoke("ground", "--model", str(trained), "--state", str(state_file), "next to the wibble quux")
+    result = invoke("ground", "--model", str(trained), "--state", str(state_file), "the green wibble quux")
     assert result.exit_code == 1, result.output
-    assert "no parse" in result.output and "partial: 'next to" in result.output
+    assert "no parse" in result.output and "partial: 'the green" in result.output
 
 
 def test_a_malformed_state_file_names_the_key(trained, tmp_path):
