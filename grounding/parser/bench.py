@@ -8,6 +8,17 @@ split (seeded; no set of state pairs on both sides), trains each learner
 with a wall-time cap (a capped run scores the model it had, and its time is
 a lower bound), and scores both on the test commands the same way
 (:func:`.evaluation.score`).
+
+Measured here (``groundplan bench parser``, seed 0, this 2-core machine
+under load 4, 2026-12-15): 1.1 s on the forms (F1 0.270) against 1.5 s,
+5.9 s and 124 s with planning at h = 1, 10, 20 (F1 0.108 each), so 1.4x,
+5.4x and 113x. Both learners parse with the same chart, 94% of the forms
+learner's time under cProfile; at h = 1 and 10 that shared cost bounds
+the ratio, at h = 20 breadth-first planning (``plan_within``: the grid's
+moves and state copies) took 99% of the baseline's first epoch under
+cProfile. Both validators cache
+their verdict per (form, command) within a run, so neither re-checks a
+form in a later epoch.
 """
 
 from __future__ import annotations
