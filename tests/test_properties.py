@@ -35,7 +35,8 @@ from groundplan.grounding.model_file import FORMAT, FORMAT_VERSION, ModelFileErr
 from groundplan.grounding.reward_functions import LabelError
 from groundplan.planning.ltl.automaton import translate
 from groundplan.planning.ltl.formula import (BINARY, FALSE, TRUE, UNARY, Atom, Binary, FormulaError, Unary,
-                                             parse_infix, parse_prefix, to_infix, to_prefix)
+                                             parse_prefix, to_infix, to_prefix)
+from groundplan.planning.ltl.infix import parse_infix
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.progression import satisfies
 from groundplan.systems.scenario import SCENARIOS, load_scenario
