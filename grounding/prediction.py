@@ -40,6 +40,12 @@ class Prediction:
         return self.probability < threshold or self.known_words == 0.0
 
 
+def probabilities(log_joint: np.ndarray) -> np.ndarray:
+    """Rows of (unnormalised) log probabilities as probabilities summing to one, computed stably."""
+    probs = np.exp(log_joint - log_joint.max(axis=1, keepdims=True))
+    return probs / probs.sum(axis=1, keepdims=True)
+
+
 def decide(log_joint: np.ndarray, labels: LabelSpace, two_stage: bool) -> list[tuple[int, float, float]]:
     """Per row of joint log probabilities: (label index, its probability, its level's probability).
 
@@ -47,8 +53,7 @@ def decide(log_joint: np.ndarray, labels: LabelSpace, two_stage: bool) -> list[t
     Multi-NN and Multi-RNN): pick the most probable level, then its most
     probable goal. Otherwise the most probable joint label (Single-RNN, IBM2).
     """
-    probs = np.exp(log_joint - log_joint.max(axis=1, keepdims=True))
-    probs /= probs.sum(axis=1, keepdims=True)
+    probs = probabilities(log_joint)
     groups = labels.per_level()
     level_of = np.array([level for level, _ in labels.labels])
     level_mass = {level: probs[:, idx].sum(axis=1) for level, idx in groups.items()}
