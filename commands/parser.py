@@ -25,7 +25,8 @@ from ..console import console, fail
 from ..datasets import ICRA2018_CORPUS
 from ..provenance import write_json
 from . import Apps
-from .options import output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
+                      workers_option)
 
 DEFAULT_MODEL = Path("out/parser/model.pt")
 CORPUS_HELP = "Commands with state pairs, JSON lines (default: the shipped cleanup-icra2018/train.jsonl)."
@@ -119,27 +120,40 @@ def eval_parser(
                               help="State pairs per command to train on (testing always uses all)."),
     epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs (with --folds)."),
     seed: int = seed_option(0, help="Seed of the folds and of training."),
+    workers: int = workers_option(1, help="With --folds: folds trained at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the scores here."),
 ) -> None:
-    """Precision, recall and F1 (a command is right when its top parse validates on all its pairs)."""
+    """Precision, recall and F1 (a command is right when its top parse validates on all its pairs).
+
+    Ctrl-C during --folds stops the folds in flight; those that finished are reported and written to --json,
+    marked interrupted (exit 1).
+    """
     from ..grounding.parser.ceiling import ceiling
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.evaluation import cross_validate, score
 
+    check_sweep(backend, address)
     if (model is None) == (folds is None):
         fail("give exactly one of --model MODEL and --folds K", 2)
     examples = _examples(corpus)
     start = time.perf_counter()
+    interrupted = False
     if model is not None:
         overall, fold_rows = score(_load(model), examples), []
     else:
         try:
-            result = cross_validate(examples, folds, _settings(epochs, seed), pairs, seed,
-                                    progress=lambda msg: console.print(escape(msg)))
+            with backend_errors():
+                result = cross_validate(examples, folds, _settings(epochs, seed), pairs, seed,
+                                        progress=lambda msg: console.print(escape(msg)), workers=workers,
+                                        backend=backend, address=address)
         except CorpusError as err:
             fail(str(err), 2)
-        overall, fold_rows = result.overall, result.folds
+        overall, fold_rows, interrupted = result.overall, result.folds, result.interrupted
         console.print(_fold_table(fold_rows))
+        if interrupted:
+            console.print(f"[yellow]interrupted[/yellow]: {len(fold_rows)} of {folds} folds finished "
+                          "(the scores below are over those)")
     wall = time.perf_counter() - start
     s = overall.to_dict()
     reachable = ceiling(examples)
@@ -153,9 +167,12 @@ def eval_parser(
         payload = {"precision": s["precision"], "recall": s["recall"], "f1": s["f1"], "folds": fold_rows,
                    "wall_s": wall, "failures": s["failures"], "ceiling": reachable, "pairs": pairs, "epochs": epochs,
                    "commands": s["total"], "parse_median_s": s["parse_median_s"],
-                   "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None}
+                   "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None,
+                   "workers": workers, "backend": backend, "interrupted": interrupted}
         write_json(json_path, payload, seeds={"seed": seed})
         console.print(f"json: {json_path}")
+    if interrupted:
+        raise typer.Exit(1)
 
 
 def bench_parser(

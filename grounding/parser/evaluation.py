@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from ...planning.logical_eval import validates
+from ...sweep import collect_sweep
 from .corpus import Example, grouped_folds
 from .learning import train
 from .model import ParserModel, ParserSettings
@@ -81,25 +82,58 @@ def score(model: ParserModel, examples: list[Example]) -> Scores:
 
 @dataclass
 class CrossValidation:
+    """Scores pooled over the folds that finished, one row per fold (in fold order), and whether Ctrl-C
+    stopped the folds first (``interrupted``: the rows are those that finished)."""
+
     overall: Scores
     folds: list[dict]
     wall_s: float
+    interrupted: bool = False
+
+
+@dataclass(frozen=True)
+class FoldJob:
+    """Train on ``train`` and score on ``test``: one fold, a job of :func:`groundplan.sweep.run_sweep`."""
+
+    fold: int
+    train: tuple[Example, ...]
+    test: tuple[Example, ...]
+    settings: ParserSettings
+
+
+def run_fold(job: FoldJob) -> tuple[Scores, float, int]:
+    """Worker: the fold's test scores, its training wall time and the size of its learned lexicon."""
+    model, log = train(list(job.train), job.settings)
+    return score(model, list(job.test)), log.wall_s, len(model.lexicon)
 
 
 def cross_validate(examples: list[Example], k: int, settings: ParserSettings = ParserSettings(), pairs: int = 3,
-                   seed: int = 0, progress: Callable[[str], None] | None = None) -> CrossValidation:
-    """``k``-fold cross-validation grouped by set of state pairs, training with ``pairs`` pairs per command."""
+                   seed: int = 0, progress: Callable[[str], None] | None = None, workers: int = 1,
+                   backend: str = "local", address: str | None = None) -> CrossValidation:
+    """``k``-fold cross-validation grouped by set of state pairs, training with ``pairs`` pairs per command.
+
+    Folds are the jobs of :func:`groundplan.sweep.run_sweep` (``workers`` at once, local processes or
+    Ray); training is seeded by ``settings``, so the result does not depend on the backend or the number
+    of workers. Ctrl-C keeps the folds that finished (``interrupted``)."""
     start = time.perf_counter()
-    overall, folds = Scores(), []
+    jobs = []
     for f, test_idx in enumerate(grouped_folds(examples, k, seed)):
         held = set(test_idx)
-        train_set = [examples[i].with_pairs(pairs) for i in range(len(examples)) if i not in held]
-        model, log = train(train_set, settings)
-        s = score(model, [examples[i] for i in test_idx])
-        overall.add(s)
-        folds.append({"fold": f + 1, "train": len(train_set), "test": len(test_idx), **s.to_dict(),
-                      "train_s": log.wall_s, "lexicon": len(model.lexicon)})
+        jobs.append(FoldJob(f, tuple(examples[i].with_pairs(pairs) for i in range(len(examples)) if i not in held),
+                            tuple(examples[i] for i in test_idx), settings))
+
+    def announce(index: int, result: tuple[Scores, float, int]) -> None:
         if progress is not None:
-            progress(f"fold {f + 1}/{k}: F1 {s.f1:.3f} (P {s.precision:.3f}, R {s.recall:.3f}), "
-                     f"trained in {log.wall_s:.1f} s")
-    return CrossValidation(overall, folds, time.perf_counter() - start)
+            s, train_s, _ = result
+            progress(f"fold {index + 1}/{k}: F1 {s.f1:.3f} (P {s.precision:.3f}, R {s.recall:.3f}), "
+                     f"trained in {train_s:.1f} s")
+
+    done, stopped = collect_sweep(run_fold, jobs, workers, backend, address, announce)
+    overall, folds = Scores(), []
+    for index in sorted(done):
+        s, train_s, lexicon = done[index]
+        overall.add(s)
+        job = jobs[index]
+        folds.append({"fold": index + 1, "train": len(job.train), "test": len(job.test), **s.to_dict(),
+                      "train_s": train_s, "lexicon": lexicon})
+    return CrossValidation(overall, folds, time.perf_counter() - start, stopped)

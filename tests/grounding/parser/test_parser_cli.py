@@ -109,3 +109,20 @@ def test_lexicon_dump(trained):
 def test_eval_needs_one_of_model_and_folds(corpus_slice):
     result = invoke("eval", "parser", "--corpus", str(corpus_slice))
     assert result.exit_code == 2 and "exactly one of" in result.output
+
+
+def test_cross_validation_folds_run_in_workers_with_the_same_scores(corpus_slice, tmp_path):
+    outputs = []
+    for workers in ("1", "2"):
+        out = tmp_path / f"cv{workers}.json"
+        result = invoke("eval", "parser", "--corpus", str(corpus_slice), "--folds", "2", "--epochs", "2",
+                        "--workers", workers, "--json", str(out))
+        assert result.exit_code == 0, result.output
+        outputs.append(json.loads(out.read_text()))
+    one, two = outputs
+    assert two["workers"] == 2 and not two["interrupted"]
+    assert [f["fold"] for f in two["folds"]] == [1, 2]
+    for key in ("precision", "recall", "f1", "failures"):
+        assert one[key] == two[key]
+    assert [(f["correct"], f["parsed"], f["lexicon"]) for f in one["folds"]] == \
+        [(f["correct"], f["parsed"], f["lexicon"]) for f in two["folds"]]
