@@ -13,7 +13,7 @@ notation of the corpora: :mod:`.formula`).
 from __future__ import annotations
 
 import re
-from typing import Collection
+from typing import Callable, Collection
 
 from .formula import (AND, MAX_DEPTH, OPERATORS, OR, UNARY, UNTIL, Binary, Formula, FormulaDepthError, FormulaError,
                       Unary, at_token, read_leaf, too_deep)
@@ -86,17 +86,17 @@ class _InfixReader:
                            f"expected {expected}", self.index, token)
 
     def disjunction(self) -> Formula:
-        node = self.conjunction()
-        while self.peek() == OR:
-            self.index += 1
-            node = Binary(OR, node, self.conjunction())
-        return node
+        return self._left_associative(OR, self.conjunction)
 
     def conjunction(self) -> Formula:
-        node = self.until()
-        while self.peek() == AND:
+        return self._left_associative(AND, self.until)
+
+    def _left_associative(self, op: str, operand: Callable[[], Formula]) -> Formula:
+        """``operand (op operand)*``, grouped from the left."""
+        node = operand()
+        while self.peek() == op:
             self.index += 1
-            node = Binary(AND, node, self.until())
+            node = Binary(op, node, operand())
         return node
 
     def until(self) -> Formula:
