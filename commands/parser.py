@@ -11,6 +11,7 @@ parser model file: the k best parses, the goal in ``--state`` and, with
 from __future__ import annotations
 
 import json
+import math
 import time
 from pathlib import Path
 from typing import Optional
@@ -29,6 +30,7 @@ from .options import (address_option, backend_errors, backend_option, check_swee
                       workers_option)
 
 DEFAULT_MODEL = Path("out/parser/model.pt")
+DEFAULT_CURVE_PLOT = Path("out/parser/curve.png")
 CORPUS_HELP = "Commands with state pairs, JSON lines (default: the shipped cleanup-icra2018/train.jsonl)."
 parser_app = typer.Typer(help="Inspect a trained semantic parser.", no_args_is_help=True)
 
@@ -69,7 +71,9 @@ def register(apps: Apps) -> None:
         "  [cyan]groundplan train parser --corpus my.jsonl --epochs 5 --out out/parser/small.pt[/cyan]"))(train_parser)
     apps.evaluate.command("parser", epilog=(
         "[bold]Examples[/bold]\n\n  [cyan]groundplan eval parser --folds 5 --pairs 3 --json out/parser/cv.json[/cyan]\n\n"
-        "  [cyan]groundplan eval parser --model out/parser/model.pt --corpus held-out.jsonl[/cyan]"))(eval_parser)
+        "  [cyan]groundplan eval parser --model out/parser/model.pt --corpus held-out.jsonl[/cyan]\n\n"
+        "  [cyan]groundplan eval parser --folds 5 --curve 0.25,0.5,0.75,1 --workers 2 --json out/parser/curve.json"
+        "[/cyan]"))(eval_parser)
     apps.bench.command("parser", epilog=(
         "[bold]Examples[/bold]\n\n  [cyan]groundplan bench parser --json out/bench/parser.json[/cyan]\n\n"
         "  [cyan]groundplan bench parser --horizons 1,10 --cap 60[/cyan]"))(bench_parser)
@@ -122,21 +126,36 @@ def eval_parser(
     seed: int = seed_option(0, help="Seed of the folds and of training."),
     workers: int = workers_option(1, help="With --folds: folds trained at once (processes, or Ray tasks)."),
     backend: str = backend_option(), address: Optional[str] = address_option(),
+    curve: Optional[str] = typer.Option(None, "--curve", metavar="SHARES", help=(
+        "With --folds: a learning curve, the folds again with each fold's training pair sets cut to each of these "
+        "comma-separated shares in (0, 1]; a table, a plot, a log fit and json key 'curve'.")),
+    plot: Optional[Path] = output_file_option(None, "--plot", help=(
+        "With --curve: where to save the plot of F1 and recall against training commands "
+        f"(default {DEFAULT_CURVE_PLOT}).")),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the scores here."),
 ) -> None:
     """Precision, recall and F1 (a command is right when its top parse validates on all its pairs).
 
     Ctrl-C during --folds stops the folds in flight; those that finished are reported and written to --json,
-    marked interrupted (exit 1).
+    marked interrupted (exit 1). With --curve, the shares whose folds all finished are kept.
     """
     from ..grounding.parser.ceiling import ceiling
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.evaluation import cross_validate, score
 
     check_sweep(backend, address)
+    shares = None if curve is None else _shares(curve)
+    if plot is not None and curve is None:
+        fail("--plot needs --curve SHARES (it saves the learning curve)", 2)
+    if curve is not None and folds is None:
+        fail("--curve needs --folds K: each point of the curve is a K-fold cross-validation", 2)
     if (model is None) == (folds is None):
         fail("give exactly one of --model MODEL and --folds K", 2)
     examples = _examples(corpus)
+    if shares is not None:
+        _eval_curve(examples, shares, folds, _settings(epochs, seed), pairs, seed, workers, backend, address,
+                    plot or DEFAULT_CURVE_PLOT, json_path, str(corpus or ICRA2018_CORPUS))
+        return
     start = time.perf_counter()
     interrupted = False
     if model is not None:
@@ -172,6 +191,77 @@ def eval_parser(
         write_json(json_path, payload, seeds={"seed": seed})
         console.print(f"json: {json_path}")
     if interrupted:
+        raise typer.Exit(1)
+
+
+def _shares(text: str) -> list[float]:
+    """The ``--curve`` shares, ascending and without repeats; exit 2 naming the first token that is not one."""
+    values = set()
+    for token in text.split(","):
+        try:
+            value = float(token)
+        except ValueError:
+            value = math.nan
+        if not 0.0 < value <= 1.0:
+            fail(f"--curve {text!r}: {token.strip()!r} is not a share in (0, 1] (give e.g. 0.25,0.5,0.75,1)", 2)
+        values.add(value)
+    return sorted(values)
+
+
+def _curve_table(points) -> Table:
+    table = Table(box=box.SIMPLE_HEAD, title="learning curve (the same folds; training pair sets cut to each share)",
+                  title_justify="left")
+    for name in ("share", "train commands", "precision", "recall", "F1", "no parse", "top invalid", "valid below"):
+        table.add_column(name, justify="right")
+    for p in points:
+        failures = p.overall.failures
+        table.add_row(f"{p.share:g}", f"{p.train_commands_mean:.1f}", f"{p.overall.precision:.3f}",
+                      f"{p.overall.recall:.3f}", f"{p.overall.f1:.3f}", str(failures["no_parse"]),
+                      str(failures["top_invalid"]), str(failures["valid_below_invalid"]))
+    return table
+
+
+def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int, seed: int, workers: int,
+                backend: str, address: Optional[str], plot: Path, json_path: Optional[Path], corpus: str) -> None:
+    """``eval parser --curve``: cross-validation at each share, the table, the log fit, the plot and the json."""
+    from ..grounding.parser.ceiling import ceiling
+    from ..grounding.parser.corpus import CorpusError
+    from ..grounding.parser.learning_curve import PUBLISHED_COMMANDS, learning_curve, log_fit, plot_curve
+
+    try:
+        with backend_errors():
+            result = learning_curve(examples, folds, shares, settings, pairs, seed,
+                                    progress=lambda msg: console.print(escape(msg)), workers=workers,
+                                    backend=backend, address=address)
+    except CorpusError as err:
+        fail(str(err), 2)
+    points = result.points
+    console.print(_curve_table(points))
+    if result.interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {len(points)} of {len(shares)} shares finished all their folds "
+                      "(the rows above)")
+    fit = log_fit(points)
+    if fit is None:
+        console.print("no fit: it needs points at two or more training sizes")
+    else:
+        console.print(f"least-squares fit over these {fit.points} points: F1 = {fit.slope:.4f} ln(commands) "
+                      f"{fit.intercept:+.4f}; extrapolating this fit to {PUBLISHED_COMMANDS:,} training commands "
+                      f"gives F1 {fit.at(PUBLISHED_COMMANDS):.3f} (an extrapolation of the fit, not a measurement)")
+    reachable = ceiling(examples)
+    console.print(f"ceiling: {reachable} of {len(examples)} commands have a goal in the ontology's search space "
+                  f"that validates on all their pairs (recall at most {reachable / len(examples):.3f}); "
+                  f"wall {result.wall_s:.1f} s")
+    if points:
+        console.print(f"plot: {plot_curve(points, fit, plot)}")
+    if json_path is not None:
+        payload = {"curve": [p.to_dict() for p in points], "curve_fit": fit.to_dict() if fit else None,
+                   "shares": shares, "k": folds, "wall_s": result.wall_s, "ceiling": reachable, "pairs": pairs,
+                   "epochs": settings.epochs, "commands": len(examples), "corpus": corpus,
+                   "plot": str(plot) if points else None, "workers": workers, "backend": backend,
+                   "interrupted": result.interrupted}
+        write_json(json_path, payload, seeds={"seed": seed})
+        console.print(f"json: {json_path}")
+    if result.interrupted:
         raise typer.Exit(1)
 
 

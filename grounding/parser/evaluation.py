@@ -6,7 +6,9 @@ precision is over the commands that got a parse, recall over all of them.
 Errors are split three ways: no parse, a top parse that does not validate
 with no valid parse in the beam, and a valid parse ranked below an invalid
 one (a ranking error the weights could fix). Training may use fewer pairs
-per command (``pairs``, table 6.2's ablation); testing always uses all.
+per command (``pairs``, table 6.2's ablation) and a share of each fold's
+training sets of state pairs (``train_share``, the learning curve of
+:mod:`.learning_curve`); testing always uses all.
 """
 
 from __future__ import annotations
@@ -15,6 +17,8 @@ import statistics
 import time
 from dataclasses import dataclass, field
 from typing import Callable
+
+import numpy as np
 
 from ...planning.logical_eval import validates
 from ...sweep import collect_sweep
@@ -107,33 +111,68 @@ def run_fold(job: FoldJob) -> tuple[Scores, float, int]:
     return score(model, list(job.test)), log.wall_s, len(model.lexicon)
 
 
-def cross_validate(examples: list[Example], k: int, settings: ParserSettings = ParserSettings(), pairs: int = 3,
-                   seed: int = 0, progress: Callable[[str], None] | None = None, workers: int = 1,
-                   backend: str = "local", address: str | None = None) -> CrossValidation:
-    """``k``-fold cross-validation grouped by set of state pairs, training with ``pairs`` pairs per command.
+def training_groups(examples: list[Example], indices: list[int], share: float, seed: int, fold: int) -> list[int]:
+    """The indices (in order) of the examples whose set of state pairs is in a seeded ``share`` of those of ``indices``.
 
-    Folds are the jobs of :func:`groundplan.sweep.run_sweep` (``workers`` at once, local processes or
-    Ray); training is seeded by ``settings``, so the result does not depend on the backend or the number
-    of workers. Ctrl-C keeps the folds that finished (``interrupted``)."""
-    start = time.perf_counter()
+    One permutation of the distinct pair sets, drawn from ``(seed, fold)``, and its first
+    ``max(1, round(share * sets))``: for one fold and seed a smaller share keeps a subset of a larger
+    share's sets, and ``share`` 1.0 keeps every index."""
+    if not 0.0 < share <= 1.0:
+        raise ValueError(f"a training share lies in (0, 1], got {share}")
+    keys = sorted({examples[i].pair_key for i in indices})
+    order = np.random.default_rng([seed, fold]).permutation(len(keys))
+    kept = {keys[j] for j in order[:max(1, round(share * len(keys)))]}
+    return [i for i in indices if examples[i].pair_key in kept]
+
+
+def fold_jobs(examples: list[Example], k: int, settings: ParserSettings = ParserSettings(), pairs: int = 3,
+              seed: int = 0, train_share: float = 1.0) -> list[FoldJob]:
+    """The ``k`` folds grouped by set of state pairs, each training on ``train_share`` of its training pair sets
+    (:func:`training_groups`) with ``pairs`` pairs per command; the test folds do not depend on the share."""
     jobs = []
     for f, test_idx in enumerate(grouped_folds(examples, k, seed)):
         held = set(test_idx)
-        jobs.append(FoldJob(f, tuple(examples[i].with_pairs(pairs) for i in range(len(examples)) if i not in held),
+        kept = training_groups(examples, [i for i in range(len(examples)) if i not in held], train_share, seed, f)
+        jobs.append(FoldJob(f, tuple(examples[i].with_pairs(pairs) for i in kept),
                             tuple(examples[i] for i in test_idx), settings))
+    return jobs
 
-    def announce(index: int, result: tuple[Scores, float, int]) -> None:
-        if progress is not None:
-            s, train_s, _ = result
-            progress(f"fold {index + 1}/{k}: F1 {s.f1:.3f} (P {s.precision:.3f}, R {s.recall:.3f}), "
-                     f"trained in {train_s:.1f} s")
 
-    done, stopped = collect_sweep(run_fold, jobs, workers, backend, address, announce)
+def pooled(jobs: list[FoldJob], done: dict[int, tuple[Scores, float, int]]) -> tuple[Scores, list[dict]]:
+    """Scores pooled over the finished jobs (``done`` by index into ``jobs``) and one row per fold, in fold order."""
     overall, folds = Scores(), []
     for index in sorted(done):
         s, train_s, lexicon = done[index]
         overall.add(s)
         job = jobs[index]
-        folds.append({"fold": index + 1, "train": len(job.train), "test": len(job.test), **s.to_dict(),
+        folds.append({"fold": job.fold + 1, "train": len(job.train), "test": len(job.test), **s.to_dict(),
                       "train_s": train_s, "lexicon": lexicon})
+    return overall, folds
+
+
+def fold_line(job: FoldJob, k: int, result: tuple[Scores, float, int]) -> str:
+    """A progress line for one finished fold."""
+    s, train_s, _ = result
+    return (f"fold {job.fold + 1}/{k}: F1 {s.f1:.3f} (P {s.precision:.3f}, R {s.recall:.3f}), "
+            f"trained in {train_s:.1f} s")
+
+
+def cross_validate(examples: list[Example], k: int, settings: ParserSettings = ParserSettings(), pairs: int = 3,
+                   seed: int = 0, progress: Callable[[str], None] | None = None, workers: int = 1,
+                   backend: str = "local", address: str | None = None, train_share: float = 1.0) -> CrossValidation:
+    """``k``-fold cross-validation grouped by set of state pairs, training with ``pairs`` pairs per command on
+    ``train_share`` of each fold's training pair sets (:func:`fold_jobs`; 1.0: all of them).
+
+    Folds are the jobs of :func:`groundplan.sweep.run_sweep` (``workers`` at once, local processes or
+    Ray); training is seeded by ``settings``, so the result does not depend on the backend or the number
+    of workers. Ctrl-C keeps the folds that finished (``interrupted``)."""
+    start = time.perf_counter()
+    jobs = fold_jobs(examples, k, settings, pairs, seed, train_share)
+
+    def announce(index: int, result: tuple[Scores, float, int]) -> None:
+        if progress is not None:
+            progress(fold_line(jobs[index], k, result))
+
+    done, stopped = collect_sweep(run_fold, jobs, workers, backend, address, announce)
+    overall, folds = pooled(jobs, done)
     return CrossValidation(overall, folds, time.perf_counter() - start, stopped)
