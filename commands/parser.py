@@ -76,7 +76,7 @@ def register(apps: Apps) -> None:
         "[/cyan]"))(eval_parser)
     apps.bench.command("parser", epilog=(
         "[bold]Examples[/bold]\n\n  [cyan]groundplan bench parser --json out/bench/parser.json[/cyan]\n\n"
-        "  [cyan]groundplan bench parser --horizons 1,10 --cap 60[/cyan]"))(bench_parser)
+        "  [cyan]groundplan bench parser --horizons 1,10 --cap 60 --workers 2[/cyan]"))(bench_parser)
     parser_app.command("lexicon", epilog=(
         "[bold]Examples[/bold]\n\n  [cyan]groundplan parser lexicon --model out/parser/model.pt[/cyan]"))(lexicon)
     apps.root.add_typer(parser_app, name="parser")
@@ -273,11 +273,21 @@ def bench_parser(
     cap: float = typer.Option(180.0, "--cap", min=1.0, metavar="S", help="Wall-time cap per learner run, seconds."),
     epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
     seed: int = seed_option(0, help="Seed of the split and of training."),
+    workers: int = workers_option(1, help=(
+        "Learner runs at once (processes, or Ray tasks); each run's time is its own, but runs at once share "
+        "the machine's cores.")),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write the rows here."),
 ) -> None:
-    """Validation on the forms vs planning-based validation (horizons 1, 10, 20) on one 50/20 split."""
+    """Validation on the forms vs planning-based validation (horizons 1, 10, 20) on one 50/20 split.
+
+    The forms learner and each horizon are independent runs, --workers at a time (--backend, --address; the
+    same rows in the same order, wall times aside). Ctrl-C writes the runs that finished to --json, marked
+    interrupted (exit 1).
+    """
     from ..grounding.parser.bench import FORMS, run_bench
 
+    check_sweep(backend, address)
     try:
         hs = tuple(int(h) for h in horizons.split(","))
     except ValueError:
@@ -287,9 +297,12 @@ def bench_parser(
     examples = _examples(corpus)
     if train_size + test_size > len(examples):
         fail(f"--train {train_size} + --test {test_size} exceed the corpus's {len(examples)} commands", 2)
-    rows = run_bench(examples, train_size, test_size, hs, cap, _settings(epochs, seed), seed,
-                     progress=lambda msg: console.print(escape(msg)))
-    forms = next(r for r in rows if r.learner == FORMS)
+    with backend_errors():
+        result = run_bench(examples, train_size, test_size, hs, cap, _settings(epochs, seed), seed,
+                           progress=lambda msg: console.print(escape(msg)), workers=workers, backend=backend,
+                           address=address)
+    rows = result.rows
+    forms = next((r for r in rows if r.learner == FORMS), None)
     table = Table(box=box.SIMPLE_HEAD, title=f"learning from {train_size} commands, F1 on {test_size} "
                   f"(cap {cap:.0f} s per run; ≥: cut by the cap)", title_justify="left")
     for name in ("validation", "time to learn", "vs forms", "precision", "recall", "F1"):
@@ -297,13 +310,18 @@ def bench_parser(
     for r in rows:
         mark = "≥ " if r.capped else ""
         name = "on the forms" if r.horizon is None else f"planning, h = {r.horizon}"
-        table.add_row(name, f"{mark}{r.learn_s:.1f} s", f"{mark}{r.learn_s / forms.learn_s:.1f}x",
-                      f"{r.precision:.3f}", f"{r.recall:.3f}", f"{r.f1:.3f}")
+        ratio = "-" if forms is None else f"{mark}{r.learn_s / forms.learn_s:.1f}x"
+        table.add_row(name, f"{mark}{r.learn_s:.1f} s", ratio, f"{r.precision:.3f}", f"{r.recall:.3f}", f"{r.f1:.3f}")
     console.print(table)
+    if result.interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {len(rows)} of {1 + len(hs)} runs finished (the rows above)")
     if json_path is not None:
         write_json(json_path, {"rows": [r.to_dict() for r in rows], "train": train_size, "test": test_size,
-                               "cap_s": cap, "epochs": epochs}, seeds={"seed": seed})
+                               "cap_s": cap, "epochs": epochs, "workers": workers, "backend": backend,
+                               "interrupted": result.interrupted}, seeds={"seed": seed})
         console.print(f"json: {json_path}")
+    if result.interrupted:
+        raise typer.Exit(1)
 
 
 def lexicon(model: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A parser model file.")) -> None:

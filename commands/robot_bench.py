@@ -189,11 +189,25 @@ def bench_turtlebot(
     _write_json(json_path, result, origin)
 
 
+def command_episode(job: tuple) -> object:
+    """A sweep's unit of work: one grounded command of ``bench commands`` run in the scenario ``name`` names."""
+    from ..systems.command_bench import run_grounded
+
+    name, command = job
+    return run_grounded(_scenario(name), command)
+
+
+def _percent(share: Optional[float]) -> str:
+    return "-" if share is None else f"{100 * share:.0f}%"
+
+
 def bench_commands(
     count: int = typer.Option(20, "--count", "-n", min=1, help="Commands drawn from the corpus."),
     seed: int = seed_option(0, help="Seed of the draw, the training and the episodes."),
     epochs: int = typer.Option(20, "--epochs", min=1, help="Training epochs of the Single-RNN classifier."),
     scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    workers: int = workers_option(1, help="Commands' episodes run at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
 ) -> None:
     """Real corpus commands end to end in Drake: grounding accuracy and execution success, apart and together.
@@ -201,43 +215,56 @@ def bench_commands(
     Draws COUNT L1/L2 commands of the shipped RSS 2017 corpus whose gold goal
     the scenario can realise, trains the Single-RNN classifier on the rest of
     the corpus, grounds each drawn command and runs its goal in the station.
+    The episodes run --workers at a time (--backend, --address; any order,
+    the same rows); Ctrl-C writes the commands that finished to --json,
+    marked interrupted (exit 1).
     """
-    from ..systems.command_bench import run_command_benchmark, summarise
+    from ..sweep import collect_sweep
+    from ..systems.command_bench import ground_commands, summarise
 
+    check_sweep(backend, address)
     origin = provenance({"seed": seed})
-    scenario = load_scenario_or_exit(scenario_name)
+    scenario = _scenario(scenario_name)
     with Progress(console=console, transient=True) as progress:
         training = progress.add_task("training on the rest of the corpus", total=None)
-        running = progress.add_task("running commands", total=count, visible=False)
-
-        def trained() -> None:
-            progress.update(training, visible=False)
-            progress.update(running, visible=True)
-
-        def ran(run) -> None:
-            verdict = "success" if run.succeeded else "FAILURE"
-            progress.console.print(f"  {'right' if run.grounded_correctly else 'WRONG'} grounding, {verdict}: "
-                                   f"{run.text!r} -> {run.predicted}" + ("" if run.succeeded else f" ({run.reason})"))
-            progress.advance(running)
-
         try:
-            runs = run_command_benchmark(scenario, count, seed, epochs, on_trained=trained, on_run=ran)
+            commands = ground_commands(scenario, count, seed, epochs)
         except ValueError as err:
             fail(str(err), 2)
-    summary = summarise(runs)
-    table = Table(title=f"bench commands: {count} real RSS 2017 commands in {scenario.name}, seed {seed}",
+        except KeyboardInterrupt:
+            commands, done, interrupted = [], {}, True
+        else:
+            progress.update(training, visible=False)
+            running = progress.add_task("running commands", total=count)
+
+            def ran(_index: int, run) -> None:
+                verdict = "success" if run.succeeded else "FAILURE"
+                progress.console.print(f"  {'right' if run.grounded_correctly else 'WRONG'} grounding, {verdict}: "
+                                       f"{run.text!r} -> {run.predicted}" + ("" if run.succeeded else f" ({run.reason})"))
+                progress.advance(running)
+
+            with backend_errors():
+                done, interrupted = collect_sweep(command_episode, [(scenario_name, c) for c in commands], workers,
+                                                  backend, address, ran)
+    summary = summarise([done[k] for k in sorted(done)])
+    table = Table(title=f"bench commands: {summary['commands']} real RSS 2017 commands in {scenario.name}, seed {seed}",
                   caption="grounding: the predicted goal binds to the gold goal's propositions; execution: the "
                           "episode ends with the goal true in the projected state and the true poses",
                   box=box.SIMPLE_HEAVY)
     for column in ("grounding accuracy", "execution | correct grounding", "execution | executed", "end to end",
                    "unsure"):
         table.add_column(column, justify="right")
-    given = summary["execution_success_given_correct"]
-    table.add_row(f"{100 * summary['grounding_accuracy']:.0f}%", "-" if given is None else f"{100 * given:.0f}%",
-                  f"{100 * summary['execution_success_of_executed']:.0f}%", f"{100 * summary['end_to_end_success']:.0f}%",
+    table.add_row(_percent(summary["grounding_accuracy"]), _percent(summary["execution_success_given_correct"]),
+                  _percent(summary["execution_success_of_executed"]), _percent(summary["end_to_end_success"]),
                   str(summary["unsure"]))
     console.print(table)
-    _write_json(json_path, {"scenario": scenario.name, **summary}, origin)
+    if interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {count} commands finished"
+                      + ("" if commands else " (stopped while training)"))
+    _write_json(json_path, {"scenario": scenario.name, **summary, "workers": workers, "backend": backend,
+                            "address": address, "interrupted": interrupted}, origin)
+    if interrupted:
+        raise typer.Exit(1)
 
 
 def bench_formulas(
@@ -313,7 +340,7 @@ def register(apps: Apps) -> None:
     apps.bench.command("commands", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench commands[/cyan]\n\n"
-        "  [cyan]groundplan bench commands --count 40 --seed 1 --json out/bench/commands.json[/cyan]"))(bench_commands)
+        "  [cyan]groundplan bench commands --count 40 --seed 1 --workers 2 --json out/bench/commands.json[/cyan]"))(bench_commands)
     apps.bench.command("formulas", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench formulas[/cyan]\n\n"

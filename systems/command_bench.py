@@ -15,8 +15,6 @@ the robot and counts as a failed execution.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import Callable
-
 import numpy as np
 
 from ..datasets import RSS2017_CORPUS
@@ -25,7 +23,7 @@ from ..grounding.grounders import ClassifierGrounder
 from ..grounding.lifting import BindingError, bind_goal
 from ..grounding.reward_functions import load_label_space
 from ..grounding.training import train_classifier
-from ..planning.task_spec import GoalSpec, parse_reward_function
+from ..planning.task_spec import GoalSpec, TaskSpec, parse_reward_function
 from .episode import run_episode
 from .scenario import Scenario
 from .state_projection import state_template
@@ -84,45 +82,65 @@ def _bound(spec: GoalSpec, state) -> frozenset | None:
         return None
 
 
-def run_command_benchmark(scenario: Scenario, count: int = 20, seed: int = 0, epochs: int = 20,
-                          on_trained: Callable[[], None] | None = None,
-                          on_run: Callable[[CommandRun], None] | None = None) -> list[CommandRun]:
-    """Draw, train on the rest, ground and run each drawn command; see the module docstring."""
+@dataclass(frozen=True)
+class GroundedCommand:
+    """A drawn command grounded before any episode runs: the verdicts that do not need the station, and what its
+    episode needs (the goal and the episode's seed; ``reason``: why it does not run, when it does not). A sweep
+    job of ``bench commands``: it holds no model and no Drake object, so it pickles."""
+
+    text: str
+    level: int
+    gold: str
+    spec: TaskSpec
+    probability: float
+    unsure: bool
+    grounded_correctly: bool
+    executed: bool
+    reason: str
+    episode_seed: int
+
+
+def ground_commands(scenario: Scenario, count: int = 20, seed: int = 0, epochs: int = 20) -> list[GroundedCommand]:
+    """Draw ``count`` commands, train on the rest and ground each in the scenario's start state (see the module
+    docstring); command ``index`` runs with episode seed ``seed + index``."""
     drawn, train = draw_commands(scenario, count, seed)
     labels = label_space_of(load_label_space(RSS2017_CORPUS), train)
     grounder = ClassifierGrounder(train_classifier("single-rnn", train, labels, seed=seed, epochs=epochs))
-    if on_trained is not None:
-        on_trained()
     state = start_state(scenario)
-    runs = []
+    grounded = []
     for index, (text, level, gold) in enumerate(drawn):
         grounding = grounder.ground(text, state)
         gold_props = _bound(GoalSpec(parse_reward_function(gold, grounded=False)), state)
         predicted_props = _bound(grounding.spec, state) if grounding.spec.step is None else None
-        correct = predicted_props is not None and predicted_props == gold_props
         executed = not grounding.unsure and predicted_props is not None
-        succeeded, sim_s, reason = False, 0.0, grounding.unsure_reason or "the goal binds to nothing here"
-        if executed:
-            report = run_episode(scenario, seed=seed + index, specs=[grounding.spec])
-            succeeded, sim_s, reason = report.success, report.sim_s, report.reason
-        run = CommandRun(text, level, gold, str(grounding.spec), grounding.probability, grounding.unsure, correct,
-                         executed, succeeded, sim_s, reason)
-        runs.append(run)
-        if on_run is not None:
-            on_run(run)
-    return runs
+        grounded.append(GroundedCommand(
+            text, level, gold, grounding.spec, grounding.probability, grounding.unsure,
+            predicted_props is not None and predicted_props == gold_props, executed,
+            "" if executed else grounding.unsure_reason or "the goal binds to nothing here", seed + index))
+    return grounded
+
+
+def run_grounded(scenario: Scenario, command: GroundedCommand) -> CommandRun:
+    """The command's episode in the station (when it is executed) and its row."""
+    succeeded, sim_s, reason = False, 0.0, command.reason
+    if command.executed:
+        report = run_episode(scenario, seed=command.episode_seed, specs=[command.spec])
+        succeeded, sim_s, reason = report.success, report.sim_s, report.reason
+    return CommandRun(command.text, command.level, command.gold, str(command.spec), command.probability,
+                      command.unsure, command.grounded_correctly, command.executed, succeeded, sim_s, reason)
 
 
 def summarise(runs: list[CommandRun]) -> dict:
-    """Grounding accuracy, execution success given a correct grounding, and end-to-end success."""
+    """Grounding accuracy, execution success given a correct grounding, and end-to-end success (rates None
+    over no runs: a bench stopped before its first episode ended)."""
     correct = [r for r in runs if r.grounded_correctly]
+    executed = [r for r in runs if r.executed]
     return {
         "commands": len(runs),
-        "grounding_accuracy": len(correct) / len(runs),
+        "grounding_accuracy": len(correct) / len(runs) if runs else None,
         "execution_success_given_correct": (sum(r.succeeded for r in correct) / len(correct)) if correct else None,
-        "execution_success_of_executed": (sum(r.succeeded for r in runs if r.executed)
-                                          / max(1, sum(r.executed for r in runs))),
-        "end_to_end_success": sum(r.grounded_correctly and r.succeeded for r in runs) / len(runs),
+        "execution_success_of_executed": (sum(r.succeeded for r in executed) / max(1, len(executed))) if runs else None,
+        "end_to_end_success": sum(r.grounded_correctly and r.succeeded for r in runs) / len(runs) if runs else None,
         "unsure": sum(r.unsure for r in runs),
         "runs": [asdict(r) for r in runs],
     }

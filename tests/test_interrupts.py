@@ -15,6 +15,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 import groundplan
 
 CORPUS = Path(groundplan.__file__).resolve().parent / "datasets" / "cleanup-rss2017"
@@ -75,3 +77,25 @@ def test_ctrl_c_ends_bench_turtlebot_keeping_the_episodes_that_finished(tmp_path
     assert data["interrupted"] is True and "rate_test" not in data
     (row,) = data["conditions"]
     assert 1 <= row["episodes"] < 4 and row["condition"] == "nominal"
+
+
+def test_ctrl_c_ends_bench_parser_keeping_the_runs_that_finished(tmp_path):
+    out = tmp_path / "partial.json"
+    code, stdout, stderr = interrupt(["bench", "parser", "--horizons", "20", "--cap", "60", "-w", "2",
+                                      "--json", str(out)], "forms: learned", tmp_path, after_s=0.5)
+    assert code == 1, stderr
+    assert "interrupted" in stdout and "Traceback" not in stderr, stderr
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True and data["workers"] == 2
+    assert [row["learner"] for row in data["rows"]] == ["forms"]
+
+
+@pytest.mark.slow
+def test_ctrl_c_ends_bench_commands_keeping_the_commands_that_finished(tmp_path):
+    out = tmp_path / "partial.json"
+    code, stdout, stderr = interrupt(["bench", "commands", "--count", "3", "--epochs", "8", "-w", "1",
+                                      "--json", str(out)], "grounding,", tmp_path, after_s=0.5, timeout_s=600.0)
+    assert code == 1, stderr
+    assert "interrupted" in stdout and "Traceback" not in stderr, stderr
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True and 1 <= data["commands"] == len(data["runs"]) < 3

@@ -7,7 +7,9 @@ candidate parse 20 minutes to 13 hours. :func:`run_bench` draws such a
 split (seeded; no set of state pairs on both sides), trains each learner
 with a wall-time cap (a capped run scores the model it had, and its time is
 a lower bound), and scores both on the test commands the same way
-(:func:`.evaluation.score`).
+(:func:`.evaluation.score`). Each learner is one job of the sweep runner
+(:mod:`groundplan.sweep`), timed inside its job; jobs run at once share the
+machine's cores, so their times are comparable only under the same load.
 
 Measured here (``groundplan bench parser``, seed 0, this 2-core machine
 under load 4, 2026-12-15): 1.1 s on the forms (F1 0.270) against 1.5 s,
@@ -29,6 +31,7 @@ from typing import Callable
 
 import numpy as np
 
+from ...sweep import collect_sweep
 from .corpus import Example
 from .evaluation import score
 from .learning import train
@@ -71,25 +74,58 @@ def draw_split(examples: list[Example], train_size: int, test_size: int, seed: i
     return train_idx, test
 
 
+@dataclass(frozen=True)
+class LearnerJob:
+    """One learner trained on ``train`` (capped at ``cap_s`` wall seconds) and scored on ``test``: the form check
+    (``horizon`` None) or planning-based validation at ``horizon``; a job of :func:`groundplan.sweep.run_sweep`."""
+
+    horizon: int | None
+    train: tuple[Example, ...]
+    test: tuple[Example, ...]
+    settings: ParserSettings
+    cap_s: float
+
+
+@dataclass
+class ParserBench:
+    """The rows that finished, in run order (forms first, then each horizon), and whether Ctrl-C stopped the runs."""
+
+    rows: list[BenchRow]
+    interrupted: bool = False
+
+
+def run_learner(job: LearnerJob) -> BenchRow:
+    """Worker: train and score one learner; its time to learn is measured here, inside the job."""
+    train_set = list(job.train)
+    validator = None if job.horizon is None else planning_validator(train_set, job.horizon)
+    t0 = time.perf_counter()
+    model, log = train(train_set, job.settings, validator, wall_cap_s=job.cap_s)
+    learn_s = time.perf_counter() - t0
+    s = score(model, list(job.test))
+    return BenchRow(FORMS if job.horizon is None else "planning", job.horizon, learn_s, log.cut_short,
+                    s.precision, s.recall, s.f1)
+
+
+def row_line(row: BenchRow) -> str:
+    """A progress line for one finished learner."""
+    where = "" if row.horizon is None else f" h={row.horizon}"
+    return (f"{row.learner}{where}: learned in {row.learn_s:.1f} s{' (capped)' if row.capped else ''}, "
+            f"F1 {row.f1:.3f}")
+
+
 def run_bench(examples: list[Example], train_size: int = 50, test_size: int = 20,
               horizons: tuple[int, ...] = (1, 10, 20), cap_s: float = 180.0,
               settings: ParserSettings = ParserSettings(), seed: int = 0,
-              progress: Callable[[str], None] | None = None) -> list[BenchRow]:
-    """Both learners on one split: the form check, then planning-based validation at each horizon."""
+              progress: Callable[[str], None] | None = None, workers: int = 1, backend: str = "local",
+              address: str | None = None) -> ParserBench:
+    """Both learners on one split: the form check and planning-based validation at each horizon, each an
+    independent job of :func:`groundplan.sweep.collect_sweep` (``workers`` at once, local processes or Ray; the
+    rows in run order whatever order they finish in). Training is seeded by ``settings``, so every row but its
+    wall time is the same on any backend and worker count. Ctrl-C keeps the runs that finished."""
     train_idx, test_idx = draw_split(examples, train_size, test_size, seed)
-    train_set = [examples[i] for i in train_idx]
-    test_set = [examples[i] for i in test_idx]
-    rows = []
-    runs = [(FORMS, None)] + [("planning", h) for h in horizons]
-    for learner, horizon in runs:
-        validator = None if horizon is None else planning_validator(train_set, horizon)
-        t0 = time.perf_counter()
-        model, log = train(train_set, settings, validator, wall_cap_s=cap_s)
-        learn_s = time.perf_counter() - t0
-        s = score(model, test_set)
-        rows.append(BenchRow(learner, horizon, learn_s, log.cut_short, s.precision, s.recall, s.f1))
-        if progress is not None:
-            where = "" if horizon is None else f" h={horizon}"
-            progress(f"{learner}{where}: learned in {learn_s:.1f} s{' (capped)' if log.cut_short else ''}, "
-                     f"F1 {s.f1:.3f}")
-    return rows
+    train_set = tuple(examples[i] for i in train_idx)
+    test_set = tuple(examples[i] for i in test_idx)
+    jobs = [LearnerJob(horizon, train_set, test_set, settings, cap_s) for horizon in (None, *horizons)]
+    done, interrupted = collect_sweep(run_learner, jobs, workers, backend, address,
+                                      None if progress is None else lambda _index, row: progress(row_line(row)))
+    return ParserBench([done[k] for k in sorted(done)], interrupted)
