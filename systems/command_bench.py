@@ -15,6 +15,7 @@ the robot and counts as a failed execution.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+
 import numpy as np
 
 from ..datasets import RSS2017_CORPUS
