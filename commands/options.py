@@ -26,8 +26,8 @@ from __future__ import annotations
 
 import contextlib
 import importlib.util
-import os
 import re
+import tempfile
 from pathlib import Path
 from typing import Any, Iterator, Optional
 
@@ -67,8 +67,8 @@ def check_output_dir(path: Optional[Path]) -> Optional[Path]:
         raise typer.BadParameter(f"{path} is a file, not a folder")
     if not path.exists():
         _check_parent(path)
-    elif not os.access(path, os.W_OK):
-        raise typer.BadParameter(f"cannot write in {path}")
+    else:
+        _check_writable(path)
     return path
 
 
@@ -76,8 +76,17 @@ def _check_parent(path: Path) -> None:
     ancestor = _writable_ancestor(path)
     if not ancestor.is_dir():
         raise typer.BadParameter(f"{ancestor} is a file: {path} cannot be made under it")
-    if not os.access(ancestor, os.W_OK):
-        raise typer.BadParameter(f"cannot write in {ancestor}")
+    _check_writable(ancestor)
+
+
+def _check_writable(folder: Path) -> None:
+    """A file can be made in ``folder``: tried with a temporary file that is gone at once, since
+    ``os.access`` answers yes to root everywhere, even on read-only file systems such as ``/proc``."""
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as err:
+        raise typer.BadParameter(f"cannot write in {folder} ({err.strerror or err})") from None
 
 
 def output_file_option(default: Optional[Path], *names: str, metavar: str = "PATH", help: str = "") -> Any:

@@ -60,6 +60,15 @@ def test_output_paths_are_checked_before_work_starts(tmp_path, args):
     assert result.exit_code == 2 and "is a file" in result.output, result.output
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc, a file system nobody can write")
+@pytest.mark.parametrize("args", [["bench", "formulas", "--json"], ["eval", "parser", "--folds", "2", "--curve", "1",
+                                                                   "--plot"], ["watch", "-d", GRID, "--out"]])
+def test_an_output_path_on_a_read_only_file_system_is_refused_even_for_root(args):
+    # os.access says root may write anywhere; the check makes a temporary file to be sure.
+    result = invoke(*args, "/proc/groundplan-test/out.json")
+    assert result.exit_code == 2 and "cannot write in /proc" in result.output, result.output
+
+
 def test_an_output_folder_that_is_a_file_is_refused(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")
