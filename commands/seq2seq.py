@@ -118,7 +118,6 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
     return {}
 
 
-EPOCHS = typer.Option(20, "--epochs", "-e", min=1, metavar="N", help="Training epochs.")
 CEILING = typer.Option(100, "--epochs", "-e", min=1, metavar="N",
                        help="Most training epochs (with --patience 0: exactly this many).")
 PATIENCE = typer.Option(5, "--patience", min=0, metavar="N",

@@ -25,7 +25,7 @@ from ..provenance import write_json
 from . import Apps
 from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
                       workers_option)
-from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS_HELP, ENCODER_OPTION, EPOCHS, GLOVE, PATIENCE,
+from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS_HELP, ENCODER_OPTION, GLOVE, PATIENCE,
                       PROPOSITIONS, THREADS, VALIDATION, _check_attention, _encoder_options, _load_corpus, _threads,
                       _training)
 
@@ -256,19 +256,28 @@ def eval_seq2seq_unseen(
     fractions: str = typer.Option("0.2,0.4,0.6,0.8", "--fractions", metavar="LIST",
                                   help="Comma-separated fractions of the distinct formulas kept for training."),
     trials: int = typer.Option(10, "--trials", "-n", min=1, metavar="N", help="Random splits per fraction."),
-    epochs: int = EPOCHS, batch_size: int = BATCH,
+    epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed of the splits and the training."),
     threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
-    plot: Path = typer.Option(Path("out/seq2seq/unseen.png"), "--plot", metavar="PATH", help="Where to save the plot."),
+    workers: int = workers_option(1, help="Trials trained at once (processes, or Ray tasks)."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
+    plot: Path = output_file_option(Path("out/seq2seq/unseen.png"), "--plot", help="Where to save the plot."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write every trial's accuracy here."),
 ) -> None:
-    """Accuracy on formulas never seen in training, against the fraction of formulas trained on (95% CI)."""
+    """Accuracy on formulas never seen in training, against the fraction of formulas trained on (95% CI), and
+    the epochs early stopping kept (on a held-out share of each trial's training pairs, as eval seq2seq).
+
+    Ctrl-C stops the trials in flight; those that finished are reported and written to --json, marked
+    interrupted (exit 1)."""
+    import numpy as np
+
     from ..grounding.seq2seq.model import ATTENTIONS
     from ..grounding.seq2seq.unseen import plot_unseen, unseen_formula_experiment
 
-    kinds = list(attention) if attention else list(ATTENTIONS)
+    kinds = list(dict.fromkeys(attention)) if attention else list(ATTENTIONS)
     for kind in kinds:
         _check_attention(kind)
+    check_sweep(backend, address)
     try:
         values = [float(f) for f in fractions.split(",") if f.strip()]
     except ValueError:
@@ -280,25 +289,49 @@ def eval_seq2seq_unseen(
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
     _threads(threads)
-    curves = {}
-    for kind in kinds:
-        console.print(f"[bold]{kind}[/bold] attention")
-        curves[kind] = unseen_formula_experiment(
-            commands, formulas, values, trials, kind, _training(epochs, batch_size, seed), seed,
-            on_trial=lambda f, t, a: console.print(f"  fraction {f:g} trial {t + 1}: {100 * a:.1f}%"),
+    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
+    console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
+                  f"{', '.join(kinds)} attention, {trials} trials a fraction, {stopping}", soft_wrap=True)
+
+    def progress(kind: str, fraction: float, trial: int, result) -> None:
+        console.print(f"  {kind} fraction {fraction:g} trial {trial + 1}: "
+                      f"{100 * result.accuracy(formulas, 'constrained'):.1f}% (epoch {result.epochs_used} kept)")
+
+    with backend_errors():
+        experiment = unseen_formula_experiment(
+            commands, formulas, values, trials, kinds, _training(epochs, batch_size, seed, patience, validation),
+            seed, on_trial=progress, workers=workers, backend=backend, address=address, threads=threads,
             declared=declared)
-    table = Table(title=f"exact match on unseen formulas ({trials} trials, mean ± 95% CI)", title_justify="left",
-                  box=box.SIMPLE_HEAD)
+    curves = experiment.curves
+    if experiment.interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {experiment.trials_finished} of {experiment.trials_total} "
+                      "trials finished")
+    table = Table(title=f"exact match on unseen formulas ({trials} trials, mean ± 95% CI; epochs kept, median)",
+                  title_justify="left", box=box.SIMPLE_HEAD)
     table.add_column("fraction seen", justify="right")
     for kind in kinds:
         table.add_column(kind, justify="right")
-    for i, fraction in enumerate(values):
-        table.add_row(f"{fraction:g}", *(f"{100 * curves[k][i].mean:.1f}% ± {100 * curves[k][i].ci95:.1f}"
-                                         for k in kinds))
+        table.add_column("epochs", justify="right")
+    for fraction in values:
+        cells = []
+        for kind in kinds:
+            point = next((p for p in curves[kind] if p.fraction == fraction), None)
+            cells += (["-", "-"] if point is None else
+                      [f"{100 * point.mean:.1f}% ± {100 * point.ci95:.1f}"
+                       + ("" if len(point.accuracies) == trials else f" (n={len(point.accuracies)})"),
+                       f"{float(np.median(point.epochs_used)):g}"])
+        table.add_row(f"{fraction:g}", *cells)
     console.print(table)
-    console.print(f"plot: {plot_unseen(curves, plot)}")
+    drawn = {kind: points for kind, points in curves.items() if points}
+    if drawn:
+        console.print(f"plot: {plot_unseen(drawn, plot)}")
     if json_path is not None:
-        write_json(json_path, {"corpus": str(corpus), "trials": trials, "epochs": epochs, "seed": seed,
-                               "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()}},
-                   seeds={"seed": seed}, indent=1)
+        data = {"corpus": str(corpus), "trials": trials, "fractions": values, "epochs": epochs, "patience": patience,
+                "validation": validation, "batch_size": batch_size, "seed": seed,
+                "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()},
+                "workers": workers, "backend": backend, "address": address, "interrupted": experiment.interrupted,
+                "trials_finished": experiment.trials_finished, "trials_total": experiment.trials_total}
+        write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
+    if experiment.interrupted:
+        raise typer.Exit(1)

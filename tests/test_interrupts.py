@@ -99,3 +99,21 @@ def test_ctrl_c_ends_bench_commands_keeping_the_commands_that_finished(tmp_path)
     assert "interrupted" in stdout and "Traceback" not in stderr, stderr
     data = json.loads(out.read_text())
     assert data["interrupted"] is True and 1 <= data["commands"] == len(data["runs"]) < 3
+
+
+def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_trials_that_finished(tmp_path):
+    from groundplan.grounding.ltl_corpus_gen import write_corpus
+
+    pairs = [(f"go to the {a} room then the {b} room", f"F & {pa} F {pb}")
+             for a, pa in (("red", "R"), ("blue", "B"), ("green", "C")) for b, pb in (("red", "R"), ("blue", "B"))]
+    write_corpus(pairs, tmp_path / "corpus", "pairs")
+    out = tmp_path / "partial.json"
+    code, stdout, stderr = interrupt(["eval", "seq2seq-unseen", "--corpus", str(tmp_path / "corpus"), "-a", "none",
+                                      "--trials", "400", "--epochs", "3", "--plot", str(tmp_path / "unseen.png"),
+                                      "-w", "1", "--json", str(out)], "trial 1:", tmp_path, after_s=0.5)
+    assert code == 1, stderr
+    assert "interrupted" in stdout and "Traceback" not in stderr, stderr
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True and 1 <= data["trials_finished"] < data["trials_total"] == 1600
+    finished = [a for point in data["curves"]["none"] for a in point["accuracies"]]
+    assert len(finished) == data["trials_finished"]

@@ -139,8 +139,9 @@ class CrossValidationInterrupted(KeyboardInterrupt):
         self.partial, self.jobs = partial, jobs
 
 
-def _fold_job(job: tuple) -> FoldResult:
-    """A sweep's unit of work: one fold trained and translated (torch held to the job's threads)."""
+def fold_job(job: tuple) -> FoldResult:
+    """A sweep's unit of work, ``(threads, fit_and_predict's arguments, fit options)``: one model trained and
+    its test rows translated (torch held to the job's threads)."""
     threads, args, fit_options = job
     if threads is not None:
         torch.set_num_threads(threads)
@@ -181,7 +182,7 @@ def cross_validate(commands: Sequence[str], formulas: Sequence[str], folds: int 
         if on_fold is not None:
             on_fold(outcome, result)
 
-    _done, stopped = collect_sweep(_fold_job, jobs, workers, backend, address, finished)
+    _done, stopped = collect_sweep(fold_job, jobs, workers, backend, address, finished)
     result.folds.sort(key=lambda f: (f.run, f.fold))
     if stopped:
         raise CrossValidationInterrupted(result, len(jobs))

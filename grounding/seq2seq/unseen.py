@@ -5,6 +5,12 @@ fraction of the corpus's distinct formulas is kept for training; the model
 trains on the commands of those formulas and is tested on the commands of
 all the others. Ten trials per fraction give a mean exact-match accuracy and
 a 95% confidence interval (Student's t), plotted against the fraction.
+
+Each (attention, fraction, trial) is an independent job of the shared sweep
+runner (:mod:`groundplan.sweep`), trained and translated by the
+cross-validation's own :func:`.evaluation.fit_and_predict` (so with early
+stopping, ``training.patience``, on a held-out share of its training pairs)
+and placed by its index, so any worker count gives the same points.
 """
 
 from __future__ import annotations
@@ -16,18 +22,20 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 from scipy import stats
 
+from ...sweep import collect_sweep
+from .evaluation import FoldResult, fold_job
 from .training import TrainingConfig
-from .translator import LtlTranslator
 
 DEFAULT_FRACTIONS = (0.2, 0.4, 0.6, 0.8)
 
 
 @dataclass(frozen=True)
 class UnseenPoint:
-    """Accuracies on held-out formulas at one training fraction."""
+    """Accuracies on held-out formulas at one training fraction, and the epochs each trial's model kept."""
 
     fraction: float
     accuracies: tuple[float, ...]
+    epochs_used: tuple[int, ...] = ()
 
     @property
     def mean(self) -> float:
@@ -43,7 +51,18 @@ class UnseenPoint:
 
     def to_dict(self) -> dict:
         return {"fraction": self.fraction, "accuracy_mean": self.mean, "ci95": self.ci95,
-                "accuracies": list(self.accuracies)}
+                "accuracies": list(self.accuracies), "epochs_used": list(self.epochs_used)}
+
+
+@dataclass(frozen=True)
+class UnseenExperiment:
+    """One curve of points per attention; ``interrupted``: Ctrl-C stopped the trials, and the points hold
+    the ``trials_finished`` of ``trials_total`` that finished (a fraction with none is left out)."""
+
+    curves: dict[str, list[UnseenPoint]]
+    trials_finished: int
+    trials_total: int
+    interrupted: bool = False
 
 
 def split_by_formula(formulas: Sequence[str], fraction: float, rng: np.random.Generator) -> tuple[list[int], list[int]]:
@@ -57,33 +76,49 @@ def split_by_formula(formulas: Sequence[str], fraction: float, rng: np.random.Ge
 
 def unseen_formula_experiment(commands: Sequence[str], formulas: Sequence[str],
                               fractions: Sequence[float] = DEFAULT_FRACTIONS, trials: int = 10,
-                              attention: str = "none", training: TrainingConfig = TrainingConfig(),
+                              attentions: Sequence[str] = ("none",), training: TrainingConfig = TrainingConfig(),
                               seed: int = 0, constrained: bool = True,
-                              on_trial: Optional[Callable[[float, int, float], None]] = None,
-                              **fit_options) -> list[UnseenPoint]:
-    """Accuracy on never-seen formulas for each training fraction; trial ``t`` of fraction ``i`` uses seed
-    ``seed + 1000 i + t`` for the split and for training."""
+                              on_trial: Optional[Callable[[str, float, int, FoldResult], None]] = None,
+                              workers: int = 1, backend: str = "local", address: str | None = None,
+                              threads: int | None = None, **fit_options) -> UnseenExperiment:
+    """Accuracy on never-seen formulas for each attention and training fraction; trial ``t`` of fraction ``i``
+    uses seed ``seed + 1000 i + t`` for the split and for training, whatever the attention. ``on_trial``
+    (attention, fraction, trial, result) sees trials as they finish; ``workers``, ``backend``, ``address``:
+    :func:`groundplan.sweep.run_sweep` (``threads``: torch threads in each job). Ctrl-C ends the sweep
+    with the trials that finished (``interrupted``)."""
     if len(set(formulas)) < 2:
         raise ValueError("the unseen-formula experiment needs at least two distinct formulas")
     for fraction in fractions:
         if not 0.0 < fraction < 1.0:
             raise ValueError(f"fractions must lie strictly between 0 and 1, got {fraction}")
-    points = []
-    for i, fraction in enumerate(fractions):
-        accuracies = []
-        for trial in range(trials):
-            trial_seed = seed + 1000 * i + trial
-            train, test = split_by_formula(formulas, fraction, np.random.default_rng(trial_seed))
-            config = TrainingConfig(**{**training.to_dict(), "seed": trial_seed})
-            translator = LtlTranslator.fit([commands[j] for j in train], [formulas[j] for j in train],
-                                           attention=attention, training=config, **fit_options)
-            predictions = translator.translate([commands[j] for j in test], constrained=constrained)
-            accuracy = float(np.mean([p == formulas[j] for p, j in zip(predictions, test)]))
-            accuracies.append(accuracy)
-            if on_trial is not None:
-                on_trial(fraction, trial, accuracy)
-        points.append(UnseenPoint(float(fraction), tuple(accuracies)))
-    return points
+    cells, jobs = [], []
+    for attention in attentions:
+        for i, fraction in enumerate(fractions):
+            for trial in range(trials):
+                trial_seed = seed + 1000 * i + trial
+                train, test = split_by_formula(formulas, fraction, np.random.default_rng(trial_seed))
+                config = TrainingConfig(**{**training.to_dict(), "seed": trial_seed})
+                cells.append((attention, i, trial))
+                jobs.append((threads, (tuple(commands), tuple(formulas), train, test, attention, config),
+                             fit_options))
+    decoding = "constrained" if constrained else "greedy"
+
+    def finished(index: int, result: FoldResult) -> None:
+        if on_trial is not None:
+            attention, i, trial = cells[index]
+            on_trial(attention, float(fractions[i]), trial, result)
+
+    done, stopped = collect_sweep(fold_job, jobs, workers, backend, address, finished)
+    curves = {}
+    for attention in attentions:
+        points = []
+        for i, fraction in enumerate(fractions):
+            kept = [done[k] for k, cell in enumerate(cells) if cell[:2] == (attention, i) and k in done]
+            if kept:
+                points.append(UnseenPoint(float(fraction), tuple(r.accuracy(formulas, decoding) for r in kept),
+                                          tuple(r.epochs_used for r in kept)))
+        curves[attention] = points
+    return UnseenExperiment(curves, len(done), len(jobs), stopped)
 
 
 def plot_unseen(curves: dict[str, list[UnseenPoint]], path: str | Path, title: str = "") -> Path:

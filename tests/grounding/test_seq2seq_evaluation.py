@@ -13,7 +13,8 @@ from typer.testing import CliRunner
 from groundplan.cli import app
 from groundplan.grounding.ltl_corpus_gen import write_corpus
 from groundplan.grounding.seq2seq.errors import classify_error, error_report
-from groundplan.grounding.seq2seq.evaluation import cross_validate, fold_indices
+from groundplan.grounding.seq2seq import unseen as unseen_module
+from groundplan.grounding.seq2seq.evaluation import FoldResult, cross_validate, fold_indices
 from groundplan.grounding.seq2seq.training import TrainingConfig
 from groundplan.grounding.seq2seq.unseen import UnseenPoint, split_by_formula, unseen_formula_experiment
 
@@ -75,12 +76,51 @@ def test_unseen_split_keeps_train_and_test_formulas_apart():
     assert point.ci95 == pytest.approx(4.302653 * 0.2 / np.sqrt(3), rel=1e-5)
 
 
-def test_unseen_formula_experiment_runs_each_trial():
+def test_unseen_trials_are_placed_by_job_whatever_order_they_finish_in(monkeypatch):
+    """Jobs run (attention, fraction, trial) in order; a fake sweep finishes them backwards and is stopped
+    before jobs 1, 6 and 7: each point keeps its own trials, and a fraction with none is left out."""
     commands, formulas = corpus()
     seen = []
-    points = unseen_formula_experiment(commands, formulas, fractions=(0.5,), trials=2,
-                                       training=TrainingConfig(epochs=1), on_trial=lambda *a: seen.append(a), **TINY)
-    assert len(points) == 1 and len(points[0].accuracies) == 2 and len(seen) == 2
+
+    def backwards_then_stopped(function, jobs, workers, backend, address, on_result):
+        done = {}
+        for index in (5, 4, 3, 2, 0):
+            test = jobs[index][1][3]
+            predicted = tuple(formulas[i] if index % 2 == 0 else "F R" for i in test)
+            done[index] = FoldResult(0, 0, tuple(test), {"constrained": predicted, "greedy": predicted}, 0.0, 0.0,
+                                     epochs_used=index)
+            on_result(index, done[index])
+        return done, True
+
+    monkeypatch.setattr(unseen_module, "collect_sweep", backwards_then_stopped)
+    result = unseen_formula_experiment(commands, formulas, fractions=(0.3, 0.6), trials=2,
+                                       attentions=("none", "agnostic"), training=TrainingConfig(patience=3),
+                                       seed=7, on_trial=lambda kind, fraction, trial, _: seen.append(
+                                           (kind, fraction, trial)))
+    assert result.interrupted and (result.trials_finished, result.trials_total) == (5, 8)
+    none, agnostic = result.curves["none"], result.curves["agnostic"]
+    assert [(p.fraction, p.epochs_used, p.accuracies) for p in none] == [(0.3, (0,), (1.0,)),
+                                                                         (0.6, (2, 3), (1.0, 0.0))]
+    assert [(p.fraction, p.epochs_used, p.accuracies) for p in agnostic] == [(0.3, (4, 5), (1.0, 0.0))]
+    assert seen == [("agnostic", 0.3, 1), ("agnostic", 0.3, 0), ("none", 0.6, 1), ("none", 0.6, 0),
+                    ("none", 0.3, 0)]
+
+
+def test_unseen_trials_give_the_same_models_on_one_and_two_workers():
+    commands, formulas = corpus()
+    runs = []
+    for workers in (1, 2):
+        predictions = {}
+        result = unseen_formula_experiment(
+            commands, formulas, fractions=(0.5,), trials=2, attentions=("none", "agnostic"),
+            training=TrainingConfig(epochs=6, patience=1, batch_size=4), workers=workers,
+            on_trial=lambda kind, fraction, trial, fold: predictions.update({(kind, trial): fold.predictions}),
+            **TINY)
+        runs.append((result, predictions))
+    (one, one_predictions), (two, two_predictions) = runs
+    assert not one.interrupted and one.curves == two.curves and one_predictions == two_predictions
+    epochs = [e for points in one.curves.values() for p in points for e in p.epochs_used]
+    assert len(epochs) == 4 and all(1 <= e <= 6 for e in epochs)
 
 
 def invoke(*args: str):
@@ -106,6 +146,20 @@ def test_cli_corpus_train_eval_and_ground_with_plan(tmp_path: Path):
                     "go to the blue room but avoid the red room")
     assert "formula" in result.output and "the trace" in result.output
     assert result.exit_code == (0 if "the trace satisfies" in result.output else 1), result.output
+
+
+def test_cli_unseen_keeps_a_fixed_epoch_count_and_reports_the_epochs_used(tmp_path: Path):
+    commands, formulas = corpus()
+    write_corpus(list(zip(commands, formulas)), tmp_path / "corpus", "pairs")
+    report = tmp_path / "unseen.json"
+    result = invoke("eval", "seq2seq-unseen", "--corpus", str(tmp_path / "corpus"), "-a", "none", "--fractions",
+                    "0.5", "--trials", "2", "--patience", "0", "--epochs", "2", "--plot", str(tmp_path / "u.png"),
+                    "--json", str(report))
+    assert result.exit_code == 0, result.output
+    assert "epochs" in result.output and "2 epochs" in result.output
+    data = json.loads(report.read_text())
+    assert data["patience"] == 0 and not data["interrupted"] and data["trials_finished"] == 2
+    assert data["curves"]["none"][0]["epochs_used"] == [2, 2]
 
 
 def test_cli_errors_name_the_problem(tmp_path: Path):
