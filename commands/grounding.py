@@ -29,7 +29,8 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
 from ..provenance import write_json
 from . import Apps
-from .options import output_dir_option, output_file_option, seed_option
+from .options import (address_option, backend_errors, backend_option, check_sweep, output_dir_option, output_file_option,
+                      seed_option, workers_option)
 
 CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
 # The RSS 2017 corpus shipped in the package (datasets/README.md), unless the env var says otherwise.
@@ -266,6 +267,9 @@ def bench_response(
                                               "inference time (default: every command, with its gold goal)."),
     repeats: int = typer.Option(3, "--repeats", "-n", min=1, metavar="N", help="Timings per goal and planner (median kept)."),
     seed: int = seed_option(0, help="Seed of the BRTDP planners."),
+    workers: int = workers_option(1, help="Goals timed at once (processes, or Ray tasks); each timing is one "
+                                          "thread's CPU time, but workers share the machine's caches."),
+    backend: str = backend_option(), address: Optional[str] = address_option(),
     out: Path = output_dir_option(Path("out/bench"), "--out", "-o", metavar="DIR", help="Folder for the plot."),
     json_path: Optional[Path] = output_file_option(None, "--json", help="Write every timing and the tests here."),
 ) -> None:
@@ -273,10 +277,14 @@ def bench_response(
 
     Reports the ratio distributions AMDP/BASE, NH/BASE and AMDP/NH with
     Wilcoxon signed-rank tests, and plots them like Figure 4.6 of the dissertation.
+
+    Ctrl-C stops the timings in flight; the commands whose planners all finished are reported and written
+    to --json, marked interrupted (exit 1).
     """
     from ..grounding.model_file import ModelFileError, load_classifier
     from ..grounding.response_time import plot_ratios, run_response_benchmark
 
+    check_sweep(backend, address)
     path, examples, labels = _corpus(corpus)
     classifier = None
     if model is not None:
@@ -285,8 +293,13 @@ def bench_response(
         except ModelFileError as err:
             _fail(str(err))
     _threads(1)
-    report = run_response_benchmark(examples, classifier, repeats=repeats, seed=seed,
-                                    progress=lambda msg: console.print(escape(msg)))
+    with backend_errors():
+        report = run_response_benchmark(examples, classifier, repeats=repeats, seed=seed,
+                                        progress=lambda msg: console.print(escape(msg)), workers=workers,
+                                        backend=backend, address=address)
+    if report.interrupted:
+        console.print(f"[yellow]interrupted[/yellow]: {report.timings} of {report.timings_total} goals timed; "
+                      "the commands whose three planners finished are below", soft_wrap=True)
     table = Table(title="command to policy ready to execute (CPU time of one thread; wall time on this machine)",
                   title_justify="left", box=box.SIMPLE_HEAD)
     for name, justify in (("layout", "left"), ("commands", "right"), ("planner", "left"), ("median", "right"),
@@ -313,8 +326,11 @@ def bench_response(
     if report.inference is not None:
         console.print(f"grounding inference per command: median {_fmt_seconds(report.inference['median_s'])}, "
                       f"90th pct {_fmt_seconds(report.inference['p90_s'])}")
-    picture = plot_ratios(report, out / "response_ratios.png")
-    console.print(f"plot: {picture}")
+    if report.layouts:
+        console.print(f"plot: {plot_ratios(report, out / 'response_ratios.png')}")
     if json_path is not None:
-        write_json(json_path, report.to_dict(), seeds={"seed": seed}, indent=1)
+        write_json(json_path, {**report.to_dict(), "workers": workers, "backend": backend, "address": address},
+                   seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")
+    if report.interrupted:
+        raise typer.Exit(1)

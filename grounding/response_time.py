@@ -12,20 +12,28 @@ CPU time (one thread), so other work on a shared machine does not inflate
 them; wall times are reported beside them. A planner that exhausts the
 backup cap answers with its best policy so far; such times are flagged
 censored (lower bounds, which makes AMDP/BASE ratios conservative).
+
+Each distinct (layout, planner, level, goal) is one job of the shared sweep
+runner (:mod:`groundplan.sweep`), timed inside its worker (which builds and
+warms up each layout once); timings are placed by job, so the commands'
+rows keep their order on any worker count (CPU times aside, the same
+backups and caps). Ctrl-C keeps the commands whose three planners finished.
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 from scipy.stats import wilcoxon
 
-from ..planning.domains.cleanup import CleanupLayout
+from ..planning.domains.cleanup import CleanupConfig, CleanupLayout
 from ..planning.planners.base import BackupBudget
+from ..sweep import collect_sweep
 from .dataset import corpus_layout, corpus_world
 from .goal_planning import PLANNERS, PlanningWorld, doubled, make_actor
 from .lifting import bind
@@ -85,12 +93,19 @@ class LayoutReport:
 
 @dataclass
 class ResponseReport:
+    """Every layout's report; ``interrupted``: Ctrl-C stopped the timings, and each layout holds the commands
+    whose planners all finished (a layout with none is left out), ``timings`` of ``timings_total`` done."""
+
     layouts: list[LayoutReport]
     inference: dict | None
     settings: dict
+    timings: int = 0
+    timings_total: int = 0
+    interrupted: bool = False
 
     def to_dict(self) -> dict:
-        return {"settings": self.settings, "inference": self.inference, "layouts": [l.to_dict() for l in self.layouts]}
+        return {"settings": self.settings, "inference": self.inference, "layouts": [l.to_dict() for l in self.layouts],
+                "timings": self.timings, "timings_total": self.timings_total, "interrupted": self.interrupted}
 
 
 def _quantiles(values: Sequence[float]) -> dict:
@@ -118,10 +133,31 @@ def _summarise(report: LayoutReport, extra: np.ndarray) -> None:
                                "wilcoxon_p": p, "by_level": by_level}
 
 
+@lru_cache(maxsize=2)
+def _warm_world(config: CleanupConfig, seed: int, budget: int | None) -> PlanningWorld:
+    """The layout's planning world in this process, after a warm-up plan per planner (the first plan of a
+    process pays for imports and caches, not for planning)."""
+    world = PlanningWorld(CleanupLayout(config))
+    for planner in PLANNERS:
+        time_first_action(world, planner, 2, "agentInRegion agent0 room0", seed, budget)
+    return world
+
+
+def _timing_job(job: tuple) -> Timing:
+    """A sweep's unit of work: one (planner, level, goal) on one layout, timed ``repeats`` times, medians kept."""
+    config, planner, level, goal, seed, budget, repeats = job
+    world = _warm_world(config, seed, budget)
+    runs = [time_first_action(world, planner, level, goal, seed, budget) for _ in range(repeats)]
+    return Timing(float(np.median([r.seconds for r in runs])), float(np.median([r.cpu_seconds for r in runs])),
+                  runs[0].backups, any(r.censored for r in runs))
+
+
 def run_response_benchmark(examples: Sequence[LiftedExample], classifier=None, repeats: int = 1, seed: int = 0,
                            budget: int | None = 100_000, layouts: dict[str, CleanupLayout] | None = None,
-                           progress: Callable[[str], None] | None = None) -> ResponseReport:
-    """Time every command's goal with every planner on each layout (default: the corpus's and doubled)."""
+                           progress: Callable[[str], None] | None = None, workers: int = 1,
+                           backend: str = "local", address: str | None = None) -> ResponseReport:
+    """Time every command's goal with every planner on each layout (default: the corpus's and doubled);
+    ``workers``, ``backend``, ``address``: :func:`groundplan.sweep.run_sweep`."""
     say = progress or (lambda message: None)
     world = corpus_world()
     inference = None
@@ -144,35 +180,46 @@ def run_response_benchmark(examples: Sequence[LiftedExample], classifier=None, r
     goals = [(ex.level, str(bind(ex.lifted, world))) for ex in commands]
     base_layout = corpus_layout()
     layouts = layouts or {"corpus": base_layout, "doubled": CleanupLayout(doubled(base_layout.config))}
-    reports = []
+    keys, jobs, labels = {}, [], []  # (layout, planner, level or 0 for BASE, task) -> job index
+    command_keys = {name: [] for name in layouts}
     for name, layout in layouts.items():
         planning_world = PlanningWorld(layout)
-        if goals:  # warm-up: the first plan of a process pays for imports and caches, not for planning
-            for planner in PLANNERS:
-                time_first_action(planning_world, planner, 2, "agentInRegion agent0 room0", seed, budget)
-        cache: dict[tuple, Timing] = {}
-        seconds = {p: [] for p in PLANNERS}
-        wall_seconds = {p: [] for p in PLANNERS}
-        censored = {p: [] for p in PLANNERS}
         for level, goal in goals:
+            row = {}
             for planner in PLANNERS:
-                key = (planner, 0 if planner == "base" else level, str(planning_world.task(goal)[0]))
-                if key not in cache:
-                    runs = [time_first_action(planning_world, planner, level, goal, seed, budget) for _ in range(repeats)]
-                    cache[key] = Timing(float(np.median([r.seconds for r in runs])),
-                                        float(np.median([r.cpu_seconds for r in runs])), runs[0].backups,
-                                        any(r.censored for r in runs))
-                    say(f"{name}: {planner} L{level} {goal}: {cache[key].cpu_seconds * 1e3:.1f} ms CPU "
-                        f"({cache[key].seconds * 1e3:.1f} ms wall), "
-                        f"{cache[key].backups:,} backups{' (cap reached)' if cache[key].censored else ''}")
-                seconds[planner].append(cache[key].cpu_seconds)
-                wall_seconds[planner].append(cache[key].seconds)
-                censored[planner].append(cache[key].censored)
-        report = LayoutReport(name, layout.state_count(), [lv for lv, _ in goals], seconds, wall_seconds, censored)
-        _summarise(report, extra)
+                key = (name, planner, 0 if planner == "base" else level, str(planning_world.task(goal)[0]))
+                if key not in keys:
+                    keys[key] = len(jobs)
+                    jobs.append((layout.config, planner, level, goal, seed, budget, repeats))
+                    labels.append(f"{name}: {planner} L{level} {goal}")
+                row[planner] = keys[key]
+            command_keys[name].append(row)
+
+    def finished(index: int, timing: Timing) -> None:
+        say(f"{labels[index]}: {timing.cpu_seconds * 1e3:.1f} ms CPU ({timing.seconds * 1e3:.1f} ms wall), "
+            f"{timing.backups:,} backups{' (cap reached)' if timing.censored else ''}")
+
+    say(f"{len(jobs)} distinct (layout, planner, level, goal) to time for {len(commands)} commands on "
+        f"{len(layouts)} layouts, {workers} at once")
+    try:
+        done, stopped = collect_sweep(_timing_job, jobs, workers, backend, address, finished)
+    finally:
+        _warm_world.cache_clear()  # the worlds of an in-process sweep are not kept past it
+    reports = []
+    for name, layout in layouts.items():
+        complete = [i for i, row in enumerate(command_keys[name]) if all(j in done for j in row.values())]
+        if not complete:
+            continue
+        rows = [command_keys[name][i] for i in complete]
+        seconds = {p: [done[row[p]].cpu_seconds for row in rows] for p in PLANNERS}
+        wall_seconds = {p: [done[row[p]].seconds for row in rows] for p in PLANNERS}
+        censored = {p: [done[row[p]].censored for row in rows] for p in PLANNERS}
+        report = LayoutReport(name, layout.state_count(), [goals[i][0] for i in complete], seconds, wall_seconds,
+                              censored)
+        _summarise(report, extra[complete])
         reports.append(report)
     return ResponseReport(reports, inference, {"repeats": repeats, "seed": seed, "backup_cap": budget,
-                                               "commands": len(commands)})
+                                               "commands": len(commands)}, len(done), len(jobs), stopped)
 
 
 def plot_ratios(report: ResponseReport, path: str | Path) -> Path:

@@ -117,3 +117,15 @@ def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_trials_that_finished(tmp_pa
     assert data["interrupted"] is True and 1 <= data["trials_finished"] < data["trials_total"] == 1600
     finished = [a for point in data["curves"]["none"] for a in point["accuracies"]]
     assert len(finished) == data["trials_finished"]
+
+
+def test_ctrl_c_ends_bench_response_keeping_the_commands_whose_planners_finished(tmp_path):
+    out = tmp_path / "partial.json"
+    code, stdout, stderr = interrupt(["bench", "response", "--repeats", "1", "-w", "2", "--out", str(tmp_path),
+                                      "--json", str(out)], "corpus: ", tmp_path, after_s=1.0)
+    assert code == 1, stderr
+    assert "interrupted" in stdout and "Traceback" not in stderr, stderr
+    data = json.loads(out.read_text())
+    assert data["interrupted"] is True and data["workers"] == 2
+    assert 1 <= data["timings"] < data["timings_total"]
+    assert all(0 < layout["commands"] < data["settings"]["commands"] for layout in data["layouts"])

@@ -8,7 +8,8 @@ import pytest
 from groundplan.grounding.dataset import corpus_layout
 from groundplan.grounding.goal_planning import PLANNERS, PlanningWorld, doubled, make_actor, plan_episode
 from groundplan.grounding.prediction import LiftedExample
-from groundplan.grounding.response_time import RATIOS, plot_ratios, run_response_benchmark
+from groundplan.grounding import response_time
+from groundplan.grounding.response_time import RATIOS, Timing, plot_ratios, run_response_benchmark
 from groundplan.planning.amdp import OnlineAMDPSolver
 from groundplan.planning.domains.cleanup import CleanupLayout
 
@@ -62,3 +63,39 @@ def test_response_benchmark_on_three_commands(tmp_path):
         assert 0.0 <= layout.ratios[name]["wilcoxon_p"] <= 1.0
     assert report.to_dict()["layouts"][0]["commands"] == 3
     assert plot_ratios(report, tmp_path / "ratios.png").stat().st_size > 1000
+
+
+THREE = [LiftedExample("go to the green room", 2, "agentInRegion roomIsGreen"),
+         LiftedExample("go into the red room", 1, "agentInRegion roomIsRed"),
+         LiftedExample("go to the green room now", 2, "agentInRegion roomIsGreen")]
+
+
+def test_response_timings_are_placed_by_goal_and_a_stopped_sweep_keeps_complete_commands(monkeypatch):
+    """Jobs are the distinct (planner, level, goal): the third command shares the first's. A fake sweep
+    finishes them backwards, each timed at its index in ms, and is stopped before NH of the second command."""
+    def backwards_then_stopped(function, jobs, workers, backend, address, on_result):
+        done = {}
+        for index in reversed(range(len(jobs))):
+            if jobs[index][1:3] == ("nh", 1):
+                continue
+            done[index] = Timing(index / 1e3, index / 1e3, index, False)
+            on_result(index, done[index])
+        return done, True
+
+    monkeypatch.setattr(response_time, "collect_sweep", backwards_then_stopped)
+    report = run_response_benchmark(THREE, budget=10, layouts={"corpus": corpus_layout()})
+    (layout,) = report.layouts
+    assert report.interrupted and (report.timings, report.timings_total) == (5, 6)
+    assert layout.levels == [2, 2]
+    first = {planner: layout.seconds[planner][0] for planner in PLANNERS}
+    assert [layout.seconds[p][1] for p in PLANNERS] == [first[p] for p in PLANNERS]
+    assert sorted(first.values()) == [0.0, 0.001, 0.002] and first["base"] == 0.002
+
+
+def test_response_benchmark_times_the_same_goals_on_one_and_two_workers():
+    reports = [run_response_benchmark(THREE, budget=3000, layouts={"corpus": corpus_layout()}, workers=workers)
+               for workers in (1, 2)]
+    one, two = (r.layouts[0] for r in reports)
+    assert not reports[1].interrupted and reports[1].timings == reports[1].timings_total == 6
+    assert one.levels == two.levels == [2, 1, 2] and one.censored == two.censored
+    assert all(len(one.seconds[p]) == len(two.seconds[p]) == 3 for p in PLANNERS)
