@@ -83,8 +83,7 @@ def _check_writable(folder: Path) -> None:
     """A file can be made in ``folder``: tried with a temporary file that is gone at once, since
     ``os.access`` answers yes to root everywhere, even on read-only file systems such as ``/proc``."""
     try:
-        with tempfile.TemporaryFile(dir=folder):
-            pass
+        tempfile.TemporaryFile(dir=folder).close()
     except OSError as err:
         raise typer.BadParameter(f"cannot write in {folder} ({err.strerror or err})") from None
 

@@ -139,7 +139,6 @@ def eval_parser(
     Ctrl-C during --folds stops the folds in flight; those that finished are reported and written to --json,
     marked interrupted (exit 1). With --curve, the shares whose folds all finished are kept.
     """
-    from ..grounding.parser.ceiling import ceiling
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.evaluation import cross_validate, score
 
@@ -175,9 +174,7 @@ def eval_parser(
                           "(the scores below are over those)")
     wall = time.perf_counter() - start
     s = overall.to_dict()
-    reachable = ceiling(examples)
-    console.print(f"ceiling: {reachable} of {len(examples)} commands have a goal in the ontology's search space "
-                  f"that validates on all their pairs (recall at most {reachable / len(examples):.3f})")
+    reachable = _print_ceiling(examples)
     console.print(f"[bold]precision {s['precision']:.3f}  recall {s['recall']:.3f}  F1 {s['f1']:.3f}[/bold]  "
                   f"({s['correct']} of {s['total']} commands right, {s['parsed']} parsed; pairs = {pairs}); "
                   f"failures: {s['failures']}; median parse {1e3 * (s['parse_median_s'] or 0):.1f} ms; "
@@ -192,6 +189,16 @@ def eval_parser(
         console.print(f"json: {json_path}")
     if interrupted:
         raise typer.Exit(1)
+
+
+def _print_ceiling(examples) -> int:
+    """Print and return how many commands some goal of the ontology validates on at all (the recall bound)."""
+    from ..grounding.parser.ceiling import ceiling
+
+    reachable = ceiling(examples)
+    console.print(f"ceiling: {reachable} of {len(examples)} commands have a goal in the ontology's search space "
+                  f"that validates on all their pairs (recall at most {reachable / len(examples):.3f})")
+    return reachable
 
 
 def _shares(text: str) -> list[float]:
@@ -224,7 +231,6 @@ def _curve_table(points) -> Table:
 def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int, seed: int, workers: int,
                 backend: str, address: Optional[str], plot: Path, json_path: Optional[Path], corpus: str) -> None:
     """``eval parser --curve``: cross-validation at each share, the table, the log fit, the plot and the json."""
-    from ..grounding.parser.ceiling import ceiling
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.learning_curve import PUBLISHED_COMMANDS, learning_curve, log_fit, plot_curve
 
@@ -247,10 +253,8 @@ def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int,
         console.print(f"least-squares fit over these {fit.points} points: F1 = {fit.slope:.4f} ln(commands) "
                       f"{fit.intercept:+.4f}; extrapolating this fit to {PUBLISHED_COMMANDS:,} training commands "
                       f"gives F1 {fit.at(PUBLISHED_COMMANDS):.3f} (an extrapolation of the fit, not a measurement)")
-    reachable = ceiling(examples)
-    console.print(f"ceiling: {reachable} of {len(examples)} commands have a goal in the ontology's search space "
-                  f"that validates on all their pairs (recall at most {reachable / len(examples):.3f}); "
-                  f"wall {result.wall_s:.1f} s")
+    reachable = _print_ceiling(examples)
+    console.print(f"wall {result.wall_s:.1f} s")
     if points:
         console.print(f"plot: {plot_curve(points, fit, plot)}")
     if json_path is not None:
