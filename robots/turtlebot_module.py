@@ -1,7 +1,7 @@
 """The Turtlebot as a robot module: planar base with prongs, differential drive at 20 Hz, a 270-degree LIDAR.
 
 Its skill table maps the Cleanup AMDP's leaf subtasks to the skills of
-:mod:`.turtlebot_skills`: ``agentToRegion`` to :class:`Navigate`,
+:mod:`.turtlebot_skills` and :mod:`.turtlebot_push`: ``agentToRegion`` to :class:`Navigate`,
 ``blockToRegion`` to :class:`PushBlock` and the level-0 ``gridStep`` to
 :class:`GridStep`; in a corridor world, ``driveToPose`` (the symbol
 planner's leaf) to :class:`Navigate` to the poses it names. Where each should end is computed from the world's
@@ -31,7 +31,8 @@ from .base import LidarMount, RobotModel, RobotModule, TagMount
 from .skills import Observation, SkillTable
 from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
                         add_turtlebot, set_planar_pose)
-from .turtlebot_skills import BackAway, GridStep, Navigate, PushBlock, SkillConfig, block_obstacles
+from .turtlebot_push import PushBlock
+from .turtlebot_skills import BackAway, GridStep, Navigate, SkillConfig, block_obstacles
 
 GRID_STEP = "gridStep"
 """The leaf of a level-0 step goal (``goNorth``): one grid action, a quarter turn and a one-cell move."""

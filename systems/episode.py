@@ -26,7 +26,7 @@ from ..grounding.lifting import bind_goal
 from ..planning.task_spec import GoalSpec, TaskSpec
 from ..robots import robot_module
 from ..robots.turtlebot import body_pose_2d
-from ..robots.turtlebot_skills import PushBlock
+from ..robots.turtlebot_push import PushBlock
 from .cleanup_geometry import region_of_point
 from .scenario import Perturbation, Scenario, Start
 from .state_projection import state_template
