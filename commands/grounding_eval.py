@@ -52,7 +52,8 @@ def eval_grounding(
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     workers: int = workers_option(2, help="Folds trained at once (processes, or Ray tasks)."),
     backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the tables here."),
+    json_path: Optional[Path] = output_file_option(
+        None, "--json", help="Write the tables here, with every wrong prediction (file:line, text, gold, predicted)."),
     confusion: Path = output_file_option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
                                    help="Per-class confusion counts of every model."),
     tune: Optional[str] = typer.Option(None, "--tune", metavar="RATES",
@@ -139,7 +140,10 @@ def eval_grounding(
                 "backend": backend, "address": address, "interrupted": stopped is not None,
                 "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
                 "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)],
-                               "ltl_reading": dict(zip(("right", "commands"), ltl_reading_accuracy(s.confusion)))}
+                               "ltl_reading": dict(zip(("right", "commands"), ltl_reading_accuracy(s.confusion))),
+                               "mistakes": [{"run": run, "where": e.where, "text": e.text,
+                                             "gold": label_text(e.level, e.lifted), "predicted": label_text(*p)}
+                                            for run, e, p in s.mistakes]}
                            for n, s in scores.items()}}
         if stopped is not None:
             data.update(folds_finished=stopped.finished, folds_total=stopped.jobs)

@@ -46,6 +46,8 @@ class ModelScores:
     level_runs: list[float] = field(default_factory=list)
     reward_runs: list[float] = field(default_factory=list)
     confusion: Counter = field(default_factory=Counter)
+    mistakes: list[tuple[int, LiftedExample, tuple[int, str]]] = field(default_factory=list)
+    """Every wrong prediction: (run, the test example, the predicted (level, lifted goal)), in fold order."""
     train_s: float = 0.0
     train_cpu_s: float = 0.0
 
@@ -187,6 +189,8 @@ def cross_validate(examples: Sequence[LiftedExample], labels: LabelSpace, names:
                 tally[1] += level == gold.level and lifted == gold.lifted
                 tally[2] += 1
                 s.confusion[((gold.level, gold.lifted), (level, lifted))] += 1
+                if (level, lifted) != (gold.level, gold.lifted):
+                    s.mistakes.append((run, gold, (level, lifted)))
     for (name, _run), (level_ok, reward_ok, n) in sorted(hits.items(), key=lambda kv: kv[0][1]):
         scores[name].level_runs.append(level_ok / n)
         scores[name].reward_runs.append(reward_ok / n)

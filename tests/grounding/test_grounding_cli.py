@@ -56,6 +56,13 @@ def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
     assert sum(row["count"] for row in json.loads(confusion.read_text())["ibm2"]) == 33
     assert "LTL reading" in result.output
     assert data["models"]["ibm2"]["ltl_reading"]["commands"] == 27  # the tiny corpus's 33 less its 6 single steps
+    mistakes = data["models"]["ibm2"]["mistakes"]
+    assert len(mistakes) == sum(errors.values())
+    for m in mistakes:  # each names its corpus line, which holds that text; the prediction differs from the gold label
+        file, line = m["where"].rsplit(":", 1)
+        level = m["gold"].split()[0]
+        assert file.endswith(f"{level}.ml") and m["predicted"] != m["gold"] and m["run"] == 0
+        assert (tiny_cleanup_corpus / f"{level}.en").read_text().splitlines()[int(line) - 1] == m["text"]
 
 
 def test_clear_errors(tmp_path, tiny_cleanup_corpus):
