@@ -57,3 +57,22 @@ def test_ltl_reading_accuracy_scores_goals_as_their_formulas_levels_aside():
     }
     assert ltl_reading_accuracy(confusion) == (5, 10)
     assert ltl_reading_accuracy({}) == (0, 0)
+
+
+def test_the_hand_audit_of_errors_quotes_the_corpus():
+    """``datasets/cleanup-rss2017/error_audit.tsv`` (50 wrong predictions read by hand): each row's command and gold
+    label are those of the corpus line it names, the prediction differs, and each judgement is one of the three."""
+    import csv
+
+    from groundplan.datasets import RSS2017_CORPUS
+    from groundplan.grounding.dataset import load_multilevel_corpus
+
+    by_line = {e.where.rsplit("/", 1)[1]: e for e in load_multilevel_corpus(RSS2017_CORPUS).examples}
+    with open(RSS2017_CORPUS / "error_audit.tsv", newline="") as f:
+        rows = list(csv.DictReader(f, delimiter="\t"))
+    assert len(rows) == 50 and len({r["line"] for r in rows}) == 50
+    for row in rows:
+        example = by_line[row["line"]]
+        assert row["command"] == example.text and row["gold"] == f"L{example.level} {example.lifted}", row
+        assert row["predicted"] != row["gold"] and row["why"]
+    assert Counter(r["judgement"] for r in rows) == {"not in the words": 23, "ambiguous": 20, "model": 7}
