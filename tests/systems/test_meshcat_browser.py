@@ -55,14 +55,15 @@ def station_meshcat():
     meshcat.Delete()
 
 
+def drawn(rgb: np.ndarray) -> bool:
+    """Every colour of the scene is on the screen (below the UI rows)."""
+    return all(colour_mask(rgb[UI_ROWS:], COLOURS[name], TOL).sum() >= n for name, n in MIN_PIXELS.items())
+
+
 def shoot(target, out_png):
-    """Screenshot ``target``; again with longer waits while part of the scene has not been drawn yet
-    (on a busy machine the page receives the scene's objects over seconds)."""
-    for wait_ms in (2500, 8000, 20000):
-        rgb = load_rgb(screenshot(target, out_png, size=SIZE, wait_ms=wait_ms))[UI_ROWS:]
-        if all(colour_mask(rgb, COLOURS[name], TOL).sum() >= n for name, n in MIN_PIXELS.items()):
-            break
-    return rgb
+    """Screenshot ``target`` once the whole scene is drawn (on a busy machine the page receives the scene's
+    objects over seconds), or as it stands after 60 s."""
+    return load_rgb(screenshot(target, out_png, size=SIZE, wait_ms=1000, timeout_s=60, until=drawn))[UI_ROWS:]
 
 
 def check_scene(rgb: np.ndarray, what: str) -> dict[str, int]:
@@ -113,3 +114,22 @@ def test_html_replay_shows_the_scene(station_meshcat, tmp_path):
     rgb = shoot(html, tmp_path / "replay.png")
     counts = check_scene(rgb, f"replay {html}")
     print(f"replay: {counts} in {time.perf_counter() - start:.1f} s")
+
+
+def test_a_screenshot_waits_for_its_test_and_keeps_the_last_shot(tmp_path):
+    """``until`` is tried on shot after shot while it fails; when it never passes, the last shot is kept."""
+    page = tmp_path / "late.html"
+    # The page turns blue 1.5 s after it has loaded: chromium's own --screenshot would shoot it white.
+    page.write_text("<html><body style='margin:0;background:#fff'><script>"
+                    "setTimeout(() => document.body.style.background = '#3359e6', 1500)</script></body></html>")
+    shots = []
+
+    def blue(rgb):
+        shots.append(rgb)
+        return colour_mask(rgb, BLUE, TOL).mean() > 0.9
+
+    rgb = load_rgb(screenshot(page, tmp_path / "late.png", size=(320, 240), wait_ms=100, timeout_s=30, until=blue))
+    assert colour_mask(rgb, BLUE, TOL).mean() > 0.9 and len(shots) > 1
+    assert colour_mask(shots[0], (1.0, 1.0, 1.0), 0.05).mean() > 0.9  # the first shot, before the change
+    out = screenshot(page, tmp_path / "never.png", size=(320, 240), wait_ms=100, timeout_s=2, until=lambda rgb: False)
+    assert out.is_file() and load_rgb(out).shape == (240, 320, 3)

@@ -62,13 +62,17 @@ def on_table(rgb):
     return counts
 
 
+def drawn(rgb: np.ndarray) -> bool:
+    """The table and both blocks are on the screen (below the UI rows)."""
+    counts = on_table(rgb[UI_ROWS:])
+    return all(counts[name] >= n for name, n in MIN_PIXELS.items())
+
+
 def shoot(target, out_png):
-    for wait_ms in (15000, 40000, 80000):
-        rgb = load_rgb(screenshot(target, out_png, size=SIZE, wait_ms=wait_ms, timeout_s=wait_ms / 1000 + 60))[UI_ROWS:]
-        counts = on_table(rgb)
-        if all(counts[name] >= n for name, n in MIN_PIXELS.items()):
-            break
-    return rgb, counts
+    """Screenshot ``target`` once the table and blocks are drawn (the replay's meshes take seconds to load),
+    or as it stands after 120 s."""
+    rgb = load_rgb(screenshot(target, out_png, size=SIZE, wait_ms=2000, timeout_s=120, until=drawn))[UI_ROWS:]
+    return rgb, on_table(rgb)
 
 
 def test_replay_of_a_short_run_shows_the_table_and_the_blocks(table_meshcat, tmp_path):
