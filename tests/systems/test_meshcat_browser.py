@@ -56,8 +56,13 @@ def station_meshcat():
 
 
 def drawn(rgb: np.ndarray) -> bool:
-    """Every colour of the scene is on the screen (below the UI rows)."""
-    return all(colour_mask(rgb[UI_ROWS:], COLOURS[name], TOL).sum() >= n for name, n in MIN_PIXELS.items())
+    """The page shows the scene as :func:`check_scene` expects it (below the UI rows): every colour, each where the
+    top-down camera puts it (so a frame drawn before the camera pose arrived is not taken)."""
+    try:
+        check_scene(rgb[UI_ROWS:], "")
+    except AssertionError:
+        return False
+    return True
 
 
 def shoot(target, out_png):
