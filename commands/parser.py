@@ -132,7 +132,8 @@ def eval_parser(
     plot: Optional[Path] = output_file_option(None, "--plot", help=(
         "With --curve: where to save the plot of F1 and recall against training commands "
         f"(default {DEFAULT_CURVE_PLOT}).")),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the scores here."),
+    json_path: Optional[Path] = output_file_option(
+        None, "--json", help="Write the scores here, with each command's outcome and top parse ('outcomes')."),
 ) -> None:
     """Precision, recall and F1 (a command is right when its top parse validates on all its pairs).
 
@@ -184,7 +185,7 @@ def eval_parser(
                    "wall_s": wall, "failures": s["failures"], "ceiling": reachable, "pairs": pairs, "epochs": epochs,
                    "commands": s["total"], "parse_median_s": s["parse_median_s"],
                    "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None,
-                   "workers": workers, "backend": backend, "interrupted": interrupted}
+                   "workers": workers, "backend": backend, "interrupted": interrupted, "outcomes": overall.outcomes}
         write_json(json_path, payload, seeds={"seed": seed})
         console.print(f"json: {json_path}")
     if interrupted:

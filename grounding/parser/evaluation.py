@@ -21,12 +21,14 @@ from typing import Callable
 import numpy as np
 
 from ...planning.logical_eval import validates
+from ...planning.logical_form import to_text
 from ...sweep import collect_sweep
 from .corpus import Example, grouped_folds
 from .learning import train
 from .model import ParserModel, ParserSettings
 
 NO_PARSE, TOP_INVALID, VALID_BELOW = "no_parse", "top_invalid", "valid_below_invalid"
+CORRECT = "correct"
 
 
 @dataclass
@@ -36,6 +38,9 @@ class Scores:
     total: int = 0
     failures: dict[str, int] = field(default_factory=lambda: {NO_PARSE: 0, TOP_INVALID: 0, VALID_BELOW: 0})
     parse_s: list[float] = field(default_factory=list)
+    outcomes: list[dict] = field(default_factory=list)
+    """Per command, in order: its ``text``, its ``outcome`` (``correct`` or a failure kind) and its ``top`` parse's
+    logical form (None without a parse); cross-validation adds the ``fold`` (from 1)."""
 
     @property
     def precision(self) -> float:
@@ -57,6 +62,7 @@ class Scores:
         for k, v in other.failures.items():
             self.failures[k] += v
         self.parse_s.extend(other.parse_s)
+        self.outcomes.extend(other.outcomes)
 
     def to_dict(self) -> dict:
         return {"precision": self.precision, "recall": self.recall, "f1": self.f1, "correct": self.correct,
@@ -72,15 +78,18 @@ def score(model: ParserModel, examples: list[Example]) -> Scores:
         parses = model.parse_words(ex.words).parses
         out.parse_s.append(time.perf_counter() - t0)
         if not parses:
-            out.failures[NO_PARSE] += 1
-            continue
-        out.parsed += 1
-        if validates(parses[0].semantics, ex.models):
-            out.correct += 1
+            outcome = NO_PARSE
+        elif validates(parses[0].semantics, ex.models):
+            outcome = CORRECT
         elif any(validates(p.semantics, ex.models) for p in parses[1:]):
-            out.failures[VALID_BELOW] += 1
+            outcome = VALID_BELOW
         else:
-            out.failures[TOP_INVALID] += 1
+            outcome = TOP_INVALID
+        out.parsed += bool(parses)
+        out.correct += outcome == CORRECT
+        if outcome != CORRECT:
+            out.failures[outcome] += 1
+        out.outcomes.append({"text": ex.text, "outcome": outcome, "top": to_text(parses[0].semantics) if parses else None})
     return out
 
 
@@ -108,7 +117,9 @@ class FoldJob:
 def run_fold(job: FoldJob) -> tuple[Scores, float, int]:
     """Worker: the fold's test scores, its training wall time and the size of its learned lexicon."""
     model, log = train(list(job.train), job.settings)
-    return score(model, list(job.test)), log.wall_s, len(model.lexicon)
+    scores = score(model, list(job.test))
+    scores.outcomes = [{"fold": job.fold + 1, **o} for o in scores.outcomes]
+    return scores, log.wall_s, len(model.lexicon)
 
 
 def training_groups(examples: list[Example], indices: list[int], share: float, seed: int, fold: int) -> list[int]:

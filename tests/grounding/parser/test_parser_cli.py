@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections import Counter
 
 import pytest
 import torch
@@ -98,6 +99,12 @@ def test_eval_writes_the_scores(trained, corpus_slice, tmp_path):
     assert {"precision", "recall", "f1", "folds", "wall_s", "failures", "provenance"} <= set(data)
     assert set(data["failures"]) == {"no_parse", "top_invalid", "valid_below_invalid"}
     assert 0.0 < data["recall"] <= data["precision"] <= 1.0
+    outcomes = data["outcomes"]  # one per command, in corpus order, agreeing with the counts
+    texts = [json.loads(line)["command"] for line in corpus_slice.read_text().splitlines() if line.strip()]
+    assert [o["text"] for o in outcomes] == texts
+    kinds = Counter(o["outcome"] for o in outcomes)
+    assert kinds["correct"] == round(data["recall"] * len(texts)) and all(kinds[k] == n for k, n in data["failures"].items())
+    assert all((o["top"] is None) == (o["outcome"] == "no_parse") for o in outcomes)
 
 
 def test_lexicon_dump(trained):
@@ -126,3 +133,4 @@ def test_cross_validation_folds_run_in_workers_with_the_same_scores(corpus_slice
         assert one[key] == two[key]
     assert [(f["correct"], f["parsed"], f["lexicon"]) for f in one["folds"]] == \
         [(f["correct"], f["parsed"], f["lexicon"]) for f in two["folds"]]
+    assert one["outcomes"] == two["outcomes"] and {o["fold"] for o in one["outcomes"]} == {1, 2}
