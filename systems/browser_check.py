@@ -14,6 +14,7 @@ since chromium 139 for WebGL to fall back to it at all.
 from __future__ import annotations
 
 import base64
+import contextlib
 import json
 import os
 import select
@@ -111,25 +112,20 @@ class _DevTools:
         self._session = self.call("Target.attachToTarget", timeout_s, targetId=page["targetId"], flatten=True)["sessionId"]
 
     def close(self, timeout_s: float = 10.0) -> None:
-        """Ask the browser to quit (it ends its renderer and GPU processes); kill its process group if it has not
-        within ``timeout_s``."""
+        """Ask the browser to quit (it ends its renderer and GPU processes), then kill what is left of its
+        process group after ``timeout_s`` at most, and reap it."""
         self._session = None
-        try:
+        with contextlib.suppress(RuntimeError, TimeoutError, OSError):  # already gone, or not answering
             self.call("Browser.close", timeout_s)
-        except (RuntimeError, TimeoutError, OSError):
-            pass
         deadline = time.monotonic() + timeout_s
-        while os.waitpid(self.pid, os.WNOHANG) == (0, 0) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        try:
+        exited = False
+        while not exited and time.monotonic() < deadline:
+            exited = os.waitpid(self.pid, os.WNOHANG) != (0, 0)
+            time.sleep(0.0 if exited else 0.05)
+        with contextlib.suppress(ProcessLookupError):  # the whole group has ended
             os.killpg(self.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        else:
-            try:
-                os.waitpid(self.pid, 0)
-            except ChildProcessError:  # reaped above
-                pass
+        if not exited:
+            os.waitpid(self.pid, 0)
         os.close(self._commands)
         os.close(self._replies)
 
