@@ -61,7 +61,7 @@ def summarise(condition: str, episodes: list) -> dict:
 @functools.lru_cache(maxsize=None)
 def _table_scenario():
     """Baxter's table scenario, loaded once per process (the bench's own and each sweep worker's)."""
-    from ..systems.scenario import load_scenario
+    from ..worlds.scenario import load_scenario
 
     return load_scenario("baxter-table")
 
@@ -69,7 +69,7 @@ def _table_scenario():
 def table_episode(job: tuple[str, float, int, int]):
     """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) at Baxter's table."""
     from ..systems.station import build_station
-    from ..systems.table_episode import run_table_episode
+    from ..bench.table_episode import run_table_episode
 
     condition, mu, seed, blocks = job
     return run_table_episode(build_station(_table_scenario(), seed=seed), condition_spec(condition, mu), seed=seed,
@@ -79,9 +79,9 @@ def table_episode(job: tuple[str, float, int, int]):
 def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
     """The Baxter station paced at real-time rate 1.0 for ``seconds`` under "all but red", blocks put down
     by the scripted person, every 10 Hz arm command timed."""
-    from ..systems.rate_harness import run_paced, with_command_logger
+    from ..bench.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
-    from ..systems.table_episode import Person
+    from ..bench.table_episode import Person
 
     station = build_station(scenario, seed=seed)
     paced, logger = with_command_logger(station.diagram, "command", 1.0 / station.robot.control_rate_hz)
@@ -135,7 +135,7 @@ def bench_baxter(
     to --json, marked interrupted (exit 1).
     """
     from ..sweep import collect_sweep
-    from ..systems.tabletop_detection_bench import measure_detection_accuracy
+    from ..bench.tag_detection import measure_detection_accuracy
 
     chosen = [c.strip() for c in conditions.split(",") if c.strip()]
     unknown = [c for c in chosen if c not in CONDITIONS]

@@ -14,7 +14,7 @@ from .options import output_dir_option, seed_option
 
 if TYPE_CHECKING:
     from ..planning.task_spec import TaskSpec
-    from ..systems.scenario import Scenario
+    from ..worlds.scenario import Scenario
 
 SCENARIO_HELP = ("An embedded scenario by name (cleanup-3room, cleanup-4room, baxter-table, corridor-...) or a "
                  "scenario YAML file.")
@@ -45,12 +45,12 @@ def default_symbol_model(robot: str) -> Path:
 
 def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
     """The named or given scenario; a bad one exits 2 with the file and key named."""
-    from ..systems.scenario import load_scenario
-    from ..systems.world import ScenarioError
+    from ..worlds.scenario import load_scenario
+    from ..worlds.cleanup import ScenarioError
 
     try:
         if name is not None and Path(name).suffix in (".json", ".jsonl"):
-            from ..systems.state_world import scenario_from_state
+            from ..worlds.state_world import scenario_from_state
 
             return scenario_from_state(name, robot)
         return load_scenario(name, robot=robot)
@@ -61,11 +61,11 @@ def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "
 def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Optional[str],
                     model: Optional[Path]) -> list["TaskSpec"]:
     """Each command's task spec from the chosen grounder, printed; unsure or unbindable: exit 1."""
-    from ..grounding.lifting import BindingError, bind_goal
+    from ..planning.domains.cleanup_binding import BindingError, bind_goal
     from ..grounding.parser.grounder import NoParseError
     from ..planning.task_spec import GoalSpec
     from ..systems.state_projection import state_template
-    from ..systems.tabletop_world import TabletopWorld
+    from ..worlds.table import TabletopWorld
     from .grounding import cli_grounder, print_grounding
 
     table = isinstance(scenario.world_data, TabletopWorld)
@@ -121,14 +121,14 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
         fail(f"give one of --goal, --ltl, --command, not {' and '.join(given)}", 2)
     try:
         if goal:
-            from ..grounding.lifting import bind_goal
+            from ..planning.domains.cleanup_binding import bind_goal
             from ..systems.state_projection import state_template
 
             spec = parse_goal(goal)
             bind_goal(spec, state_template(scenario.world_data))
             return [spec]
         if ltl:
-            from ..systems.scenario import formula_propositions
+            from ..worlds.scenario import formula_propositions
 
             propositions = formula_propositions(scenario.world_data)
             return [parse_formula_spec(ltl, propositions, "gltl" if gltl else "exact", gltl or 0.99)]
@@ -178,9 +178,9 @@ def demo(
     self-contained Meshcat replay) and OUT/trajectory.png. Exit 0 on
     success, 1 when the task failed or a command was not understood, 2 on bad input.
     """
-    from ..systems.episode import random_starts, run_episode
-    from ..systems.tabletop_world import TabletopWorld
-    from ..systems.trajectory_plot import draw_episode
+    from ..bench.episode import random_starts, run_episode
+    from ..worlds.table import TabletopWorld
+    from ..worlds.cleanup_plot import draw_episode
 
     if scenario_name is None and robot in ROBOT_SCENARIOS:
         scenario_name = ROBOT_SCENARIOS[robot]
@@ -201,7 +201,7 @@ def demo(
              "are written down", 2)
     if seed is not None:
         from ..planning.task_spec import FormulaSpec
-        from ..systems.formula_bench import formula_start, globally_forbidden
+        from ..bench.formulas import formula_start, globally_forbidden
 
         if isinstance(specs[0], FormulaSpec):
             forbidden = globally_forbidden(scenario.world_data, specs[0].formula)
@@ -252,13 +252,13 @@ def demo(
 
 def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realtime, meshcat_host: str,
                    out: Path, replay: bool = True) -> None:
-    """Run ``spec`` at the table (:func:`groundplan.systems.table_episode.run_table_episode`), print what
+    """Run ``spec`` at the table (:func:`groundplan.bench.table_episode.run_table_episode`), print what
     happens, write OUT/replay.html; exit 1 unless every block ended off the table, none red in the bin
     where the formula keeps red out of it."""
     from ..planning.domains.pick_place import from_corpus_letters
     from ..planning.ltl.formula import atoms
     from ..systems.station import build_station
-    from ..systems.table_episode import run_table_episode
+    from ..bench.table_episode import run_table_episode
 
     meshcat = None
     if not headless or replay:

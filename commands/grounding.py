@@ -63,7 +63,7 @@ def _corpus(corpus: Optional[Path]):
     """The validated corpus examples (lifted) and its label space, or a clear error."""
     from ..grounding.corpus import CorpusError, corpus_warnings
     from ..grounding.dataset import load_multilevel_corpus
-    from ..grounding.lifting import BindingError
+    from ..planning.domains.cleanup_binding import BindingError
     from .seq2seq import print_blemishes
 
     path = corpus or DEFAULT_CORPUS

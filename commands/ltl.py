@@ -35,7 +35,7 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
     from ..planning.ltl import FormulaError, plan_ltl
     from ..planning.ltl.automaton import LTLfTranslationError
     from ..planning.ltl.gltl import SpecificationTooLarge
-    from ..planning.ltl.scenarios import UnknownLabelledScenario, labelled_scenario
+    from ..planning.domains.labelled_scenarios import UnknownLabelledScenario, labelled_scenario
 
     try:
         scenario = labelled_scenario(domain)
@@ -113,7 +113,7 @@ def bench_ltl(
     """
     from ..planning.domains.cleanup_4room import EXAMPLE_FORMULAS
     from ..planning.domains.pick_place_experiment import all_but_red_experiment
-    from ..planning.ltl.scenarios import labelled_scenario
+    from ..planning.domains.labelled_scenarios import labelled_scenario
 
     if not 0.0 < mu < 1.0:
         raise typer.BadParameter(f"MU must be in (0, 1), got {mu}", param_hint="'--mu'")

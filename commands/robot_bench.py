@@ -46,7 +46,7 @@ def _scenario(name: Optional[str]):
 
 def turtlebot_episode(job: tuple) -> object:
     """A sweep's unit of work: episode ``seed`` of the scenario ``name`` names, with or without the perturbation."""
-    from ..systems.episode import random_starts, run_episode
+    from ..bench.episode import random_starts, run_episode
 
     name, perturb, seed = job
     return run_episode(random_starts(_scenario(name), seed), seed=seed, perturb=perturb)
@@ -64,7 +64,7 @@ def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
 
 def formula_episode(job: tuple) -> list[dict]:
     """A sweep's unit of work: one seeded start of ``bench formulas`` in the scenario ``name`` names."""
-    from ..systems.formula_bench import formula_benchmark
+    from ..bench.formulas import formula_benchmark
 
     name, spec, seed, start_outside = job
     return formula_benchmark(_scenario(name), [spec], [seed], start_outside=start_outside)
@@ -73,9 +73,9 @@ def formula_episode(job: tuple) -> list[dict]:
 def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     """The whole station paced at real-time rate 1.0 for ``seconds``, every command timed; with
     ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
-    from ..systems.episode import move_block_if_due
-    from ..systems.rate_harness import run_paced, with_command_logger
-    from ..systems.scenario import Perturbation
+    from ..bench.episode import move_block_if_due
+    from ..bench.rate_harness import run_paced, with_command_logger
+    from ..worlds.scenario import Perturbation
     from ..systems.station import build_station
 
     if scenario.perturbation is None:
@@ -191,7 +191,7 @@ def bench_turtlebot(
 
 def command_episode(job: tuple) -> object:
     """A sweep's unit of work: one grounded command of ``bench commands`` run in the scenario ``name`` names."""
-    from ..systems.command_bench import run_grounded
+    from ..bench.real_commands import run_grounded
 
     name, command = job
     return run_grounded(_scenario(name), command)
@@ -220,7 +220,7 @@ def bench_commands(
     marked interrupted (exit 1).
     """
     from ..sweep import collect_sweep
-    from ..systems.command_bench import ground_commands, summarise
+    from ..bench.real_commands import ground_commands, summarise
 
     check_sweep(backend, address)
     origin = provenance({"seed": seed})

@@ -232,7 +232,7 @@ def _derive_corpus(corpus: Path, out: Path, name: str) -> None:
 
     from ..grounding.corpus import CorpusError, corpus_warnings
     from ..grounding.dataset import load_multilevel_corpus
-    from ..grounding.lifting import BindingError
+    from ..planning.domains.cleanup_binding import BindingError
     from ..grounding.ltl_corpus_gen import write_corpus
     from ..grounding.ltl_from_goals import derive_ltl_pairs
 

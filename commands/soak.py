@@ -39,7 +39,7 @@ def bench_soak(
     goals are data: the run exits 0 unless it could not run; Ctrl-C stops it
     and keeps the goals so far in --json.
     """
-    from ..systems.soak import SoakReport, resident_mb, run_soak
+    from ..bench.soak import SoakReport, resident_mb, run_soak
 
     scenario = load_scenario_or_exit(scenario_name)
     if scenario.robot != "turtlebot" or not getattr(scenario.world_data, "rooms", None):

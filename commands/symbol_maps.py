@@ -18,7 +18,7 @@ from .symbols import corridor_scenarios, progress_bar, start_of
 def drake_run(scenario, spec, seed: int, localisation_errors: Optional[list] = None):
     """One symbol sequence run by the Drake station from the scenario's start: (final pose, report); a robot that
     localises itself appends its estimate's position error at every scan to ``localisation_errors``."""
-    from ..systems.episode import run_episode
+    from ..bench.episode import run_episode
     from ..systems.station import build_station
 
     station = build_station(scenario, seed=seed)

@@ -43,8 +43,8 @@ def progress_bar(title: str, total: int):
 def corridor_scenarios(names: str, robot: Optional[str] = None):
     """The corridor scenarios named (comma-separated), with ``robot`` swapped in; a bad name or a non-corridor
     world exits 2."""
-    from ..systems.scenario import load_scenario
-    from ..systems.world import ScenarioError
+    from ..worlds.scenario import load_scenario
+    from ..worlds.cleanup import ScenarioError
 
     out = []
     for name in [n.strip() for n in names.split(",") if n.strip()]:

@@ -250,7 +250,7 @@ def symbol_rate_test(scenario, model, pairs, seconds: float, seed: int) -> dict:
     """The robot's whole station paced at real-time rate 1.0 for ``seconds`` while it follows instructions (the
     scenario's behaviours' commands in turn): every command timed at the robot's control rate."""
     from ..planning.deferred import plan_worker
-    from ..systems.rate_harness import run_paced, with_command_logger
+    from ..bench.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
 
     station = build_station(scenario, seed=seed)

@@ -21,7 +21,7 @@ from ..planning.domains.cleanup import CleanupLayout
 from ..planning.domains.cleanup_scenarios import TASKS
 from ..planning.oomdp import OOState
 from .corpus import load_parallel
-from .lifting import BindingError, lift
+from ..planning.domains.cleanup_binding import BindingError, lift
 from .prediction import LiftedExample
 from .reward_functions import load_label_space, reward_label
 from .vocabulary import LabelSpace

@@ -30,7 +30,7 @@ from ..sweep import collect_sweep
 from .classifier_ensemble import ClassifierEnsemble
 from .dataset import corpus_world
 from .embeddings import SentenceEncoder
-from .lifting import bind, lift
+from ..planning.domains.cleanup_binding import bind, lift
 from .prediction import LiftedExample
 from .reward_functions import across_levels
 from .training import ENCODER_SUFFIX, split_members, train_classifier

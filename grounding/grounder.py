@@ -16,7 +16,7 @@ from __future__ import annotations
 from ..planning.oomdp import OOState
 from ..planning.task_spec import GoalSpec, parse_reward_function
 from .dataset import corpus_world
-from .lifting import BindingError, bind
+from ..planning.domains.cleanup_binding import BindingError, bind
 from .result import DEFAULT_THRESHOLD, GoalGrounding
 
 

@@ -36,7 +36,7 @@ from ..planning.planners.base import BackupBudget
 from ..sweep import collect_sweep
 from .dataset import corpus_layout, corpus_world
 from .goal_planning import PLANNERS, PlanningWorld, doubled, make_actor
-from .lifting import bind
+from ..planning.domains.cleanup_binding import bind
 from .prediction import LiftedExample
 
 RATIOS = (("AMDP/BASE", "amdp", "base"), ("NH/BASE", "nh", "base"), ("AMDP/NH", "amdp", "nh"))

@@ -176,7 +176,7 @@ def parse_goal(text: str, level: int | None = None,
 
     Atoms about the agent may leave it out (the lifted form), so the number
     of arguments is checked when the goal is bound to a world
-    (:func:`groundplan.grounding.lifting.bind_goal`)."""
+    (:func:`groundplan.planning.domains.cleanup_binding.bind_goal`)."""
     return GoalSpec(parse_reward_function(text, grounded=False, functions=functions), level)
 
 

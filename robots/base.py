@@ -6,7 +6,7 @@ rates, and supplies its skill table and control rate; it says whether it
 fits a world and where it may start. :func:`groundplan.systems.station.build_station`
 builds any robot's diagram from these; Turtlebot, Baxter and Movo are three
 modules, not three stations. ``Scenario``, ``World`` and ``Start`` in the annotations are the
-dataclasses of :mod:`groundplan.systems.scenario` and :mod:`groundplan.systems.world` (not imported:
+dataclasses of :mod:`groundplan.worlds.scenario` and :mod:`groundplan.worlds.cleanup` (not imported:
 the systems import the robots).
 """
 
@@ -59,6 +59,30 @@ class LidarMount:
         return RigidTransform([self.forward, 0.0, self.height])
 
 
+@dataclass(frozen=True)
+class WristCameraMount:
+    """A wrist camera on body ``body`` at pose ``X_BC``, rendered only when the robot's driver asks for a scan
+    (``scan_request``, a 1-wide output port: a new non-zero value is a new scan); the station builds it
+    (:class:`groundplan.systems.wrist_perception.WristPerception`) and exports ``detections``,
+    ``scan_count`` and ``scan_camera``."""
+
+    body: str
+    scan_request: Any
+    X_BC: RigidTransform = RigidTransform()
+
+
+@dataclass(frozen=True)
+class LidarLocalisationMount:
+    """Localisation by ICP on the robot's LIDAR ``lidar`` against the world's map, seeded by the odometry of the
+    planar joint ``planar_joint``; ``outline`` (length, width, m) is the box drawn at the estimate. The station
+    builds it (:class:`groundplan.systems.lidar_localisation.LidarLocaliser`) and exports ``localisation``
+    (detections of the robot's tag, which replace the overhead camera's) and ``pose_estimate``."""
+
+    lidar: str
+    planar_joint: str
+    outline: tuple[float, float]
+
+
 class RobotModule(ABC):
     """One robot. Subclasses set ``name``, ``control_rate_hz``, ``command_size`` (a zero command holds the
     robot still) and ``tag``."""
@@ -100,12 +124,13 @@ class RobotModule(ABC):
         """Add any other sensors of the robot (cameras); returns their outputs by exported name."""
         return {}
 
-    def add_estimators(self, builder: "DiagramBuilder", plant: "MultibodyPlant", model: RobotModel,
-                       scenario: "Scenario", sensors: Mapping[str, "OutputPort"], lidars: Mapping[str, Any], seed: int,
-                       meshcat=None) -> Mapping[str, "OutputPort"]:
-        """Estimators on the robot's sensors (after its LIDARs, ``lidars`` by name): their outputs by exported
-        name. ``localisation`` (detections of the robot's tag) replaces the world's overhead camera."""
-        return {}
+    def wrist_camera(self) -> WristCameraMount | None:
+        """The robot's wrist camera, asked after :meth:`add_drivers` (its scan request comes from a driver)."""
+        return None
+
+    def lidar_localisation(self, scenario: "Scenario") -> LidarLocalisationMount | None:
+        """How the robot localises itself on its LIDAR in ``scenario``, or None (the world's camera sees it)."""
+        return None
 
     @abstractmethod
     def skill_table(self, scenario: "Scenario") -> SkillTable:

@@ -3,7 +3,7 @@ Drake collision checker, timed by ruckig (dissertation 5.3.2's pick-and-place, o
 
 The planner owns a model of its own (Drake's ``RobotDiagramBuilder``): Baxter
 (:mod:`.baxter_model`), the table and bin of the world
-(:mod:`groundplan.systems.tabletop_scene`), and the world's blocks as free
+(:mod:`groundplan.worlds.table_scene`), and the world's blocks as free
 bodies placed where the robot last saw them, so a path is
 checked against the table, the bin, the blocks and the robot's own torso,
 head and tucked right arm (Drake's ``SceneGraphCollisionChecker``; the
@@ -33,6 +33,7 @@ from pydrake.planning import CollisionCheckerParams, RobotDiagramBuilder, SceneG
 from pydrake.solvers import Solve
 
 from ..planning.motion.joint_space import JointLimits, JointTrajectory, plan_joint_path, time_joint_path
+from ..worlds.table_scene import add_tabletop, add_world_blocks
 from .baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, PAD_GAP_CLOSED, add_baxter
 
 SPEED_SCALE = 0.6
@@ -65,8 +66,6 @@ class ArmPlanner:
     """IK and collision-free timed joint paths for Baxter's left arm in a table-top world."""
 
     def __init__(self, world, X_WBase: RigidTransform = X_WBASE):
-        from ..systems.tabletop_scene import add_tabletop, add_world_blocks
-
         builder = RobotDiagramBuilder(time_step=0.0)
         plant = builder.plant()
         self.model = add_baxter(plant, X_WBase)
@@ -77,7 +76,7 @@ class ArmPlanner:
         self.plant = plant
         self.block_size = world.block_size
         self._block_starts = {n: plant.GetJointByName(n).position_start() for n in block_names}
-        """Each block's free joint (named after it, :mod:`groundplan.systems.tabletop_scene`): [qw qx qy qz x y z]."""
+        """Each block's free joint (named after it, :mod:`groundplan.worlds.table_scene`): [qw qx qy qz x y z]."""
         self._arm_index = [plant.GetJointByName(j).position_start() for j in ARM_JOINTS]
         self._finger_index = [plant.GetJointByName(j).position_start() for j in FINGER_JOINTS]
         params = CollisionCheckerParams()

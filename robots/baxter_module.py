@@ -11,8 +11,8 @@ each finger's opening from closed (both fingers symmetric); a non-zero
 ``scan`` becomes the wrist camera's new scan request.
 
 Sensors: ``joints`` (the arm's 7 joints, then the two fingers'), and the
-wrist camera (:class:`groundplan.systems.wrist_perception.WristPerception`,
-on the hand camera's frame) with outputs ``detections``, ``scan_count`` and
+wrist camera (a :class:`~.base.WristCameraMount` on the hand camera's frame, built by the
+station) with outputs ``detections``, ``scan_count`` and
 ``scan_camera``. The scan views are the arm poses (by IK, at construction)
 that put the camera 0.40 m above the blocks' tops over the table's reveal and
 aside areas and over the bin.
@@ -22,11 +22,10 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.geometry import Role
-from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.systems.primitives import MatrixGain
 
-from .base import RobotModel, RobotModule
+from .base import RobotModel, RobotModule, WristCameraMount
 from .baxter_arm import HOME, X_WBASE, ArmPlanner, arm_planner_for, top_down
 from .baxter_model import ARM_JOINTS, CAMERA_BODY, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, add_baxter, filter_self_collisions
 from .baxter_skills import COMMAND_SIZE, PERIOD_S, TableGeometry, skill_factories
@@ -158,9 +157,6 @@ class BaxterModule(RobotModule):
         return self._driver.GetInputPort("command")
 
     def add_sensors(self, builder, plant, scene_graph, model: RobotModel, scenario, seed: int):
-        from ..systems.tabletop_scene import world_blocks
-        from ..systems.wrist_perception import WristPerception
-
         filter_self_collisions(plant, scene_graph, model)
         _hide_from_camera(plant, scene_graph, model.instance)
         n = plant.num_positions(model.instance)
@@ -171,14 +167,10 @@ class BaxterModule(RobotModule):
             select[row, column] = 1.0
         joints = builder.AddNamedSystem("joint_encoders", MatrixGain(select))
         builder.Connect(plant.get_state_output_port(model.instance), joints.get_input_port())
-        world = scenario.world_data
-        camera = builder.AddNamedSystem("wrist_camera", WristPerception(
-            plant, scene_graph, CAMERA_BODY, RigidTransform(), world, model_instance=model.instance,
-            mode=getattr(world.camera, "mode", "image"), seed=seed, blocks=world_blocks(plant, world)))
-        builder.Connect(scene_graph.get_query_output_port(), camera.GetInputPort("geometry_query"))
-        builder.Connect(self._driver.GetOutputPort("scan_request"), camera.GetInputPort("scan_request"))
-        return {"joints": joints.get_output_port(), "detections": camera.GetOutputPort("detections"),
-                "scan_count": camera.GetOutputPort("scan_count"), "scan_camera": camera.GetOutputPort("scan_camera")}
+        return {"joints": joints.get_output_port()}
+
+    def wrist_camera(self) -> WristCameraMount:
+        return WristCameraMount(CAMERA_BODY, self._driver.GetOutputPort("scan_request"))
 
     def recovery_skill(self, scenario):
         """After repeated failures, look again: a scan refreshes where every block is."""

@@ -25,8 +25,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 from ..planning.amdp import Invocation
 from ..planning.domains.corridor import DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
-from ..systems.cleanup_geometry import check_base_start, occupancy_map
-from .base import LidarMount, RobotModel, RobotModule, TagMount
+from ..worlds.cleanup_geometry import check_base_start, occupancy_map
+from .base import LidarLocalisationMount, LidarMount, RobotModel, RobotModule, TagMount
 from .movo_model import (ARM_JOINTS, BASE_BODY, SIDES, TUCKED, MovoModel, add_movo, filter_self_collisions,
                          tucked_state)
 from .skills import Observation, SkillTable
@@ -173,25 +173,11 @@ class MovoModule(RobotModule):
         filter_self_collisions(plant, scene_graph, self._model)
         return {}
 
-    def add_estimators(self, builder, plant, model: RobotModel, scenario, sensors, lidars, seed: int, meshcat=None):
-        """The ICP localiser on the front LIDAR (none when the scenario turns the LIDAR off)."""
-        from ..systems.lidar_localisation import LidarLocaliser
-
-        if "ranges" not in sensors:
-            return {}
-        lidar = lidars["ranges"]
-        joint = model.joints["planar"]
-        start = scenario.start
-        localiser = builder.AddNamedSystem("localiser", LidarLocaliser(
-            scenario.world_data.corridor_map.segments, lidar.spec.angles(), lidar.X_BS(),
-            plant.num_multibody_states(), joint.position_start(), joint.velocity_start(), plant.num_positions(),
-            (start.x, start.y, start.yaw), lidar.spec.rate_hz, lidar.spec.phase_s + 0.002,
-            (self.tag.tag_id, self.tag.X_BT), seed=seed, meshcat=meshcat,
-            outline=(2 * HALF_LENGTH, 2 * HALF_WIDTH)))
-        builder.Connect(sensors["ranges"], localiser.GetInputPort("ranges"))
-        builder.Connect(plant.get_state_output_port(), localiser.GetInputPort("plant_state"))
-        return {"localisation": localiser.GetOutputPort("detections"),
-                "pose_estimate": localiser.GetOutputPort("estimate")}
+    def lidar_localisation(self, scenario) -> LidarLocalisationMount | None:
+        """ICP on the front LIDAR (none when the scenario turns the LIDAR off)."""
+        if not scenario.lidar.enabled:
+            return None
+        return LidarLocalisationMount("ranges", "planar", (2 * HALF_LENGTH, 2 * HALF_WIDTH))
 
     def skill_table(self, scenario) -> SkillTable:
         return movo_skill_table(scenario.world_data)

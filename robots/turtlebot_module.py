@@ -22,10 +22,10 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from ..planning.amdp import Invocation
-from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION
+from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION, GRID_STEP
 from ..planning.domains.corridor import DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
-from ..systems.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
+from ..worlds.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
                                         region_of_point)
 from .base import LidarMount, RobotModel, RobotModule, TagMount
 from .skills import Observation, SkillTable
@@ -34,7 +34,6 @@ from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRI
 from .turtlebot_push import PushBlock
 from .turtlebot_skills import BackAway, GridStep, Navigate, SkillConfig, block_obstacles
 
-GRID_STEP = "gridStep"
 """The leaf of a level-0 step goal (``goNorth``): one grid action, a quarter turn and a one-cell move."""
 ROBOT_TAG = TagMount(tag_id=0, size=0.06, X_BT=RigidTransform([-0.058, 0.0, TAG_HEIGHT]))
 """The robot's tag: on the deck behind the LIDAR puck, 0.06 m square (clear of the puck seen from above)."""

@@ -51,7 +51,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, State
 from pydrake.systems.sensors import CameraInfo
 
-from groundplan.systems.apriltag_textures import BORDER_CELLS, TOTAL_CELLS, tag_mesh_path
+from groundplan.worlds.apriltag_textures import BORDER_CELLS, TOTAL_CELLS, tag_mesh_path
 from groundplan.systems.scene_shapes import SceneShapes
 
 _TAG_CORNERS_T = 0.5 * np.array([[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]])

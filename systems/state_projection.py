@@ -21,14 +21,14 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
 from ..planning.domains.cleanup import AGENT, BLOCK, DIRECTION, EAST, NORTH, SOUTH, WEST, X, Y
+from ..planning.domains.corridor import YAW
 from ..planning.oomdp import ObjectInstance, OOState
-from .cleanup_geometry import cell_of_point
+from ..worlds.cleanup_geometry import cell_of_point
 
 if TYPE_CHECKING:
-    from .world import World
+    from ..worlds.cleanup import World
 
 BEARINGS = (EAST, NORTH, WEST, SOUTH)
-YAW = "yaw"
 CORRIDOR_RESOLUTION = 0.01
 """A corridor world's state keeps the agent's pose to 1 cm and 0.01 rad (continuous planning reads it)."""
 

@@ -34,12 +34,12 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from ..planning.task_spec import TaskSpec
 from ..robots import robot_module
 from ..robots.base import RobotModel, RobotModule
-from .lidar import LidarSpec, PlanarLidar
 from .meshcat_overlay import MeshcatOverlay
-from .scenario import Scenario
+from ..worlds.scenario import Scenario
+from .robot_sensors import SENSOR_PHASE_S, add_robot_sensors
 from .skill_executor import SkillExecutor
 from .task_planner import TaskPlannerSystem
-from .world_parts import AGENT, SENSOR_PHASE_S, CleanupParts, TableParts, world_parts
+from .world_parts import AGENT, CleanupParts, TableParts, world_parts
 
 __all__ = ["AGENT", "SENSOR_PHASE_S", "Station", "build_station"]
 
@@ -109,18 +109,7 @@ def build_station(scenario: Scenario, meshcat: Meshcat | None = None, seed: int 
     parts.after_finalize(plant)
 
     command_port = robot.add_drivers(builder, plant, model)
-    sensors = dict(robot.add_sensors(builder, plant, scene_graph, model, scenario, seed))
-    lidars = {}
-    for name, mount in robot.lidar_mounts(scenario).items():
-        cfg = scenario.lidar
-        spec = LidarSpec(fov_deg=cfg.fov_deg, rays=cfg.rays, range_max=cfg.range_max, noise_std=cfg.noise_std,
-                         rate_hz=mount.rate_hz or cfg.rate_hz, phase_s=SENSOR_PHASE_S, height=mount.height)
-        body = plant.GetBodyByName(mount.body, model.instance)
-        lidars[name] = lidar = builder.AddNamedSystem(f"lidar_{name}", PlanarLidar(
-            plant, scene_graph, body, X_BS=mount.X_BS(), spec=spec, seed=seed))
-        builder.Connect(scene_graph.get_query_output_port(), lidar.GetInputPort("geometry_query"))
-        sensors[name] = lidar.GetOutputPort("ranges")
-    sensors.update(robot.add_estimators(builder, plant, model, scenario, sensors, lidars, seed, meshcat))
+    sensors = add_robot_sensors(builder, plant, scene_graph, robot, model, scenario, seed, meshcat)
     for name, port in sensors.items():
         builder.ExportOutput(port, name)
 

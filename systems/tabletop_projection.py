@@ -36,9 +36,9 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
-from ..planning.domains.pick_place import PickPlaceState
+from ..planning.domains.pick_place import PickPlaceState, TabletopState
 from .state_projection import ProjectedState
-from .tabletop_world import TabletopWorld
+from ..worlds.table import TabletopWorld
 
 MATCH_RADIUS = 0.03
 """A block seen without its tag within this distance (m) of a known block is that block."""
@@ -49,17 +49,6 @@ TABLE, BIN_AREA, ASIDE_AREA = "table", "bin", "aside"
 UNREAD_AS = "red"
 """The colour the domain state gives a block whose colour the camera could not read (no tag, no clear
 pixels): red, so that "all but red" never bins a block it cannot read."""
-
-
-@dataclass(frozen=True)
-class TabletopState:
-    """The pick-and-place domain state and the block the workspace colour is of."""
-
-    symbolic: PickPlaceState
-    workspace_block: str | None = None
-
-    def __deepcopy__(self, memo) -> "TabletopState":
-        return self
 
 
 @dataclass(frozen=True)

@@ -22,9 +22,8 @@ from __future__ import annotations
 
 import copy
 import time
-from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import Mapping, Protocol
+from typing import Mapping
 
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
@@ -32,28 +31,10 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from ..planning.amdp import Invocation, SolverStatus
 from ..planning.deferred import PendingPlan, plan_worker
 from ..planning.oomdp import OOState
+from ..planning.spec_planners.base import ActiveTask, SpecPlanner
 from ..planning.task_spec import TaskSpec
 from .log import Log
 from .state_projection import ProjectedState
-
-
-class ActiveTask(Protocol):
-    """A task being solved: ``act`` gives the leaf for a state (None once ended), ``status`` how it ended."""
-
-    status: SolverStatus
-    task_stack: list[str]
-
-    def act(self, state: OOState) -> Invocation | None: ...
-
-
-class SpecPlanner(ABC):
-    """Starts an :class:`ActiveTask` for a task spec of its ``kind`` in the current state."""
-
-    kind: str
-
-    @abstractmethod
-    def start(self, spec: TaskSpec, state: OOState) -> ActiveTask:
-        """The task solving ``spec`` from ``state``; raises ``ValueError`` naming what cannot be planned."""
 
 
 def _advance(planner: SpecPlanner, spec: TaskSpec, task: ActiveTask | None, state: OOState):

@@ -29,26 +29,24 @@ from pydrake.math import RigidTransform, RollPitchYaw
 from ..robots import robot_module
 from ..robots.base import RobotModel, RobotModule
 from ..robots.turtlebot import add_block, set_planar_pose
-from .cleanup_geometry import region_of_point
-from .cleanup_world import add_world
+from ..worlds.cleanup_geometry import region_of_point
+from ..worlds.cleanup_scene import add_world
 from .fiducials import CameraSpec, FiducialDetector, FiducialTag
-from .formula_planner import formula_planner
-from .goal_planner import AmdpGoalPlanner
-from .logical_planner import LogicalGoalPlanner
-from .pick_place_planner import PickPlaceFormulaPlanner
-from .scenario import Scenario
+from ..planning.spec_planners.region_formula import formula_planner
+from ..planning.spec_planners.goal import AmdpGoalPlanner
+from ..planning.spec_planners.logical import LogicalGoalPlanner
+from ..planning.spec_planners.pick_place import PickPlaceFormulaPlanner
+from ..worlds.scenario import Scenario
+from .robot_sensors import SENSOR_PHASE_S
 from .state_projection import StateProjection, TrackedTag
-from .symbol_planner import SymbolPlanner
+from ..symbols.symbol_planner import SymbolPlanner
 from .tabletop_projection import TabletopProjection, area_of
-from .tabletop_scene import add_tabletop, add_world_blocks, park_block
-from .tabletop_world import TabletopWorld
-from .task_planner import SpecPlanner
-from .world import World
+from ..worlds.table_scene import add_tabletop, add_world_blocks, park_block
+from ..worlds.table import TabletopWorld
+from ..planning.spec_planners.base import SpecPlanner
+from ..worlds.cleanup import World
 
 BLOCK_TAG_HEIGHT = 0.112
-SENSOR_PHASE_S = 0.01
-"""Sensors (LIDAR, camera, projection) sample at 0.01 s + k / rate: never at the same instant as a control
-tick, as unsynchronised hardware does, so a scan's cost never delays a command."""
 AGENT = "agent0"
 
 

@@ -70,11 +70,11 @@ from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import Context, LeafSystem, State
 from pydrake.systems.sensors import CameraInfo
 
-from .apriltag_textures import BORDER_CELLS, TOTAL_CELLS
+from ..worlds.apriltag_textures import BORDER_CELLS, TOTAL_CELLS
 from .block_clusters import Intrinsics, TableScene, depth_to_cloud, find_blocks, nearest_colour, \
     wrap_quarter_turn
-from .tabletop_scene import TILE_LIFT, TaggedBlock
-from .tabletop_world import TabletopWorld
+from ..worlds.table_scene import TILE_LIFT, TaggedBlock
+from ..worlds.table import TabletopWorld
 
 SCAN_RATE_HZ = 30.0
 SCAN_PHASE_S = 0.01

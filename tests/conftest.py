@@ -1,10 +1,17 @@
-"""Fixtures shared across the tree: probing whether a server the project starts is reachable from the network."""
+"""Fixtures shared across the tree: probing whether a server the project starts is reachable from the network.
+
+The test helpers that are modules (:mod:`browser_check`) live beside this file and are importable by name.
+"""
 
 from __future__ import annotations
 
 import socket
+import sys
+from pathlib import Path
 
 import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
 
 
 def _external_address() -> str | None:

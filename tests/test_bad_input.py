@@ -18,8 +18,8 @@ import pytest
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.systems.scenario import SCENARIOS, load_scenario
-from groundplan.systems.world import WORLDS, ScenarioError
+from groundplan.worlds.scenario import SCENARIOS, load_scenario
+from groundplan.worlds.cleanup import WORLDS, ScenarioError
 
 GRID = f"{Path(__file__).resolve().parent / 'planning' / 'test_benchmark.py'}:grid_scenario"
 runner = CliRunner()

@@ -6,7 +6,7 @@ import pytest
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.systems.scenario import SCENARIOS
+from groundplan.worlds.scenario import SCENARIOS
 
 
 @pytest.fixture(scope="module")

@@ -30,7 +30,7 @@ from hypothesis import strategies as st
 
 from groundplan.grounding.corpus import CorpusError
 from groundplan.grounding.dataset import load_multilevel_corpus
-from groundplan.grounding.lifting import BindingError
+from groundplan.planning.domains.cleanup_binding import BindingError
 from groundplan.grounding.model_file import FORMAT, FORMAT_VERSION, ModelFileError, read_model_file
 from groundplan.grounding.reward_functions import LabelError
 from groundplan.planning.ltl.automaton import translate
@@ -39,9 +39,9 @@ from groundplan.planning.ltl.formula import (BINARY, FALSE, TRUE, UNARY, Atom, B
 from groundplan.planning.ltl.infix import parse_infix
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.progression import satisfies
-from groundplan.systems.scenario import SCENARIOS, load_scenario
-from groundplan.systems.state_world import scenario_from_state
-from groundplan.systems.world import ScenarioError
+from groundplan.worlds.scenario import SCENARIOS, load_scenario
+from groundplan.worlds.state_world import scenario_from_state
+from groundplan.worlds.cleanup import ScenarioError
 
 QUICK, FUZZ = 40, 10_000
 

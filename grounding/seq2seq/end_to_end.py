@@ -5,7 +5,7 @@ so it always parses): :func:`ground_formula` gives it as a
 :class:`FormulaGrounding` (a :class:`FormulaSpec` over the translator's
 propositions, the decoder's probability, and ``unsure`` for a command with no
 known word or below the threshold); the formula's propositions pick the labelled scenario
-of :mod:`groundplan.planning.ltl.scenarios` that defines them all, and
+of :mod:`groundplan.planning.domains.labelled_scenarios` that defines them all, and
 :func:`groundplan.planning.ltl.planner.plan_ltl` plans it and checks the
 executed trace against the formula.
 """
@@ -16,7 +16,7 @@ from typing import Optional
 
 from ...planning.ltl.formula import Formula, atoms, parse_prefix, to_infix, to_prefix
 from ...planning.ltl.planner import LTLPlanResult, plan_ltl
-from ...planning.ltl.scenarios import LABELLED_SCENARIOS, labelled_scenario
+from ...planning.domains.labelled_scenarios import LABELLED_SCENARIOS, labelled_scenario
 from ...planning.ltl.labelled import LabelledScenario
 from ...planning.task_spec import FormulaSpec
 from ..result import DEFAULT_THRESHOLD, FormulaGrounding

@@ -30,6 +30,8 @@ from .cleanup import (AGENT, AGENT_IN_DOOR, AGENT_IN_ROOM, BLOCK, BLOCK_IN_DOOR,
 REGION = "region"
 AGENT_TO_ROOM, BLOCK_TO_ROOM = "agentToRoom", "blockToRoom"
 AGENT_TO_REGION, BLOCK_TO_REGION = "agentToRegion", "blockToRegion"
+GRID_STEP = "gridStep"
+"""The level-0 leaf of a step goal (``goNorth``): one cell in a heading, run by the robot's grid-step skill."""
 ROOT = "root"
 
 

@@ -34,6 +34,8 @@ right in place, go to the intersection."""
 ALL_BEHAVIOURS = BEHAVIOURS + tuple(b for b in MOVO_BEHAVIOURS if b not in BEHAVIOURS)
 """Every behaviour a corridor scenario may write down and a demonstration may be labelled with."""
 
+YAW = "yaw"
+"""The agent's heading attribute in a corridor world's state (rad, W frame; ``x``/``y`` as in Cleanup)."""
 DRIVE_TO_POSE = "driveToPose"
 """The leaf subtask of a corridor world: ``driveToPose((x, y, yaw), ...)``, reach any of the poses (W)."""
 

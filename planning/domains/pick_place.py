@@ -150,3 +150,14 @@ def labelled_scenario(place_probability: float = 0.3, aside_success: float = 0.3
         domain=PickPlaceDomain(place_probability, aside_success), initial_state=PickPlaceState(),
         propositions=propositions(), describe_state=describe, idle_action=WAIT, max_steps=100,
         examples=EXAMPLE_FORMULAS)
+
+
+@dataclass(frozen=True)
+class TabletopState:
+    """The pick-and-place domain state and the block the workspace colour is of."""
+
+    symbolic: PickPlaceState
+    workspace_block: str | None = None
+
+    def __deepcopy__(self, memo) -> "TabletopState":
+        return self

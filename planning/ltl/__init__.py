@@ -11,7 +11,7 @@ and in infix::
 
 Planning (``planner``)::
 
-    plan_ltl(scenario_or_name, formula, semantics="exact" | "gltl", mu=0.99, seed=0)
+    plan_ltl(scenario, formula, semantics="exact" | "gltl", mu=0.99, seed=0)
         -> LTLPlanResult(satisfiable, found, actions, trace, letters, satisfied, message, planning_s, ...)
 
 The exact semantics is LTLf (De Giacomo and Vardi 2013): Spot compiles the

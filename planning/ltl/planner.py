@@ -82,7 +82,7 @@ class LTLPlanResult:
     product_states: int = 0
 
 
-def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics: str = EXACT, mu: float = 0.99,
+def plan_ltl(scenario: LabelledScenario, formula: Formula | str, semantics: str = EXACT, mu: float = 0.99,
              gamma: float = 0.99, seed: int = 0, planner: str = "auto", max_steps: int | None = None) -> LTLPlanResult:
     """Plan ``formula`` in ``scenario`` (a :class:`LabelledScenario` or its name) and run it once.
 
@@ -96,7 +96,7 @@ def plan_ltl(scenario: LabelledScenario | str, formula: Formula | str, semantics
     draws the stochastic outcomes of the run.
     """
     if isinstance(scenario, str):
-        from .scenarios import labelled_scenario
+        from ..domains.labelled_scenarios import labelled_scenario
 
         scenario = labelled_scenario(scenario)
     if isinstance(formula, str):

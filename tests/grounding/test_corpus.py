@@ -121,7 +121,7 @@ def test_one_pass_gives_lifted_examples_with_their_line_and_the_label_space(tiny
 
 
 def test_an_object_the_world_lacks_names_file_and_line(tiny_cleanup_corpus):
-    from groundplan.grounding.lifting import BindingError
+    from groundplan.planning.domains.cleanup_binding import BindingError
 
     (tiny_cleanup_corpus / "L2.commands").unlink()
     ml = tiny_cleanup_corpus / "L2.ml"

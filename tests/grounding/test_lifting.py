@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from groundplan.grounding.dataset import corpus_world
-from groundplan.grounding.lifting import AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
+from groundplan.planning.domains.cleanup_binding import AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
 from groundplan.planning.domains.cleanup import AGENT, PROPOSITIONAL_FUNCTIONS, ROOM
 from groundplan.planning.oomdp import GroundedProposition, ObjectInstance, OOState
 from groundplan.planning.task_spec import Atom, GoalSpec, RewardFunction, parse_reward_function
@@ -113,7 +113,7 @@ def test_an_unnamed_agent_needs_exactly_one():
 
 
 def test_the_goal_parser_knows_every_function_the_binder_does():
-    from groundplan.grounding.lifting import SIGNATURES
+    from groundplan.planning.domains.cleanup_binding import SIGNATURES
     from groundplan.planning.task_spec import CLEANUP_GOAL_ARITY
 
     assert {name: len(classes) for name, classes in SIGNATURES.items()} == CLEANUP_GOAL_ARITY

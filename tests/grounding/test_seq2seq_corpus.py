@@ -11,7 +11,7 @@ from groundplan.grounding.ltl_corpus_gen import (CLEANUP_PATTERNS, COLOUR_PROPOS
 from groundplan.grounding.seq2seq.evaluation import load_ltl_corpus
 from groundplan.grounding.seq2seq.vocabulary import tokenize_command
 from groundplan.planning.ltl.formula import atoms, parse_prefix
-from groundplan.planning.ltl.scenarios import labelled_scenario
+from groundplan.planning.domains.labelled_scenarios import labelled_scenario
 
 
 @pytest.mark.parametrize("name", list(GENERATORS))

@@ -10,8 +10,8 @@ from pydrake.systems.framework import DiagramBuilder
 from groundplan.robots.baxter_arm import HOME, ArmPlanner, BlockObstacle, straight, top_down
 from groundplan.robots.baxter_model import (ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, actuated_joint_order,
                                             add_baxter, filter_self_collisions)
-from groundplan.systems.tabletop_scene import add_tabletop, add_world_blocks, block_pose, place_block
-from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.worlds.table_scene import add_tabletop, add_world_blocks, block_pose, place_block
+from groundplan.worlds.table import load_tabletop_world
 
 X_WBASE = RigidTransform([0.0, 0.0, 0.93])
 

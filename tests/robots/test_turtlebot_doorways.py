@@ -18,9 +18,9 @@ from groundplan.robots.skills import Observation
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.robots.turtlebot_module import turtlebot_skill_table
 from groundplan.robots.turtlebot_skills import block_obstacles
-from groundplan.systems.cleanup_geometry import door_crossing, occupancy_map, region_centre, region_of_point
-from groundplan.systems.episode import run_episode
-from groundplan.systems.scenario import load_scenario
+from groundplan.worlds.cleanup_geometry import door_crossing, occupancy_map, region_centre, region_of_point
+from groundplan.bench.episode import run_episode
+from groundplan.worlds.scenario import load_scenario
 
 
 def _entering_room1(block_ahead_cells: float | None):

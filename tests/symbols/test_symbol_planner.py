@@ -8,8 +8,8 @@ from groundplan.planning.domains.corridor import DRIVE_TO_POSE
 from groundplan.planning.oomdp import ObjectInstance, OOState
 from groundplan.planning.task_spec import SymbolSequenceSpec
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
-from groundplan.systems.scenario import load_scenario
-from groundplan.systems.symbol_planner import SymbolPlanner
+from groundplan.worlds.scenario import load_scenario
+from groundplan.symbols.symbol_planner import SymbolPlanner
 
 
 def at(x, y, yaw):
@@ -45,7 +45,7 @@ def test_a_spec_without_model_or_symbols_is_refused(unseen):
 
 
 def test_turn_left_in_the_drake_station(tiny_model, unseen):
-    from groundplan.systems.episode import run_episode
+    from groundplan.bench.episode import run_episode
 
     _, model, _ = tiny_model
     spec = model.ground("turn left please").spec

@@ -10,8 +10,8 @@ from groundplan import sweep as sweep_module
 from groundplan.cli import app
 from groundplan.planning.task_spec import GoalSpec, parse_reward_function
 from groundplan.systems import command_bench
-from groundplan.systems.command_bench import CommandRun, GroundedCommand, draw_commands, realisable, summarise
-from groundplan.systems.scenario import load_scenario
+from groundplan.bench.real_commands import CommandRun, GroundedCommand, draw_commands, realisable, summarise
+from groundplan.worlds.scenario import load_scenario
 
 SCENARIO = load_scenario()
 

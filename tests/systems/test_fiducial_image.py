@@ -13,7 +13,7 @@ from pydrake.multibody.tree import FixedOffsetFrame, PlanarJoint, SpatialInertia
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from groundplan.systems.apriltag_textures import tag36h11_image
+from groundplan.worlds.apriltag_textures import tag36h11_image
 from groundplan.systems.fiducials import CameraSpec, FiducialDetector, FiducialTag
 
 FRICTION = CoulombFriction(0.5, 0.5)

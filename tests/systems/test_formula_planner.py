@@ -14,12 +14,12 @@ from groundplan.planning.task_spec import parse_formula_spec
 from groundplan.robots.skills import Observation, SkillStatus
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.robots.turtlebot_module import TurtlebotModule, keep_out_rectangle, turtlebot_skill_table
-from groundplan.systems.cleanup_geometry import region_centre
-from groundplan.systems.episode import random_starts, run_episode
-from groundplan.systems.formula_bench import (globally_forbidden, region_trace, trace_satisfies,
+from groundplan.worlds.cleanup_geometry import region_centre
+from groundplan.bench.episode import random_starts, run_episode
+from groundplan.bench.formulas import (globally_forbidden, region_trace, trace_satisfies,
                                               trajectory_violations)
-from groundplan.systems.formula_planner import formula_planner
-from groundplan.systems.scenario import load_scenario
+from groundplan.planning.spec_planners.region_formula import formula_planner
+from groundplan.worlds.scenario import load_scenario
 from groundplan.systems.state_projection import state_template
 
 SCENARIO = load_scenario("cleanup-4room")

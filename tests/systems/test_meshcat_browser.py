@@ -14,7 +14,7 @@ import time
 import numpy as np
 import pytest
 
-from groundplan.systems.browser_check import colour_mask, find_chromium, load_rgb, screenshot
+from browser_check import colour_mask, find_chromium, load_rgb, screenshot
 
 pytestmark = pytest.mark.skipif(find_chromium() is None,
                                 reason="chromium is not installed (scripts/setup.sh installs it with apt-get)")
@@ -38,7 +38,7 @@ COLOURS = {"blue": BLUE, "red": RED, "green": GREEN, "yellow": YELLOW}
 def station_meshcat():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from groundplan.systems.scenario import load_scenario
+    from groundplan.worlds.scenario import load_scenario
     from groundplan.systems.station import build_station
 
     meshcat = Meshcat(MeshcatParams(host="127.0.0.1"))

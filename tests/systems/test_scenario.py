@@ -5,9 +5,9 @@ import math
 import pytest
 
 from groundplan.planning.task_spec import FormulaSpec, GoalSpec
-from groundplan.systems.cleanup_geometry import cell_of_point, region_of_point, wall_segments
-from groundplan.systems.scenario import SCENARIOS, embedded_scenarios, load_scenario
-from groundplan.systems.world import WORLDS, ScenarioError
+from groundplan.worlds.cleanup_geometry import cell_of_point, region_of_point, wall_segments
+from groundplan.worlds.scenario import SCENARIOS, embedded_scenarios, load_scenario
+from groundplan.worlds.cleanup import WORLDS, ScenarioError
 
 DEFAULT = load_scenario()
 WORLD = DEFAULT.world_data

@@ -2,8 +2,8 @@
 
 import pytest
 
-from groundplan.systems.scenario import load_scenario
-from groundplan.systems.soak import random_goal, run_soak
+from groundplan.worlds.scenario import load_scenario
+from groundplan.bench.soak import random_goal, run_soak
 
 
 @pytest.mark.slow

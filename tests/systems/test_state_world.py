@@ -8,9 +8,9 @@ import pytest
 
 from groundplan.datasets import ICRA2018_CORPUS
 from groundplan.planning.task_spec import parse_logical_spec
-from groundplan.systems.episode import run_episode
-from groundplan.systems.state_world import scenario_from_state
-from groundplan.systems.world import ScenarioError
+from groundplan.bench.episode import run_episode
+from groundplan.worlds.state_world import scenario_from_state
+from groundplan.worlds.cleanup import ScenarioError
 
 PRE = json.loads(ICRA2018_CORPUS.read_text().splitlines()[0])["demos"][0]["pre"]
 

@@ -10,8 +10,8 @@ from groundplan.planning.amdp import Invocation
 from groundplan.planning.motion.se2 import wrap_angle
 from groundplan.planning.task_spec import parse_formula_spec, parse_goal
 from groundplan.robots.turtlebot import body_pose_2d
-from groundplan.systems.episode import random_starts, run_episode
-from groundplan.systems.scenario import Start, load_scenario
+from groundplan.bench.episode import random_starts, run_episode
+from groundplan.worlds.scenario import Start, load_scenario
 from groundplan.systems.station import build_station
 
 SCENARIO = load_scenario()

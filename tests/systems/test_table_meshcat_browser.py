@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from groundplan.systems.browser_check import colour_mask, find_chromium, load_rgb, screenshot
+from browser_check import colour_mask, find_chromium, load_rgb, screenshot
 
 pytestmark = [pytest.mark.slow,
               pytest.mark.skipif(find_chromium() is None,
@@ -30,9 +30,9 @@ MIN_PIXELS = {"table": 20000, "red": 15, "blue": 15}
 def table_meshcat():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from groundplan.systems.scenario import load_scenario
+    from groundplan.worlds.scenario import load_scenario
     from groundplan.systems.station import build_station
-    from groundplan.systems.tabletop_scene import place_block
+    from groundplan.worlds.table_scene import place_block
 
     meshcat = Meshcat(MeshcatParams(host="127.0.0.1"))
     scenario = load_scenario("baxter-table")

@@ -18,9 +18,10 @@ from groundplan.robots.baxter_module import BaxterDriver
 from groundplan.robots.baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN
 from groundplan.robots.baxter_skills import COMMAND_SIZE, Phase, PhasedSkill, pick_place_skill, skill_factories
 from groundplan.robots.skills import Observation, SkillStatus
-from groundplan.systems.pick_place_planner import PickPlaceFormulaPlanner
-from groundplan.systems.tabletop_projection import TabletopProjection, TabletopState
-from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.planning.spec_planners.pick_place import PickPlaceFormulaPlanner
+from groundplan.planning.domains.pick_place import TabletopState
+from groundplan.systems.tabletop_projection import TabletopProjection
+from groundplan.worlds.table import load_tabletop_world
 from groundplan.systems.wrist_perception import BlockObservation
 
 PROPS = tuple(pick_place.propositions())

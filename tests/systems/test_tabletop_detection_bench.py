@@ -2,8 +2,8 @@
 
 import pytest
 
-from groundplan.systems.tabletop_detection_bench import accuracy_table, measure_detection_accuracy, scan_pose
-from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.bench.tag_detection import accuracy_table, measure_detection_accuracy, scan_pose
+from groundplan.worlds.table import load_tabletop_world
 
 WORLD = load_tabletop_world("baxter-table")
 

@@ -11,7 +11,7 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from groundplan.systems.tabletop_scene import (
+from groundplan.worlds.table_scene import (
     add_tabletop,
     add_tagged_block,
     add_world_blocks,
@@ -22,7 +22,7 @@ from groundplan.systems.tabletop_scene import (
     set_block_pose,
     world_blocks,
 )
-from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.worlds.table import load_tabletop_world
 
 WORLD = load_tabletop_world("baxter-table")
 

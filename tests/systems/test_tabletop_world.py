@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from groundplan.systems.tabletop_world import load_tabletop_world, sample_free_spot
-from groundplan.systems.world import WORLDS, ScenarioError
+from groundplan.worlds.table import load_tabletop_world, sample_free_spot
+from groundplan.worlds.cleanup import WORLDS, ScenarioError
 
 TEXT = (WORLDS / "baxter-table.yaml").read_text()
 WORLD = load_tabletop_world("baxter-table")

@@ -15,7 +15,7 @@ from pydrake.systems.framework import BasicVector, DiagramBuilder, PortDataType
 from pydrake.systems.sensors import CameraInfo
 
 from groundplan.systems.block_clusters import fit_table_plane, min_area_rectangle, wrap_quarter_turn
-from groundplan.systems.tabletop_scene import (
+from groundplan.worlds.table_scene import (
     add_tabletop,
     add_tagged_block,
     add_world_blocks,
@@ -23,7 +23,7 @@ from groundplan.systems.tabletop_scene import (
     park_block,
     place_block,
 )
-from groundplan.systems.tabletop_world import load_tabletop_world
+from groundplan.worlds.table import load_tabletop_world
 from groundplan.systems.wrist_perception import BlockObservation, WristPerception
 
 WORLD = load_tabletop_world("baxter-table")

@@ -8,7 +8,7 @@ from groundplan.planning.ltl.gltl import GLTLProduct, SpecificationMDP, Specific
 from groundplan.planning.ltl.gltl_reachable import _reachable_by_products, reachable_states
 from groundplan.planning.ltl.gltl_sparse import LetterMoves, letter_groups, solve_gltl, spec_layers
 from groundplan.planning.ltl.planner import parse_formula
-from groundplan.planning.ltl.scenarios import labelled_scenario
+from groundplan.planning.domains.labelled_scenarios import labelled_scenario
 from groundplan.planning.mdp import Problem
 from groundplan.planning.planners import ValueIteration
 

@@ -8,7 +8,7 @@ from groundplan.cli import app
 from groundplan.planning.domains.cleanup_4room import EXAMPLE_FORMULAS
 from groundplan.planning.domains.pick_place_experiment import all_but_red_experiment
 from groundplan.planning.ltl import FormulaError, plan_ltl
-from groundplan.planning.ltl.scenarios import labelled_scenario
+from groundplan.planning.domains.labelled_scenarios import labelled_scenario
 from groundplan.planning.ltl.standing import StandingPolicy, run_standing, solve_standing
 from groundplan.planning.planners import ValueIteration
 

@@ -23,12 +23,12 @@ from typing import Callable
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from ..grounding.lifting import bind_goal
+from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import parse_goal
 from .episode import move_block_if_due
-from .scenario import Perturbation, Scenario
-from .state_projection import state_template
-from .station import build_station
+from ..worlds.scenario import Perturbation, Scenario
+from ..systems.state_projection import state_template
+from ..systems.station import build_station
 
 
 @dataclass

@@ -6,7 +6,7 @@ pick-and-place MDP (:mod:`groundplan.planning.domains.pick_place`) by
 :func:`groundplan.planning.ltl.standing.solve_standing` (exact LTLf: Spot's
 DFA; GLTL: the specification MDP with expiry ``mu``). The
 :class:`StandingTask` reads the domain state the table-top projection
-builds from the wrist camera (:class:`groundplan.systems.tabletop_projection.TabletopState`),
+builds from the wrist camera (:class:`groundplan.planning.domains.pick_place.TabletopState`),
 advances its task state on every change of it (the automaton state, or
 under GLTL the specification's state, drawn with the task's seeded
 generator), and returns the policy's action as the leaf: ``scan()``,
@@ -24,13 +24,12 @@ import copy
 
 import numpy as np
 
-from ..planning.amdp import Invocation, SolverStatus
-from ..planning.domains.pick_place import ASIDE, BIN, from_corpus_letters, labelled_scenario
-from ..planning.ltl.standing import StandingPolicy, solve_standing
-from ..planning.planners import PlanningFailure
-from ..planning.task_spec import FormulaSpec
-from .task_planner import SpecPlanner
-from .tabletop_projection import TabletopState
+from ..amdp import Invocation, SolverStatus
+from ..domains.pick_place import ASIDE, BIN, TabletopState, from_corpus_letters, labelled_scenario
+from ..ltl.standing import StandingPolicy, solve_standing
+from ..planners import PlanningFailure
+from ..task_spec import FormulaSpec
+from .base import SpecPlanner
 
 
 class StandingTask:

@@ -26,9 +26,9 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from ..planning.task_spec import TaskSpec
-from .station import Station
-from .tabletop_projection import ASIDE_AREA, BIN_AREA, area_of
-from .tabletop_scene import block_pose, place_block
+from ..systems.station import Station
+from ..systems.tabletop_projection import ASIDE_AREA, BIN_AREA, area_of
+from ..worlds.table_scene import block_pose, place_block
 
 FIRST_PLACE_S = 1.0
 MIN_SPACING = 0.07

@@ -1,6 +1,6 @@
 """How well the wrist camera finds blocks: seeded placements in the reveal area, tags alone vs fused with depth.
 
-How the lead uses it (``bench baxter``; also ``python -m groundplan.systems.tabletop_detection_bench``)::
+How the lead uses it (``bench baxter``; also ``python -m groundplan.bench.tag_detection``)::
 
     result = measure_detection_accuracy(world, placements=100, seed=0, X_WC=scan_pose(world))
     console.print(accuracy_table(result))
@@ -35,8 +35,8 @@ from pydrake.systems.framework import DiagramBuilder
 from rich import box
 from rich.table import Table
 
-from .block_clusters import wrap_quarter_turn
-from .tabletop_scene import (
+from ..systems.block_clusters import wrap_quarter_turn
+from ..worlds.table_scene import (
     TaggedBlock,
     add_tabletop,
     add_tagged_block,
@@ -45,8 +45,8 @@ from .tabletop_scene import (
     park_block,
     place_block,
 )
-from .tabletop_world import TabletopWorld, sample_free_spot
-from .wrist_perception import WristPerception
+from ..worlds.table import TabletopWorld, sample_free_spot
+from ..systems.wrist_perception import WristPerception
 
 SCAN_HEIGHT = 0.40
 """The scan pose's camera height above the table top (m)."""
@@ -256,7 +256,7 @@ if __name__ == "__main__":
     from rich.progress import Progress
 
     from ..console import console
-    from .tabletop_world import load_tabletop_world
+    from ..worlds.table import load_tabletop_world
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--world", default="baxter-table")

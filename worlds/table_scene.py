@@ -16,7 +16,7 @@ it): a box collision shape with Coulomb friction 1.0 (static and dynamic),
 compliant hydroelastic (or, the world's ``block_contact: corners``, with
 corner spheres for point contact), a coloured visual box, and a
 tag36h11 tile on its top face: the textured mesh of
-:mod:`groundplan.systems.apriltag_textures`, registered with illustration
+:mod:`groundplan.worlds.apriltag_textures`, registered with illustration
 and perception roles (as the fiducial camera's image mode does), its
 printed face ``TILE_LIFT`` above the top face. The table top and the bin (a
 floor and four walls) are rigid hydroelastic boxes welded to W, so a
@@ -65,7 +65,7 @@ from pydrake.multibody.tree import (
 )
 
 from .apriltag_textures import tag_mesh_path
-from .tabletop_world import BLOCK_CONTACTS, Area, TabletopWorld
+from .table import BLOCK_CONTACTS, Area, TabletopWorld
 
 BLOCK_FRICTION = CoulombFriction(1.0, 1.0)
 SURFACE_FRICTION = CoulombFriction(0.6, 0.6)

@@ -31,14 +31,14 @@ from __future__ import annotations
 import copy
 from collections import deque
 
-from ..planning.amdp import Invocation, SolverStatus
-from ..planning.domains.cleanup import X, Y
-from ..planning.domains.cleanup_amdp import AGENT_TO_REGION
-from ..planning.ltl.automaton import FiniteAutomaton, translate
-from ..planning.ltl.formula import Formula, atoms
-from ..planning.oomdp import OOState
-from ..planning.task_spec import EXACT, FormulaSpec
-from .task_planner import SpecPlanner
+from ..amdp import Invocation, SolverStatus
+from ..domains.cleanup import X, Y
+from ..domains.cleanup_amdp import AGENT_TO_REGION
+from ..ltl.automaton import FiniteAutomaton, translate
+from ..ltl.formula import Formula, atoms
+from ..oomdp import OOState
+from ..task_spec import EXACT, FormulaSpec
+from .base import SpecPlanner
 
 
 class RegionProduct:

@@ -2,7 +2,7 @@
 
 Used by the browser test and handy by hand::
 
-    from groundplan.systems.browser_check import screenshot, colour_fraction
+    from browser_check import screenshot, colour_fraction
     png = screenshot(meshcat.web_url(), "live.png")
     print(colour_fraction(load_rgb(png), (0.2, 0.35, 0.9)))
 

@@ -18,7 +18,7 @@ from pathlib import Path
 from ..planning.domains.cleanup import AGENT, BLOCK, DOOR, ROOM
 from ..planning.domains.cleanup_json import StateFormatError, config_from_json
 from .scenario import Scenario, Start, Task, load_scenario
-from .world import Block, Door, Room, ScenarioError, World, validate_world
+from .cleanup import Block, Door, Room, ScenarioError, World, validate_world
 
 BASE_SCENARIO = "cleanup-3room"
 YAW_DEG = {"east": 0.0, "north": 90.0, "west": 180.0, "south": -90.0}

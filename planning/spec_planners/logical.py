@@ -14,18 +14,18 @@ from __future__ import annotations
 
 import copy
 
-from ..planning.amdp import Invocation, OnlineAMDPSolver, SolverStatus
-from ..planning.domains.cleanup import HEADINGS, CleanupDomain, CleanupLayout
-from ..planning.logical_planning import amdp_propositions, goal_test, resolved_goal
-from ..planning.logical_form import to_text
-from ..planning.mdp import PredicateTask, Problem
-from ..planning.oomdp import OOState
-from ..planning.planners.astar import AStar
-from ..planning.planners.base import PlanningFailure
-from ..planning.task_spec import LogicalGoalSpec
-from ..robots.turtlebot_module import GRID_STEP
-from .goal_planner import upper_hierarchy
-from .task_planner import SpecPlanner
+from ..amdp import Invocation, OnlineAMDPSolver, SolverStatus
+from ..domains.cleanup import HEADINGS, CleanupDomain, CleanupLayout
+from ..logical_planning import amdp_propositions, goal_test, resolved_goal
+from ..logical_form import to_text
+from ..mdp import PredicateTask, Problem
+from ..oomdp import OOState
+from ..planners.astar import AStar
+from ..planners.base import PlanningFailure
+from ..domains.cleanup_amdp import GRID_STEP
+from ..task_spec import LogicalGoalSpec
+from .base import SpecPlanner
+from .goal import upper_hierarchy
 
 
 class _Moves(CleanupDomain):

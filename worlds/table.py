@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .apriltag_textures import TAG36H11_CODES
-from .world import WORLDS, ScenarioError, immutable, positive, read_yaml, resolve_embedded
+from .cleanup import WORLDS, ScenarioError, immutable, positive, read_yaml, resolve_embedded
 
 BLOCK_CONTACTS = ("hydroelastic", "corners")
 
@@ -126,7 +126,7 @@ class TabletopWorld:
 
     ``block_contact``: how blocks touch (:data:`BLOCK_CONTACTS`): "hydroelastic"
     (compliant boxes) or "corners" (point contact at corner spheres, about
-    half the simulation cost; see :func:`~groundplan.systems.tabletop_scene.add_tagged_block`).
+    half the simulation cost; see :func:`~groundplan.worlds.table_scene.add_tagged_block`).
     """
 
     name: str = ""

@@ -21,13 +21,13 @@ import numpy as np
 from ..datasets import RSS2017_CORPUS
 from ..grounding.dataset import label_space_of, load_multilevel_corpus
 from ..grounding.grounders import ClassifierGrounder
-from ..grounding.lifting import BindingError, bind_goal
+from ..planning.domains.cleanup_binding import BindingError, bind_goal
 from ..grounding.reward_functions import load_label_space
 from ..grounding.training import train_classifier
 from ..planning.task_spec import GoalSpec, TaskSpec, parse_reward_function
 from .episode import run_episode
-from .scenario import Scenario
-from .state_projection import state_template
+from ..worlds.scenario import Scenario
+from ..systems.state_projection import state_template
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from .cleanup_geometry import wall_rectangles
-from .cleanup_world import RGBA
+from .cleanup_scene import RGBA
 
 
 def draw_episode(scenario, report, path: Path) -> None:

@@ -19,14 +19,13 @@ import math
 
 from ..planning.amdp import Invocation, SolverStatus
 from ..planning.domains.cleanup import X, Y
-from ..planning.domains.corridor import DRIVE_TO_POSE, CorridorMap
+from ..planning.domains.corridor import DRIVE_TO_POSE, YAW, CorridorMap
 from ..planning.motion.occupancy import Footprint
 from ..planning.motion.se2 import wrap_angle
 from ..planning.oomdp import OOState
 from ..planning.task_spec import SymbolSequenceSpec
-from ..symbols.planning import NoSymbolTarget, symbol_target
-from .state_projection import YAW
-from .task_planner import SpecPlanner
+from .planning import NoSymbolTarget, symbol_target
+from ..planning.spec_planners.base import SpecPlanner
 
 
 class SymbolTask:

@@ -27,7 +27,7 @@ from pydrake.systems.sensors import CameraConfig
 from ..planning.domains.corridor import Box, CorridorMap
 from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ConfigurationError, DoorSpec, RoomSpec
 from .cleanup_geometry import check_block_placement
-from .scenario_schema import ScenarioError, check_ranges, check_types, check_world_extent
+from .schema import ScenarioError, check_ranges, check_types, check_world_extent
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 WORLDS = MODELS / "worlds"

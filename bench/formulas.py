@@ -14,7 +14,7 @@ trajectory (poses x, y, yaw in W), independent of the planner:
   keep out of, the room's interior polygon between its wall faces.
 
 :func:`formula_benchmark` runs seeded episodes per formula with
-:func:`groundplan.systems.episode.run_episode` and reports both, with
+:func:`groundplan.bench.episode.run_episode` and reports both, with
 success and sim and wall time.
 """
 
@@ -31,10 +31,10 @@ from ..planning.ltl.progression import satisfies
 from ..planning.motion.occupancy import Footprint
 from ..planning.task_spec import FormulaSpec, parse_formula_spec
 from ..robots.turtlebot import TURTLEBOT_FOOTPRINT
-from .cleanup_geometry import region_of_point
+from ..worlds.cleanup_geometry import region_of_point
 from .episode import random_starts, run_episode
-from .formula_planner import RegionProduct
-from .scenario import Scenario
+from ..planning.spec_planners.region_formula import RegionProduct
+from ..worlds.scenario import Scenario
 
 
 def room_floor(world, room: str) -> tuple[float, float, float, float]:

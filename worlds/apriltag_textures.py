@@ -11,7 +11,7 @@ _BIT_Y[i] of the 8 x 8 grid inside the white border, white when set.
 `write_tag_assets` writes, per id, a PNG texture and an OBJ + MTL (map_Kd)
 of a thin square tile of edge 1 with the printed face at z = 0 facing +z;
 image right is the tile's +x and image up its +y.  The committed files under
-models/tags/ are its output: `python -m groundplan.systems.apriltag_textures`.
+models/tags/ are its output: `python -m groundplan.worlds.apriltag_textures`.
 """
 
 from __future__ import annotations
@@ -70,7 +70,7 @@ def write_tag_assets(tag_id: int, folder: Path = TAGS_DIR) -> Path:
         f"newmtl tag\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nmap_Kd {stem}.png\n")
     h, t = 0.5, TILE_THICKNESS
     corners = [(x, y, z) for z in (0.0, -t) for y in (-h, h) for x in (-h, h)]  # 1-based: top 1-4, bottom 5-8
-    lines = [f"# tag36h11 id {tag_id}: written by groundplan.systems.apriltag_textures", f"mtllib {stem}.mtl",
+    lines = [f"# tag36h11 id {tag_id}: written by groundplan.worlds.apriltag_textures", f"mtllib {stem}.mtl",
              *[f"v {x:g} {y:g} {z:g}" for x, y, z in corners],
              "vt 0 0", "vt 1 0", "vt 0 1", "vt 1 1", "vt 0.02 0.02",
              "vn 0 0 1", "vn 0 0 -1", "vn 0 -1 0", "vn 1 0 0", "vn 0 1 0", "vn -1 0 0", "usemtl tag",

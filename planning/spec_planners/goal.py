@@ -1,7 +1,7 @@
 """Goals to the AMDP: the spec planner of goal propositions (dissertation 3.3.3, 4.5).
 
 A :class:`GoalSpec` is bound to the objects of the current state by the
-grounding module's binder (:func:`groundplan.grounding.lifting.bind_goal`:
+grounding module's binder (:func:`groundplan.planning.domains.cleanup_binding.bind_goal`:
 object ids or lifted descriptions) and solved by the online AMDP over the
 world's own Cleanup hierarchy (built from its layout: L2 rooms, L1 regions;
 the L1 actions ``agentToRegion``/``blockToRegion`` are the leaf subtasks the
@@ -13,14 +13,13 @@ one leaf, ``gridStep(north)``, until the agent has moved one cell.
 
 from __future__ import annotations
 
-from ..grounding.lifting import bind_goal
-from ..planning.amdp import AMDPHierarchy, Invocation, OnlineAMDPSolver, SolverStatus
-from ..planning.domains.cleanup import AGENT, OFFSETS, X, Y, CleanupDomain, CleanupLayout
-from ..planning.domains.cleanup_amdp import cleanup_hierarchy
-from ..planning.oomdp import GroundedProposition, OOState
-from ..planning.task_spec import GoalSpec
-from ..robots.turtlebot_module import GRID_STEP
-from .task_planner import SpecPlanner
+from ..domains.cleanup_binding import bind_goal
+from ..amdp import AMDPHierarchy, Invocation, OnlineAMDPSolver, SolverStatus
+from ..domains.cleanup import AGENT, OFFSETS, X, Y, CleanupDomain, CleanupLayout
+from ..domains.cleanup_amdp import GRID_STEP, cleanup_hierarchy
+from ..oomdp import GroundedProposition, OOState
+from ..task_spec import GoalSpec
+from .base import SpecPlanner
 
 
 class GridStepTask:

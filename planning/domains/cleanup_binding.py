@@ -21,10 +21,10 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ..planning.domains.cleanup import (AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, PROPOSITIONAL_FUNCTIONS, RIGHT, ROOM,
+from .cleanup import (AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, PROPOSITIONAL_FUNCTIONS, RIGHT, ROOM,
                                         SHAPE, TOP, X, Y)
-from ..planning.oomdp import GroundedProposition, ObjectInstance, OOState, PropositionalFunction
-from ..planning.task_spec import (AGENT_IN_REGION, BLOCK_IN_REGION, STEPS, Atom, GoalSpec, RewardFunction,
+from ..oomdp import GroundedProposition, ObjectInstance, OOState, PropositionalFunction
+from ..task_spec import (AGENT_IN_REGION, BLOCK_IN_REGION, STEPS, Atom, GoalSpec, RewardFunction,
                                   parse_reward_function)
 
 

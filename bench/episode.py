@@ -22,15 +22,15 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
-from ..grounding.lifting import bind_goal
+from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import GoalSpec, TaskSpec
 from ..robots import robot_module
 from ..robots.turtlebot import body_pose_2d
 from ..robots.turtlebot_push import PushBlock
-from .cleanup_geometry import region_of_point
-from .scenario import Perturbation, Scenario, Start
-from .state_projection import state_template
-from .station import AGENT, Station, build_station
+from ..worlds.cleanup_geometry import region_of_point
+from ..worlds.scenario import Perturbation, Scenario, Start
+from ..systems.state_projection import state_template
+from ..systems.station import AGENT, Station, build_station
 
 
 BLOCK_CLEARANCE = 0.45

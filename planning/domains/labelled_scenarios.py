@@ -4,24 +4,13 @@ from __future__ import annotations
 
 from typing import Callable
 
-from .labelled import LabelledScenario
-
-
-def _cleanup_4room(**options) -> LabelledScenario:
-    from ..domains.cleanup_4room import labelled_scenario
-
-    return labelled_scenario(**options)
-
-
-def _pick_place(**options) -> LabelledScenario:
-    from ..domains.pick_place import labelled_scenario
-
-    return labelled_scenario(**options)
+from ..ltl.labelled import LabelledScenario
+from . import cleanup_4room, pick_place
 
 
 LABELLED_SCENARIOS: dict[str, Callable[..., LabelledScenario]] = {
-    "cleanup-4room": _cleanup_4room,
-    "pick-place": _pick_place,
+    "cleanup-4room": cleanup_4room.labelled_scenario,
+    "pick-place": pick_place.labelled_scenario,
 }
 
 

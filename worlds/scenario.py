@@ -26,9 +26,9 @@ from pydrake.multibody.plant import MultibodyPlantConfig
 from ..planning.domains import pick_place
 from ..planning.domains.corridor import ALL_BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
-from .tabletop_world import TabletopWorld, load_tabletop_world
-from .scenario_schema import check_budget
-from .world import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
+from .table import TabletopWorld, load_tabletop_world
+from .schema import check_budget
+from .cleanup import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
                     resolve_embedded)
 
 SCENARIOS = MODELS / "scenarios"
@@ -238,8 +238,8 @@ def validate(scenario: Scenario) -> None:
                                 "is empty")
     spec = task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
     if isinstance(spec, GoalSpec):
-        from ..grounding.lifting import BindingError, bind_goal
-        from .state_projection import state_template
+        from ..planning.domains.cleanup_binding import BindingError, bind_goal
+        from ..systems.state_projection import state_template
 
         try:
             bind_goal(spec, state_template(scenario.world_data))

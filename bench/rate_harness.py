@@ -23,7 +23,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Diagram, DiagramBuilder, EventStatus, LeafSystem
 
 from ..planning.deferred import FineSwitchInterval
-from .log import Log
+from ..systems.log import Log
 
 
 class CommandLogger(LeafSystem):
