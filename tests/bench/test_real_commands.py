@@ -9,7 +9,7 @@ from typer.testing import CliRunner
 from groundplan import sweep as sweep_module
 from groundplan.cli import app
 from groundplan.planning.task_spec import GoalSpec, parse_reward_function
-from groundplan.systems import command_bench
+from groundplan.bench import real_commands as command_bench
 from groundplan.bench.real_commands import CommandRun, GroundedCommand, draw_commands, realisable, summarise
 from groundplan.worlds.scenario import load_scenario
 
