@@ -27,9 +27,7 @@ from ..planning.task_spec import GoalSpec, TaskSpec
 from ..robots import robot_module
 from ..robots.turtlebot import body_pose_2d
 from ..robots.turtlebot_push import PushBlock
-from ..worlds.cleanup_geometry import region_of_point
 from ..worlds.scenario import Perturbation, Scenario, Start
-from ..systems.state_projection import state_template
 from ..systems.station import AGENT, Station, build_station
 
 
@@ -73,7 +71,7 @@ def _goal_regions(station: Station, spec: TaskSpec) -> list[tuple[str, str]]:
     """(entity, region) pairs of a goal spec, for the ground-truth check (none for steps and formulas)."""
     if not isinstance(spec, GoalSpec) or spec.step is not None:
         return []
-    props = bind_goal(spec, state_template(station.world, AGENT))
+    props = bind_goal(spec, station.world.state_template(AGENT))
     return [tuple(p.arguments) for p in props]
 
 
@@ -84,7 +82,7 @@ def _perturb_target(scenario: Scenario, robot: np.ndarray, block: np.ndarray) ->
     if p.x is not None and p.y is not None:
         return p.x, p.y
     world = scenario.world_data
-    room = region_of_point(world, block[0], block[1])
+    room = world.region_of(block[0], block[1])
     if room not in world.layout.rooms:
         room = world.rooms[0].name
     r, c = world.layout.rooms[room], world.cell_size
@@ -176,7 +174,7 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
         for entity, region in _goal_regions(station, spec) if memory.error is None else []:
             body = base if entity == AGENT else block_bodies[entity]
             final = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, body))
-            truth = truth and region_of_point(station.world, final[0], final[1]) == region
+            truth = truth and station.world.region_of(final[0], final[1]) == region
         reason = memory.error or (memory.task.status.reason if memory.task is not None and memory.done else
                                   f"time out after {scenario.max_sim_s:.0f} s of sim time")
         results.append(TaskResult(spec, memory.success and truth, truth, reason, context.get_time()))
@@ -223,7 +221,7 @@ def random_starts(scenario: Scenario, seed: int, block_room: str | None = None,
             blocks[0] = dataclasses.replace(blocks[0], x=float(bx), y=float(by),
                                             yaw_deg=math.degrees(float(rng.uniform(-0.3, 0.3))))
         rx, ry, yaw = rng.uniform(xmin, xmax), rng.uniform(ymin, ymax), rng.uniform(-math.pi, math.pi)
-        if region_of_point(world, rx, ry) in (None, *robot_outside):
+        if world.region_of(rx, ry) in (None, *robot_outside):
             continue
         if blocks and math.hypot(rx - blocks[0].x, ry - blocks[0].y) < 0.45:
             continue

@@ -31,7 +31,6 @@ from ..planning.ltl.progression import satisfies
 from ..planning.motion.occupancy import Footprint
 from ..planning.task_spec import FormulaSpec, parse_formula_spec
 from ..robots.turtlebot import TURTLEBOT_FOOTPRINT
-from ..worlds.cleanup_geometry import region_of_point
 from .episode import random_starts, run_episode
 from ..planning.spec_planners.region_formula import RegionProduct
 from ..worlds.scenario import Scenario
@@ -85,7 +84,7 @@ def region_trace(world, trajectory) -> list[str]:
     (poses inside a wall are skipped)."""
     trace: list[str] = []
     for x, y, _ in np.asarray(trajectory, dtype=float).reshape(-1, 3):
-        region = region_of_point(world, x, y)
+        region = world.region_of(x, y)
         if region is not None and (not trace or trace[-1] != region):
             trace.append(region)
     return trace

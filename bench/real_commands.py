@@ -27,7 +27,6 @@ from ..grounding.training import train_classifier
 from ..planning.task_spec import GoalSpec, TaskSpec, parse_reward_function
 from .episode import run_episode
 from ..worlds.scenario import Scenario
-from ..systems.state_projection import state_template
 
 
 @dataclass(frozen=True)
@@ -60,7 +59,7 @@ def realisable(scenario: Scenario, lifted: str) -> bool:
 def start_state(scenario: Scenario):
     """The scenario's grid state at its start: its blocks where they are, the robot where it starts."""
     s = scenario.start
-    return state_template(scenario.world_data, at=(s.x, s.y, s.yaw))
+    return scenario.world_data.state_template(at=(s.x, s.y, s.yaw))
 
 
 def draw_commands(scenario: Scenario, count: int, seed: int):

@@ -27,7 +27,6 @@ from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import parse_goal
 from .episode import move_block_if_due
 from ..worlds.scenario import Perturbation, Scenario
-from ..systems.state_projection import state_template
 from ..systems.station import build_station
 
 
@@ -79,7 +78,7 @@ def run_soak(scenario: Scenario, sim_s: float, goal_every_s: float = 180.0, push
         scenario = scenario.replace(perturbation=Perturbation())
     rng = np.random.default_rng(seed)
     station = build_station(scenario, seed=seed)
-    template = state_template(scenario.world_data)
+    template = scenario.world_data.state_template()
     period = 1.0 / station.robot.control_rate_hz
     report = SoakReport()
     wall0 = time.perf_counter()

@@ -27,7 +27,7 @@ from pydrake.systems.analysis import Simulator
 
 from ..planning.task_spec import TaskSpec
 from ..systems.station import Station
-from ..systems.tabletop_projection import ASIDE_AREA, BIN_AREA, area_of
+from ..worlds.table import ASIDE_AREA, BIN_AREA
 from ..worlds.table_scene import block_pose, place_block
 
 FIRST_PLACE_S = 1.0
@@ -116,7 +116,7 @@ class Person:
         plant_context = plant.GetMyMutableContextFromRoot(root_context)
         block = self.chosen[len(self.revealed)]
         taken = [block_pose(plant, plant_context, b).translation() for b in self.chosen[:len(self.revealed)]]
-        spot = _free_spot(world, self.rng, [p for p in taken if area_of(world, p[0], p[1]) not in
+        spot = _free_spot(world, self.rng, [p for p in taken if world.region_of(p[0], p[1]) not in
                                             (BIN_AREA, ASIDE_AREA)], self._low_hand(plant_context))
         if spot is None:
             return
@@ -187,4 +187,4 @@ def _area(station: Station, plant_context, name: str) -> str | None:
     p = block_pose(station.plant, plant_context, block).translation()
     if p[2] < station.world.table.z - 0.05:
         return None  # fell off the table
-    return area_of(station.world, p[0], p[1])
+    return station.world.region_of(p[0], p[1])

@@ -264,7 +264,7 @@ if __name__ == "__main__":
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--height", type=float, default=SCAN_HEIGHT)
     args = parser.parse_args()
-    tabletop = load_tabletop_world(args.world)
+    tabletop = load_world(args.world)
     with Progress(console=console, transient=True) as progress:
         task = progress.add_task("placements", total=args.placements)
         outcome = measure_detection_accuracy(tabletop, args.placements, args.seed, scan_pose(tabletop, args.height),

@@ -61,7 +61,7 @@ def summarise(condition: str, episodes: list) -> dict:
 @functools.lru_cache(maxsize=None)
 def _table_scenario():
     """Baxter's table scenario, loaded once per process (the bench's own and each sweep worker's)."""
-    from ..worlds.scenario import load_scenario
+    from ..robots import load_scenario
 
     return load_scenario("baxter-table")
 

@@ -45,14 +45,14 @@ def default_symbol_model(robot: str) -> Path:
 
 def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
     """The named or given scenario; a bad one exits 2 with the file and key named."""
-    from ..worlds.scenario import load_scenario
-    from ..worlds.cleanup import ScenarioError
+    from ..robots import check_robot, load_scenario
+    from ..worlds.schema import ScenarioError
 
     try:
         if name is not None and Path(name).suffix in (".json", ".jsonl"):
             from ..worlds.state_world import scenario_from_state
 
-            return scenario_from_state(name, robot)
+            return check_robot(scenario_from_state(name, robot))
         return load_scenario(name, robot=robot)
     except ScenarioError as err:
         fail(str(err), 2)
@@ -64,13 +64,11 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
     from ..planning.domains.cleanup_binding import BindingError, bind_goal
     from ..grounding.parser.grounder import NoParseError
     from ..planning.task_spec import GoalSpec
-    from ..systems.state_projection import state_template
-    from ..worlds.table import TabletopWorld
     from .grounding import cli_grounder, print_grounding
 
-    table = isinstance(scenario.world_data, TabletopWorld)
+    table = scenario.world_data.kind == "table"
     grounder = cli_grounder(grounder_kind, model, recipe=_table_translator() if table and model is None else None)
-    corridor = getattr(scenario.world_data, "corridor_map", None) is not None
+    corridor = scenario.world_data.kind == "corridor"
     if corridor != (grounder.kind == "symbols"):
         fail(f"the {grounder.kind} grounder cannot ground commands in scenario {scenario.name}: "
              + ("a corridor world has no rooms or objects to name; use --grounder symbols --model MODEL" if corridor
@@ -81,7 +79,7 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
         profile = DEMO_ROBOTS.get(scenario.robot)
         if profile is not None and grounder.model.scanner != profile.scanner:
             fail(f"--model {model}: its symbols were learned from another robot's scans than the {scenario.robot}'s", 2)
-    world_state = None if table else state_template(scenario.world_data)
+    world_state = None if table else scenario.world_data.state_template()
     specs = []
     for text in commands:
         try:
@@ -122,15 +120,12 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
     try:
         if goal:
             from ..planning.domains.cleanup_binding import bind_goal
-            from ..systems.state_projection import state_template
 
             spec = parse_goal(goal)
-            bind_goal(spec, state_template(scenario.world_data))
+            bind_goal(spec, scenario.world_data.state_template())
             return [spec]
         if ltl:
-            from ..worlds.scenario import formula_propositions
-
-            propositions = formula_propositions(scenario.world_data)
+            propositions = scenario.world_data.formula_propositions()
             return [parse_formula_spec(ltl, propositions, "gltl" if gltl else "exact", gltl or 0.99)]
     except (TaskSpecError, ValueError) as err:
         fail(f"{'--goal' if goal else '--ltl'}: {err}", 2)
@@ -179,24 +174,23 @@ def demo(
     success, 1 when the task failed or a command was not understood, 2 on bad input.
     """
     from ..bench.episode import random_starts, run_episode
-    from ..worlds.table import TabletopWorld
     from ..worlds.cleanup_plot import draw_episode
 
     if scenario_name is None and robot in ROBOT_SCENARIOS:
         scenario_name = ROBOT_SCENARIOS[robot]
     scenario = load_scenario_or_exit(scenario_name, robot)
-    if isinstance(scenario.world_data, TabletopWorld):
+    if scenario.world_data.kind == "table":
         if not (goal or ltl or command):
             command, grounder = [TABLE_COMMAND], grounder or "seq2seq"
         specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
         run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out, replay)
         return
-    if scenario.world_data.corridor_map is not None and not (goal or ltl):
+    if scenario.world_data.kind == "corridor" and not (goal or ltl):
         command = command or ([CORRIDOR_COMMANDS[scenario.robot]] if scenario.robot in CORRIDOR_COMMANDS else [])
         if command and model is None and grounder in (None, "symbols"):
             grounder, model = "symbols", default_symbol_model(scenario.robot)
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
-    if seed is not None and scenario.world_data.corridor_map is not None:
+    if seed is not None and scenario.world_data.kind == "corridor":
         fail("--seed draws random starts in Cleanup Worlds; a corridor scenario starts where its behaviours "
              "are written down", 2)
     if seed is not None:

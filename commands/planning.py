@@ -63,10 +63,10 @@ def register(apps: Apps) -> None:
 
 def _load(domain: str) -> "PlanningScenario":
     """The scenario ``domain`` names, or a one-line error (exit code 2 for an unknown name)."""
-    from ..planning.domains import UnknownDomain, load_scenario
+    from ..planning.domains import UnknownDomain, load_planning_scenario
 
     try:
-        return load_scenario(domain)
+        return load_planning_scenario(domain)
     except UnknownDomain as unknown:
         raise typer.BadParameter(str(unknown), param_hint="'--domain'") from None
     except ImportError as missing:

@@ -43,8 +43,8 @@ def progress_bar(title: str, total: int):
 def corridor_scenarios(names: str, robot: Optional[str] = None):
     """The corridor scenarios named (comma-separated), with ``robot`` swapped in; a bad name or a non-corridor
     world exits 2."""
-    from ..worlds.scenario import load_scenario
-    from ..worlds.cleanup import ScenarioError
+    from ..robots import load_scenario
+    from ..worlds.schema import ScenarioError
 
     out = []
     for name in [n.strip() for n in names.split(",") if n.strip()]:
@@ -52,7 +52,7 @@ def corridor_scenarios(names: str, robot: Optional[str] = None):
             scenario = load_scenario(name, robot=robot)
         except ScenarioError as err:
             fail(str(err), 2)
-        if scenario.world_data.corridor_map is None or not scenario.behaviours:
+        if scenario.world_data.kind != "corridor" or not scenario.behaviours:
             fail(f"--worlds: {name} is not a corridor scenario with behaviours (its world has no corridors)", 2)
         out.append(scenario)
     if not out:

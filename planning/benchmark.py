@@ -11,7 +11,7 @@ keeps one :class:`Record` per cell; :mod:`.benchmark_summary` reads the
 records (budget to 99 % completion, wall-time ratios) and writes them as JSON.
 
 A domain is named as ``--domain`` names it (see
-:func:`groundplan.planning.domains.load_scenario`). Episodes are the jobs of
+:func:`groundplan.planning.domains.load_planning_scenario`). Episodes are the jobs of
 :func:`groundplan.sweep.run_sweep`: with ``workers > 1`` or on Ray each
 worker rebuilds the scenarios from these names, so nothing unpicklable
 crosses processes, and each episode carries its own seed.
@@ -28,7 +28,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any, Iterable, Sequence
 
 from ..sweep import collect_sweep
-from .domains import load_scenario
+from .domains import load_planning_scenario
 from .scenario import PlanningScenario
 
 #: How many distinct failure reasons a record keeps (the rest are counted as "other").
@@ -181,7 +181,7 @@ def run_planning_benchmark(
 ) -> list[Record]:
     """Run every method at every budget for ``trials`` seeded episodes per domain.
 
-    ``domains`` are scenario names (see :func:`load_scenario`) or, with
+    ``domains`` are scenario names (see :func:`load_planning_scenario`) or, with
     ``workers == 1``, scenario objects. ``methods`` and ``budgets`` default
     per scenario (see :func:`benchmark_plan`). Each method runs ``trials``
     episodes per budget, or fewer where its scenario caps them
@@ -208,7 +208,7 @@ def run_planning_benchmark(
                                  "rebuild them")
             scenarios[d.name] = d
         else:
-            scenarios[d] = load_scenario(d)
+            scenarios[d] = load_planning_scenario(d)
     cells = benchmark_plan(scenarios, methods, budgets)
     chosen = {m for _, m, _ in cells}
     for m in method_trials:
@@ -255,7 +255,7 @@ class BenchmarkInterrupted(KeyboardInterrupt):
         self.cells = cells
 
 
-_scenario_named = functools.lru_cache(maxsize=None)(load_scenario)
+_scenario_named = functools.lru_cache(maxsize=None)(load_planning_scenario)
 """A domain's scenario rebuilt by name once per worker process."""
 
 

@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING, Any, Mapping
 
 from pydrake.math import RigidTransform
 
+from ..worlds.scenario import Scenario, Start
+from ..worlds.world import World
 from .skills import SkillFactory, SkillTable
 
 if TYPE_CHECKING:
@@ -94,16 +96,22 @@ class RobotModule(ABC):
     hand: str | None = None
     """The body of the robot's working hand (a scripted person keeps clear of it), or None."""
 
-    @abstractmethod
-    def fits(self, world: "World") -> str | None:
-        """Why this robot cannot work in ``world``, or None."""
+    world_kinds: tuple[str, ...] = ()
+    """The kinds of world (:attr:`groundplan.worlds.world.World.kind`) the robot works in."""
+
+    def fits(self, world: World) -> str | None:
+        """Why this robot cannot work in ``world``, or None: by default, whether it works in that kind of world
+        (a module adds what else it needs, such as doorways its body passes)."""
+        if world.kind in self.world_kinds:
+            return None
+        return f"it works in {' or '.join(self.world_kinds)} worlds, and {world.name!r} is a {world.kind} world"
 
     @abstractmethod
-    def check_start(self, world: "World", start: "Start", margin: float = 0.0) -> str | None:
+    def check_start(self, world: World, start: Start, margin: float = 0.0) -> str | None:
         """Why the robot cannot start at ``start`` in ``world`` (``margin`` m clear of walls), or None."""
 
     @abstractmethod
-    def add_model(self, plant: "MultibodyPlant", scenario: "Scenario") -> RobotModel:
+    def add_model(self, plant: "MultibodyPlant", scenario: Scenario) -> RobotModel:
         """Add the robot to ``plant`` (before Finalize), at the scenario's start by default."""
 
     @abstractmethod
@@ -115,12 +123,12 @@ class RobotModule(ABC):
     def add_drivers(self, builder: "DiagramBuilder", plant: "MultibodyPlant", model: RobotModel) -> "InputPort":
         """Add the driver systems after Finalize; returns the command input port (``command_size`` wide)."""
 
-    def lidar_mounts(self, scenario: "Scenario") -> Mapping[str, LidarMount]:
+    def lidar_mounts(self, scenario: Scenario) -> Mapping[str, LidarMount]:
         """The robot's planar LIDARs by the name the diagram exports their ranges under."""
         return {}
 
     def add_sensors(self, builder: "DiagramBuilder", plant: "MultibodyPlant", scene_graph, model: RobotModel,
-                    scenario: "Scenario", seed: int) -> Mapping[str, "OutputPort"]:
+                    scenario: Scenario, seed: int) -> Mapping[str, "OutputPort"]:
         """Add any other sensors of the robot (cameras); returns their outputs by exported name."""
         return {}
 
@@ -128,15 +136,15 @@ class RobotModule(ABC):
         """The robot's wrist camera, asked after :meth:`add_drivers` (its scan request comes from a driver)."""
         return None
 
-    def lidar_localisation(self, scenario: "Scenario") -> LidarLocalisationMount | None:
+    def lidar_localisation(self, scenario: Scenario) -> LidarLocalisationMount | None:
         """How the robot localises itself on its LIDAR in ``scenario``, or None (the world's camera sees it)."""
         return None
 
     @abstractmethod
-    def skill_table(self, scenario: "Scenario") -> SkillTable:
+    def skill_table(self, scenario: Scenario) -> SkillTable:
         """Leaf node name -> skill factory for this robot in this scenario."""
 
-    def recovery_skill(self, scenario: "Scenario") -> SkillFactory | None:
+    def recovery_skill(self, scenario: Scenario) -> SkillFactory | None:
         """The skill the executor runs after repeated failures to free the robot (built like any skill, from
         the leaf it failed at, the observation and a seed); None: the robot has none."""
         return None

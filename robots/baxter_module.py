@@ -134,8 +134,7 @@ class BaxterModule(RobotModule):
             self._geometry = table_geometry(world, arm_planner_for(world))
         return self._geometry
 
-    def fits(self, world) -> str | None:
-        return None if hasattr(world, "table") and hasattr(world, "bin") else "it works at a table, and the world has none"
+    world_kinds = ("table",)
 
     def check_start(self, world, start, margin: float = 0.0) -> str | None:
         return None  # the base is welded; the arm starts at HOME

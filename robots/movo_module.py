@@ -122,10 +122,7 @@ class MovoModule(RobotModule):
         self._model: MovoModel | None = None
         """What :meth:`add_model` put into the plant (its drivers and sensors are added to the same plant)."""
 
-    def fits(self, world) -> str | None:
-        if getattr(world, "corridor_map", None) is None:
-            return "it learns symbols in corridor worlds, and the world has no corridors"
-        return None
+    world_kinds = ("corridor",)
 
     def check_start(self, world, start, margin: float = 0.0) -> str | None:
         return check_base_start(world, MOVO_FOOTPRINT, start.x, start.y, start.yaw, BODY_RADIUS, margin)

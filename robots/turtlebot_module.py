@@ -133,7 +133,7 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
         return Navigate(walls, config, seed, [tuple(pose) for pose in leaf.args], default_size)
 
     def navigate(leaf: Invocation, obs: Observation, seed: int):
-        here = region_of_point(world, obs.robot[0], obs.robot[1])
+        here = world.region_of(obs.robot[0], obs.robot[1])
         free = allowed_space(world, walls, leaf, obs, config)
         poses = targets.region_poses(leaf.args[0], here)
         around = free.with_obstacles(block_obstacles(obs.objects, default_size))
@@ -146,12 +146,12 @@ def turtlebot_skill_table(world, config: SkillConfig = SkillConfig()) -> SkillTa
         p = obs.objects[block]
         lead_in = config.door_lead_in if target in world.layout.door_at.values() else 0.0
         return PushBlock(walls, config, seed, block, block_size.get(block, default_size),
-                         targets.block_targets(region_of_point(world, p[0], p[1]), target), lead_in=lead_in)
+                         targets.block_targets(world.region_of(p[0], p[1]), target), lead_in=lead_in)
 
     def grid_step(leaf: Invocation, obs: Observation, seed: int):
         return GridStep(walls, config, seed, leaf.args[0], world.cell_size)
 
-    if world.corridor_map is not None:
+    if world.kind == "corridor":
         return {DRIVE_TO_POSE: drive_to}
     return {AGENT_TO_REGION: navigate, BLOCK_TO_REGION: push, GRID_STEP: grid_step}
 
@@ -165,15 +165,13 @@ class TurtlebotModule(RobotModule):
     tag = ROBOT_TAG
     lidar = LidarMount(body="base", height=LIDAR_HEIGHT)
     footprint = TURTLEBOT_FOOTPRINT
+    world_kinds = ("cleanup", "corridor")
 
     def fits(self, world) -> str | None:
-        if getattr(world, "corridor_map", None) is not None:
-            return None
-        if not getattr(world, "rooms", None):
-            return "it drives between rooms, and the world has none"
-        if world.door_width < 2 * BODY_RADIUS + 0.05:
+        problem = super().fits(world)
+        if problem is None and world.kind == "cleanup" and world.door_width < 2 * BODY_RADIUS + 0.05:
             return f"its {2 * BODY_RADIUS:.2f} m body does not pass {world.door_width:.2f} m doorways"
-        return None
+        return problem
 
     def check_start(self, world, start, margin: float = 0.0) -> str | None:
         return check_base_start(world, TURTLEBOT_FOOTPRINT, start.x, start.y, start.yaw, BODY_RADIUS, margin)

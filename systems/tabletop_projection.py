@@ -38,14 +38,13 @@ from pydrake.systems.framework import LeafSystem
 
 from ..planning.domains.pick_place import PickPlaceState, TabletopState
 from .state_projection import ProjectedState
-from ..worlds.table import TabletopWorld
+from ..worlds.table import ASIDE_AREA, BIN_AREA, TABLE, TabletopWorld
 
 MATCH_RADIUS = 0.03
 """A block seen without its tag within this distance (m) of a known block is that block."""
 GRIPPER_CLOSED = 0.019
 """A finger nearer than this to closed (m) means the gripper has closed (open is 0.0208; holding a 4 cm block,
 0.0165-0.017; on nothing, 0)."""
-TABLE, BIN_AREA, ASIDE_AREA = "table", "bin", "aside"
 UNREAD_AS = "red"
 """The colour the domain state gives a block whose colour the camera could not read (no tag, no clear
 pixels): red, so that "all but red" never bins a block it cannot read."""
@@ -71,15 +70,6 @@ class ProjectionMemory:
     unknown: int = 0
     just_binned: str | None = None
     projected: ProjectedState = field(default_factory=lambda: ProjectedState({}, {}, None))
-
-
-def area_of(world: TabletopWorld, x: float, y: float) -> str | None:
-    """``bin``, ``aside``, ``table`` or None (off the table) for a point of the table top."""
-    if world.bin.footprint.contains(x, y):
-        return BIN_AREA
-    if world.aside.contains(x, y):
-        return ASIDE_AREA
-    return TABLE if world.table.top.contains(x, y) else None
 
 
 class TabletopProjection(LeafSystem):
@@ -126,7 +116,7 @@ class TabletopProjection(LeafSystem):
         was_binned = {n for n, r in records.items() if r.area == BIN_AREA}
         aloft = self._world.table.z + 2 * self._world.block_size
         for obs in observations:
-            area = area_of(self._world, obs.p_W[0], obs.p_W[1])
+            area = self._world.region_of(obs.p_W[0], obs.p_W[1])
             if obs.tag_id is not None and obs.p_W[2] > aloft:  # in the hand: on no part of the table
                 records.pop(f"block{obs.tag_id}", None)
                 continue

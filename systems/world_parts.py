@@ -3,11 +3,14 @@
 :func:`groundplan.systems.station.build_station` builds every diagram from a
 robot module and the parts of the scenario's world (:func:`world_parts`):
 
-- :class:`CleanupParts` (the Cleanup World, :mod:`.world`; corridors too):
+- :class:`CleanupParts` (the Cleanup World, :mod:`groundplan.worlds.cleanup`):
   walls and planar pushable blocks; the overhead fiducial camera standing in
   for motion capture and the grid-state projection (:mod:`.state_projection`);
   the AMDP for goals and the region-product planner for formulas.
-- :class:`TableParts` (Baxter's table, :mod:`.tabletop_world`): the table,
+- :class:`CorridorParts` (a corridor world, :mod:`groundplan.worlds.corridor`):
+  the same walls, camera and projection (the agent's continuous pose); symbol
+  sequences planned region by region.
+- :class:`TableParts` (the table, :mod:`groundplan.worlds.table`): the table,
   the bin and free tagged blocks parked out of sight until a person puts them
   down; the robot's wrist camera (a robot sensor) read by the table-top
   projection (:mod:`.tabletop_projection`); the standing pick-and-place
@@ -17,6 +20,7 @@ Each part adds its objects before the plant is finalised, sets their initial
 poses in a new Context, adds the systems that turn sensors into the
 ``projected`` state, lists its spec planners and names the region of a point
 (the executor notices the world changing under a running skill by it).
+:data:`WORLD_PARTS` looks them up by the kind the world declares.
 """
 
 from __future__ import annotations
@@ -29,7 +33,6 @@ from pydrake.math import RigidTransform, RollPitchYaw
 from ..robots import robot_module
 from ..robots.base import RobotModel, RobotModule
 from ..robots.turtlebot import add_block, set_planar_pose
-from ..worlds.cleanup_geometry import region_of_point
 from ..worlds.cleanup_scene import add_world
 from .fiducials import CameraSpec, FiducialDetector, FiducialTag
 from ..planning.spec_planners.region_formula import formula_planner
@@ -40,17 +43,16 @@ from ..worlds.scenario import Scenario
 from .robot_sensors import SENSOR_PHASE_S
 from .state_projection import StateProjection, TrackedTag
 from ..symbols.symbol_planner import SymbolPlanner
-from .tabletop_projection import TabletopProjection, area_of
+from .tabletop_projection import TabletopProjection
 from ..worlds.table_scene import add_tabletop, add_world_blocks, park_block
-from ..worlds.table import TabletopWorld
 from ..planning.spec_planners.base import SpecPlanner
-from ..worlds.cleanup import World
+from ..worlds.world import PlanarWorld
 
 BLOCK_TAG_HEIGHT = 0.112
 AGENT = "agent0"
 
 
-def overhead_camera(world: World) -> CameraSpec:
+def overhead_camera(world: PlanarWorld) -> CameraSpec:
     """The motion-capture stand-in: a camera above the map's centre looking straight down."""
     xmin, ymin, xmax, ymax = world.bounds
     cam = world.overhead_camera
@@ -64,7 +66,7 @@ def overhead_camera(world: World) -> CameraSpec:
 class CleanupParts:
     """The Cleanup World's walls, pushable blocks, overhead camera, grid projection and planners."""
 
-    def __init__(self, scenario: Scenario):
+    def __init__(self, scenario: Scenario, seed: int = 0):
         self.scenario, self.world = scenario, scenario.world_data
         self.block_joints: dict = {}
         self.detector = None
@@ -110,12 +112,7 @@ class CleanupParts:
         return projection
 
     def spec_planners(self) -> dict[str, SpecPlanner]:
-        """Goals to the AMDP, formulas to the region product, logical goals to the AMDP or A*; a corridor
-        world: symbol sequences."""
-        corridor = self.world.corridor_map
-        if corridor is not None:
-            footprint = robot_module(self.scenario.robot).footprint
-            return {SymbolPlanner.kind: SymbolPlanner(corridor, footprint, AGENT)}
+        """Goals to the AMDP, formulas to the region product, logical goals to the AMDP or A*."""
         planners: dict[str, SpecPlanner] = {"goal": AmdpGoalPlanner(self.world.layout),
                                              LogicalGoalPlanner.kind: LogicalGoalPlanner(self.world.layout)}
         formula = formula_planner(self.world, AGENT)
@@ -124,10 +121,19 @@ class CleanupParts:
         return planners
 
     def region_of(self, x: float, y: float) -> str | None:
-        return region_of_point(self.world, x, y)
+        return self.world.region_of(x, y)
 
     def set_block_pose(self, plant, plant_context, name: str, x: float, y: float, yaw: float) -> None:
         set_planar_pose(self.block_joints[name], plant_context, x, y, yaw)
+
+
+class CorridorParts(CleanupParts):
+    """A corridor world: walls, the overhead camera (or the robot's own localisation), symbol planning."""
+
+    def spec_planners(self) -> dict[str, SpecPlanner]:
+        """Symbol sequences, each symbol's region driven to in turn (dissertation ch. 7)."""
+        footprint = robot_module(self.scenario.robot).footprint
+        return {SymbolPlanner.kind: SymbolPlanner(self.world.corridor_map, footprint, AGENT)}
 
 
 class TableParts:
@@ -165,11 +171,13 @@ class TableParts:
         return {"formula": PickPlaceFormulaPlanner(self.seed)}
 
     def region_of(self, x: float, y: float) -> str | None:
-        return area_of(self.world, x, y)
+        return self.world.region_of(x, y)
+
+
+WORLD_PARTS = {"cleanup": CleanupParts, "corridor": CorridorParts, "table": TableParts}
+"""The station parts of each kind of world, by the kind its file declares."""
 
 
 def world_parts(scenario: Scenario, seed: int = 0):
     """The parts of ``scenario``'s kind of world."""
-    if isinstance(scenario.world_data, TabletopWorld):
-        return TableParts(scenario, seed)
-    return CleanupParts(scenario)
+    return WORLD_PARTS[scenario.world_data.kind](scenario, seed)

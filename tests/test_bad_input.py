@@ -18,8 +18,10 @@ import pytest
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.worlds.scenario import SCENARIOS, load_scenario
-from groundplan.worlds.cleanup import WORLDS, ScenarioError
+from groundplan.robots import load_scenario
+from groundplan.worlds.scenario import SCENARIOS
+from groundplan.worlds.files import WORLDS
+from groundplan.worlds.schema import ScenarioError
 
 GRID = f"{Path(__file__).resolve().parent / 'planning' / 'test_benchmark.py'}:grid_scenario"
 runner = CliRunner()
@@ -141,7 +143,9 @@ SCENARIO_CASES = [
      "time_step: 1.0e-4}\nplanner_rate_hz: 10\nplanning_latency_s: 0.1\nmax_sim_s: 80000.0", "budget of 2e+08"),
     ("enabled: true", 'enabled: "maybe"', "lidar.enabled: expected true or false"),
     ("x: 2.06", 'x: "two"', "start.x: expected a number"),
-    ("max_sim_s: 300", "max_sim_s: 1e308", "YAML reads a number without a decimal point"),
+    ("max_sim_s: 300", "max_sim_s: 1e308", "max_sim_s: 1e+308 s is outside"),
+    ("x: 2.06", "x: 1.0e9", "start.x: 1000000000.0 m is outside"),
+    ("planner_rate_hz: 10", "planner_rate_hz: 1.0e12", "planner_rate_hz: 1000000000000.0 Hz is outside"),
     ("{goal: blockInRoom block0 roomIsBlue}", "{goal: 42}", "task.goal: expected text"),
     ("rays: 270", "rays: -5", "lidar.rays"),
     ("rays: 270", "rays: 2.5", "lidar.rays: expected a whole number"),

@@ -39,9 +39,10 @@ from groundplan.planning.ltl.formula import (BINARY, FALSE, TRUE, UNARY, Atom, B
 from groundplan.planning.ltl.infix import parse_infix
 from groundplan.planning.ltl.planner import parse_formula
 from groundplan.planning.ltl.progression import satisfies
-from groundplan.worlds.scenario import SCENARIOS, load_scenario
+from groundplan.robots import load_scenario
+from groundplan.worlds.scenario import SCENARIOS
 from groundplan.worlds.state_world import scenario_from_state
-from groundplan.worlds.cleanup import ScenarioError
+from groundplan.worlds.schema import ScenarioError
 
 QUICK, FUZZ = 40, 10_000
 

@@ -1,4 +1,4 @@
-"""Worlds as data: a continuous Cleanup World, robot-independent (dissertation 3.3.3, 4.4.5).
+"""The Cleanup World kind: rooms, doorways and pushable tagged blocks, robot-independent (dissertation 3.3.3, 4.4.5).
 
 A world is a grid Cleanup layout (rooms with walls-inclusive extents and
 one-cell doorways, as in :mod:`groundplan.planning.domains.cleanup`) laid
@@ -7,10 +7,14 @@ W, walls are slabs of ``wall_thickness`` along the centre lines of the rooms'
 boundary cells, and each doorway is a gap of ``door_width`` centred on its
 cell. Its blocks carry tag36h11 tags; the overhead fiducial camera stands in
 for motion capture; ``labels`` gives the letters LTL formulas use for rooms.
-World files are YAML read by Drake's ``yaml_load_typed`` (unknown keys and
-wrong types refused), with geometric checks on top; embedded worlds live in
-``models/worlds/`` and are addressed by name. Any robot whose module says it
-fits can work in one.
+World files (``kind: cleanup``) are YAML 1.2 read by Drake's
+``yaml_load_typed`` (:mod:`.files`: unknown keys and wrong types refused),
+with geometric checks on top; embedded worlds live in ``models/worlds/`` and
+are addressed by name (:mod:`.kinds`). Any robot whose module says it fits
+can work in one. The world's symbolic projection (its OO-MDP state from
+poses: each position to its cell of the level-1 grid, the doorway cell in a
+doorway, else the nearest interior cell of its room; the robot's yaw to the
+nearest of the four bearings) is :meth:`CleanupWorld.ground_state`.
 """
 
 # No `from __future__ import annotations`: Drake's yaml_load_typed needs real type objects.
@@ -18,25 +22,17 @@ import functools
 import math
 import typing
 from dataclasses import dataclass, field
-from pathlib import Path
 
-import yaml
-from pydrake.common.yaml import yaml_load_typed
+import numpy as np
 from pydrake.systems.sensors import CameraConfig
 
-from ..planning.domains.corridor import Box, CorridorMap
-from ..planning.domains.cleanup import AgentSpec, CleanupConfig, CleanupLayout, ConfigurationError, DoorSpec, RoomSpec
-from .cleanup_geometry import check_block_placement
-from .schema import ScenarioError, check_ranges, check_types, check_world_extent
-
-MODELS = Path(__file__).resolve().parent.parent / "models"
-WORLDS = MODELS / "worlds"
-
-
-def immutable(cls):
-    """Scenario values are never mutated after loading: share them instead of copying (Context clones)."""
-    cls.__deepcopy__ = lambda self, memo: self
-    return cls
+from ..planning.domains.cleanup import (AGENT, BLOCK, DIRECTION, EAST, NORTH, SOUTH, WEST, X, Y, AgentSpec, CleanupConfig,
+                                        CleanupLayout, ConfigurationError, DoorSpec, ObjectSpec, RoomSpec)
+from ..planning.motion.occupancy import Rectangle
+from ..planning.oomdp import OOState
+from .cleanup_geometry import cell_of_point, check_block_placement, region_of_point, room_wall_visuals, wall_segments
+from .files import immutable, positive
+from .schema import ScenarioError, check_world_extent
 
 
 @immutable
@@ -56,17 +52,6 @@ class Door:
     name: str = ""
     x: int = 0
     y: int = 0
-
-
-@immutable
-@dataclass
-class Corridor:
-    """A box of free floor in a corridor world (W, m); touching or overlapping corridors open into each other."""
-
-    x0: float = 0.0
-    y0: float = 0.0
-    x1: float = 0.0
-    y1: float = 0.0
 
 
 @immutable
@@ -107,11 +92,11 @@ class OverheadCamera:
 
 @immutable
 @dataclass
-class World:
-    """A continuous Cleanup World (``rooms``, ``doors``), or a corridor world (``corridors``: dissertation
-    ch. 7, :mod:`groundplan.planning.domains.corridor`); ``labels`` maps an LTL proposition (``B``) to the
-    room it means."""
+class CleanupWorld:
+    """A continuous Cleanup World: ``rooms`` and ``doors`` on a grid of ``cell_size`` m, pushable ``blocks``;
+    ``labels`` maps an LTL proposition (``B``) to the room it means."""
 
+    kind: str = "cleanup"
     name: str = ""
     cell_size: float = 0.3429
     wall_thickness: float = 0.04
@@ -122,14 +107,9 @@ class World:
     blocks: typing.List[Block] = field(default_factory=list)
     labels: typing.Dict[str, str] = field(default_factory=dict)
     overhead_camera: OverheadCamera = field(default_factory=OverheadCamera)
-    corridors: typing.List[Corridor] = field(default_factory=list)
 
-    @functools.cached_property
-    def corridor_map(self) -> CorridorMap | None:
-        """The corridor geometry of a corridor world (its walls as segments), or None for a Cleanup World."""
-        if not self.corridors:
-            return None
-        return CorridorMap(self.name, tuple(Box(c.x0, c.y0, c.x1, c.y1) for c in self.corridors), self.wall_thickness)
+    needs_task = True
+    """A scenario in a Cleanup World gives its task (a goal or a formula)."""
 
     @functools.cached_property
     def layout(self) -> CleanupLayout:
@@ -141,8 +121,6 @@ class World:
     @property
     def bounds(self) -> tuple[float, float, float, float]:
         """(xmin, ymin, xmax, ymax) of the map in W: the outer walls' outer faces."""
-        if self.corridor_map is not None:
-            return self.corridor_map.bounds
         c, h = self.cell_size, self.wall_thickness / 2
         return (min(r.left for r in self.rooms) * c - h, min(r.bottom for r in self.rooms) * c - h,
                 max(r.right for r in self.rooms) * c + h, max(r.top for r in self.rooms) * c + h)
@@ -156,92 +134,101 @@ class World:
     def block(self, name: str) -> Block:
         return next(b for b in self.blocks if b.name == name)
 
+    def wall_rectangles(self) -> list[Rectangle]:
+        """Every wall slab once (W frame), doorway gaps left open."""
+        return [s.rectangle(self.wall_thickness) for s in wall_segments(self)]
 
-def read_yaml(path: Path, schema, what: str):
-    """``path`` read into dataclass ``schema`` by Drake's typed YAML loader, its types checked before and its
-    ranges after (:mod:`.scenario_schema`); errors name the file and the key."""
-    try:
-        text = path.read_text()
-    except OSError as err:
-        raise ScenarioError(f"cannot read {what} {path}: {err.strerror}") from None
-    except UnicodeDecodeError as err:
-        raise ScenarioError(f"cannot read {what} {path}: not UTF-8 text (byte {err.start})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        raise ScenarioError(f"cannot read {what} {path}: {err}") from None
-    try:
-        check_types(data, schema)
-        loaded = yaml_load_typed(schema=schema, data=text)
-        check_ranges(loaded)
-    except ScenarioError as err:
-        raise ScenarioError(f"{path}: {err}") from None
-    except (RuntimeError, ValueError, TypeError) as err:
-        raise ScenarioError(f"{path}: {err}") from None
-    return loaded
+    def wall_facings(self) -> typing.Iterator[tuple[str, str, Rectangle]]:
+        """(room, colour, rectangle): each room's walls painted its colour on the inside."""
+        return room_wall_visuals(self)
 
+    def region_of(self, x: float, y: float) -> str | None:
+        """The doorway or room containing (x, y) in W, or None (inside a wall or outside the map)."""
+        return region_of_point(self, x, y)
 
-def resolve_embedded(name_or_path: str | Path, folder: Path, what: str) -> Path:
-    """A YAML file given by path, or the embedded one of that name in ``folder``."""
-    path = Path(name_or_path)
-    if path.suffix in (".yaml", ".yml") or path.exists():
-        return path
-    embedded = folder / f"{name_or_path}.yaml"
-    if not embedded.exists():
-        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
-        raise ScenarioError(f"no embedded {what} {str(name_or_path)!r} (known: {known}) and no such file")
-    return embedded
+    def formula_propositions(self) -> tuple[str, ...] | None:
+        """The room letters formulas over this world use (declared, they win over operator letters)."""
+        return tuple(self.labels) or None
 
+    def state_template(self, agent: str = "agent0", at: tuple[float, float, float] | None = None) -> OOState:
+        return cleanup_state_template(self, agent, at)
 
-def load_world(name_or_path: str | Path) -> World:
-    """An embedded world by name (``cleanup-4room``) or a world YAML file, validated."""
-    path = resolve_embedded(name_or_path, WORLDS, "world")
-    world = read_yaml(path, World, "world")
-    validate_world(world, str(path))
-    return world
+    def ground_state(self, agent: str, poses: typing.Mapping[str, np.ndarray], template: OOState) -> OOState | None:
+        return cleanup_ground_state(self, agent, poses, template)
 
-
-def positive(where: str, **values: float) -> None:
-    """Refuse any value that is not a finite positive number, naming its key."""
-    for key, value in values.items():
-        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-            raise ScenarioError(f"{where}: {key} must be a positive number, got {value!r}")
-
-
-def validate_world(world: World, where: str) -> None:
-    """Grid layout, sizes, labels and block placement."""
-    positive(where, cell_size=world.cell_size, wall_thickness=world.wall_thickness, wall_height=world.wall_height,
-              door_width=world.door_width)
-    if world.overhead_camera.camera_mode not in ("geometric", "image"):
-        raise ScenarioError(f"{where}: overhead_camera: camera_mode must be 'geometric' or 'image', "
-                            f"got {world.overhead_camera.camera_mode!r}")
-    if world.door_width >= 2 * world.cell_size:
-        raise ScenarioError(f"{where}: door_width {world.door_width} m is wider than two cells")
-    if world.corridors:
-        if world.rooms or world.doors:
-            raise ScenarioError(f"{where}: a world has rooms and doors or corridors, not both")
+    def validate(self, where: str) -> None:
+        """Grid layout, sizes, labels and block placement."""
+        positive(where, cell_size=self.cell_size, wall_thickness=self.wall_thickness, wall_height=self.wall_height,
+                  door_width=self.door_width)
+        check_overhead_camera(self.overhead_camera, where)
+        if self.door_width >= 2 * self.cell_size:
+            raise ScenarioError(f"{where}: door_width {self.door_width} m is wider than two cells")
+        if not self.rooms:
+            raise ScenarioError(f"{where}: rooms: a Cleanup World needs at least one room")
         try:
-            world.corridor_map
-        except ValueError as err:
-            raise ScenarioError(f"{where}: corridors: {err}") from None
-        return
-    if not world.rooms:
-        raise ScenarioError(f"{where}: rooms: a world needs at least one room (or corridors)")
-    try:
-        check_world_extent(world)
-    except ScenarioError as err:
-        raise ScenarioError(f"{where}: {err}") from None
-    try:
-        world.layout
-    except ConfigurationError as err:
-        raise ScenarioError(f"{where}: layout: {err}") from None
-    for letter, room in world.labels.items():
-        if room not in world.layout.rooms:
-            raise ScenarioError(f"{where}: labels: {letter!r} names no room ({room!r})")
-    names = [b.name for b in world.blocks]
-    if len(set(names)) != len(names):
-        raise ScenarioError(f"{where}: blocks: two blocks share a name")
-    for i, block in enumerate(world.blocks):
-        problem = check_block_placement(world, block)
-        if problem:
-            raise ScenarioError(f"{where}: blocks[{i}]: {problem}")
+            check_world_extent(self)
+        except ScenarioError as err:
+            raise ScenarioError(f"{where}: {err}") from None
+        try:
+            self.layout
+        except ConfigurationError as err:
+            raise ScenarioError(f"{where}: layout: {err}") from None
+        for letter, room in self.labels.items():
+            if room not in self.layout.rooms:
+                raise ScenarioError(f"{where}: labels: {letter!r} names no room ({room!r})")
+        names = [b.name for b in self.blocks]
+        if len(set(names)) != len(names):
+            raise ScenarioError(f"{where}: blocks: two blocks share a name")
+        for i, block in enumerate(self.blocks):
+            problem = check_block_placement(self, block)
+            if problem:
+                raise ScenarioError(f"{where}: blocks[{i}]: {problem}")
+
+
+def check_overhead_camera(camera: OverheadCamera, where: str) -> None:
+    if camera.camera_mode not in ("geometric", "image"):
+        raise ScenarioError(f"{where}: overhead_camera: camera_mode must be 'geometric' or 'image', "
+                            f"got {camera.camera_mode!r}")
+
+
+BEARINGS = (EAST, NORTH, WEST, SOUTH)
+
+
+def bearing_of(yaw: float) -> str:
+    """The nearest of the four grid headings to ``yaw`` (rad, 0 = east)."""
+    return BEARINGS[int(round(yaw / (math.pi / 2))) % 4]
+
+
+def cleanup_ground_state(world: CleanupWorld, agent: str, poses: typing.Mapping[str, np.ndarray],
+                         template: OOState) -> OOState | None:
+    """The Cleanup grid state for continuous poses; None until every entity is seen, or if one is inside a wall."""
+    objects = []
+    for obj in template.objects_of_class(AGENT) + template.objects_of_class(BLOCK):
+        pose = poses.get(obj.name)
+        if pose is None:
+            return None
+        cell = cell_of_point(world, pose[0], pose[1])
+        if cell is None:
+            return None
+        changes = {X: cell[0], Y: cell[1]}
+        if obj.cls == AGENT:
+            changes[DIRECTION] = bearing_of(pose[2])
+        objects.append(obj.with_values(**changes))
+    return template.replace(*objects)
+
+
+def cleanup_state_template(world: CleanupWorld, agent: str = "agent0",
+                           at: tuple[float, float, float] | None = None) -> OOState:
+    """Rooms, doors, the agent and every block of ``world``: the blocks in their cells, the agent in the cell of
+    ``at`` (x, y, yaw in W) when given, else in a free room cell (positions the projection replaces)."""
+    cells = [c for c in world.layout.region_at if world.layout.region_at[c] in world.layout.rooms]
+    objects = []
+    for block in world.blocks:
+        cell = cell_of_point(world, block.x, block.y) or cells[0]
+        objects.append(ObjectSpec(block.name, cell[0], cell[1], block.shape, block.colour))
+    taken = {(o.x, o.y) for o in objects}
+    agent_cell = (cell_of_point(world, at[0], at[1]) if at is not None else None) or next(c for c in cells if c not in taken)
+    heading = bearing_of(at[2]) if at is not None else EAST
+    placed = CleanupConfig(rooms=world.room_specs(), doors=world.door_specs(), objects=tuple(objects),
+                           agent=AgentSpec(agent_cell[0], agent_cell[1], heading, agent), move_noise=0.0)
+    return CleanupLayout(placed).initial_state()

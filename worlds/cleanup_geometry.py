@@ -17,8 +17,8 @@ from typing import Iterator
 import numpy as np
 
 from ..planning.motion.occupancy import Footprint, OccupancyMap, Rectangle, merge_spans
+from .world import PlanarWorld
 
-CORRIDOR = "corridor"
 """The one region of a corridor world (its free floor)."""
 
 
@@ -51,7 +51,7 @@ def _cut(intervals: list[tuple[float, float]], gap: tuple[float, float]) -> list
     return out
 
 
-def wall_segments(world: "World") -> list[WallSegment]:
+def wall_segments(world: PlanarWorld) -> list[WallSegment]:
     """Every wall of the layout once, doorway gaps removed."""
     c = world.cell_size
     lines: dict[tuple[bool, float], list[tuple[float, float]]] = defaultdict(list)
@@ -71,13 +71,7 @@ def wall_segments(world: "World") -> list[WallSegment]:
     return segments
 
 
-def wall_rectangles(world: "World") -> list[Rectangle]:
-    if world.corridor_map is not None:
-        return world.corridor_map.wall_rectangles()
-    return [s.rectangle(world.wall_thickness) for s in wall_segments(world)]
-
-
-def room_wall_visuals(world: "World") -> Iterator[tuple[str, str, Rectangle]]:
+def room_wall_visuals(world: PlanarWorld) -> Iterator[tuple[str, str, Rectangle]]:
     """(room, colour, rectangle) facings: each room's walls painted its colour on the inside."""
     t, c = world.wall_thickness, world.cell_size
     segments = wall_segments(world)
@@ -96,16 +90,14 @@ def room_wall_visuals(world: "World") -> Iterator[tuple[str, str, Rectangle]]:
                     yield r.name, r.colour, Rectangle(seg.line + inward, (a + b) / 2, 0.0, t / 4 + 0.002, (b - a) / 2)
 
 
-def occupancy_map(world: "World", resolution: float = 0.01) -> OccupancyMap:
+def occupancy_map(world: PlanarWorld, resolution: float = 0.01) -> OccupancyMap:
     """The walls as an occupancy map with a distance field, for motion planning."""
-    return OccupancyMap.from_rectangles(world.bounds, wall_rectangles(world), resolution=resolution)
+    return OccupancyMap.from_rectangles(world.bounds, world.wall_rectangles(), resolution=resolution)
 
 
-def region_of_point(world: "World", x: float, y: float) -> str | None:
+def region_of_point(world: PlanarWorld, x: float, y: float) -> str | None:
     """The doorway or room containing (x, y) in W, or None (inside a wall or outside the map); in a corridor
-    world, ``CORRIDOR`` anywhere on its free floor."""
-    if world.corridor_map is not None:
-        return CORRIDOR if bool(world.corridor_map.is_free(x, y)) else None
+    use ``world.region_of``, which every kind of world answers."""
     c, h = world.cell_size, world.wall_thickness / 2
     for d in world.doors:
         horizontal_wall = (d.x - 1, d.y) not in world.layout.region_at or (d.x + 1, d.y) not in world.layout.region_at
@@ -118,7 +110,7 @@ def region_of_point(world: "World", x: float, y: float) -> str | None:
     return None
 
 
-def cell_of_point(world: "World", x: float, y: float) -> tuple[int, int] | None:
+def cell_of_point(world: PlanarWorld, x: float, y: float) -> tuple[int, int] | None:
     """The grid cell of (x, y): the door cell in a doorway, else the nearest interior cell of its room."""
     region = region_of_point(world, x, y)
     if region is None:
@@ -130,7 +122,7 @@ def cell_of_point(world: "World", x: float, y: float) -> tuple[int, int] | None:
     return (int(np.clip(round(x / c), r.left + 1, r.right - 1)), int(np.clip(round(y / c), r.bottom + 1, r.top - 1)))
 
 
-def region_centre(world: "World", region: str) -> tuple[float, float]:
+def region_centre(world: PlanarWorld, region: str) -> tuple[float, float]:
     c = world.cell_size
     if region in world.layout.rooms:
         r = world.layout.rooms[region]
@@ -139,7 +131,7 @@ def region_centre(world: "World", region: str) -> tuple[float, float]:
     return (x * c, y * c)
 
 
-def door_crossing(world: "World", door: str, room: str) -> tuple[float, float, float]:
+def door_crossing(world: PlanarWorld, door: str, room: str) -> tuple[float, float, float]:
     """A point ``room``-side of ``door``, one cell in from its wall, and the yaw pointing into the room."""
     c = world.cell_size
     (dx, dy), = world.layout.region_cells[door]
@@ -149,7 +141,7 @@ def door_crossing(world: "World", door: str, room: str) -> tuple[float, float, f
     raise ValueError(f"door {door!r} does not open into {room!r}")
 
 
-def check_block_placement(world: "World", block: "Block") -> str | None:
+def check_block_placement(world: PlanarWorld, block) -> str | None:
     """Why ``block`` cannot stand where it is (inside a wall, outside every room), or None."""
     walls = occupancy_map(world, resolution=0.01)
     shape = Footprint(rectangles=(Rectangle(0.0, 0.0, 0.0, block.size / 2, block.size / 2),), circles=())
@@ -158,7 +150,7 @@ def check_block_placement(world: "World", block: "Block") -> str | None:
     return None
 
 
-def check_base_start(world: "World", footprint: Footprint, x: float, y: float, yaw: float, radius: float,
+def check_base_start(world: PlanarWorld, footprint: Footprint, x: float, y: float, yaw: float, radius: float,
                      margin: float = 0.0) -> str | None:
     """Why a mobile base with ``footprint`` (bounding radius ``radius``) cannot start at (x, y, yaw) with
     ``margin`` m to spare from the walls, or None."""
@@ -167,7 +159,7 @@ def check_base_start(world: "World", footprint: Footprint, x: float, y: float, y
         return f"robot at ({x}, {y}) is outside the map x {xmin:.2f}..{xmax:.2f}, y {ymin:.2f}..{ymax:.2f}"
     if not occupancy_map(world, resolution=0.01).is_free(footprint, (x, y, yaw), margin):
         return f"robot at ({x}, {y}, yaw {yaw:.2f}) overlaps a wall"
-    if region_of_point(world, x, y) is None:
+    if world.region_of(x, y) is None:
         return f"robot at ({x}, {y}) is outside every room"
     for block in world.blocks:
         if math.hypot(x - block.x, y - block.y) < radius + block.size * 0.71:

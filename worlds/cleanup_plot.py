@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .cleanup_geometry import wall_rectangles
 from .cleanup_scene import RGBA
 
 
@@ -24,7 +23,7 @@ def draw_episode(scenario, report, path: Path) -> None:
         rgba = [float(v) for v in RGBA.get(room.colour, "0.6 0.6 0.6 1").split()]
         ax.add_patch(plt.Rectangle((room.left * c, room.bottom * c), (room.right - room.left) * c,
                                    (room.top - room.bottom) * c, color=rgba[:3], alpha=0.15))
-    for rect in wall_rectangles(world):
+    for rect in world.wall_rectangles():
         ax.add_patch(plt.Rectangle((rect.cx - rect.half_length, rect.cy - rect.half_width),
                                    2 * rect.half_length, 2 * rect.half_width, color="0.35"))
     traj = report.trajectory

@@ -7,16 +7,11 @@ data so that the same code builds any room layout.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 
 from ..planning.motion.occupancy import Rectangle
-from .cleanup_geometry import room_wall_visuals, wall_rectangles
-
-if TYPE_CHECKING:
-    from .scenario import World
+from .world import PlanarWorld
 
 RGBA = {
     "red": "0.85 0.2 0.2 1", "green": "0.2 0.7 0.3 1", "blue": "0.2 0.35 0.9 1", "yellow": "0.95 0.85 0.2 1",
@@ -33,16 +28,16 @@ def _box(kind: str, name: str, rect: Rectangle, z: float, height: float, rgba: s
             f"{material}{extra}</{kind}>")
 
 
-def world_sdf(world: "World") -> str:
+def world_sdf(world: PlanarWorld) -> str:
     """The static world (walls, facings, floor) as SDF text."""
     h = world.wall_height
     friction = ("<drake:proximity_properties><drake:mu_dynamic>0.3</drake:mu_dynamic>"
                 "<drake:mu_static>0.3</drake:mu_static></drake:proximity_properties>")
     parts = []
-    for i, rect in enumerate(wall_rectangles(world)):
+    for i, rect in enumerate(world.wall_rectangles()):
         parts.append(_box("collision", f"wall{i}", rect, h / 2, h, extra=friction))
         parts.append(_box("visual", f"wall{i}", rect, h / 2, h, WALL_RGBA))
-    for i, (room, colour, rect) in enumerate(room_wall_visuals(world)):
+    for i, (room, colour, rect) in enumerate(world.wall_facings()):
         parts.append(_box("visual", f"{room}_facing{i}", rect, h / 2 + 0.001, h + 0.002, RGBA.get(colour, WALL_RGBA)))
     xmin, ymin, xmax, ymax = world.bounds
     floor = Rectangle((xmin + xmax) / 2, (ymin + ymax) / 2, 0.0, (xmax - xmin) / 2 + 0.1, (ymax - ymin) / 2 + 0.1)
@@ -60,7 +55,7 @@ def world_sdf(world: "World") -> str:
 """
 
 
-def add_world(plant: MultibodyPlant, world: "World"):
+def add_world(plant: MultibodyPlant, world: PlanarWorld):
     """Add the world's static world to ``plant``; returns its model instance."""
     instance, = Parser(plant).AddModelsFromString(world_sdf(world), "sdf")
     return instance

@@ -1,15 +1,17 @@
 """Scenarios as data: a world, a robot, its start and its task (the MIT manipulation course's ``Scenario``).
 
-A scenario names a world (:mod:`.world`, robot-independent) and a robot
-(:mod:`groundplan.robots`), the robot's start pose, the task (a goal or an
+A scenario names a world (:mod:`.kinds`: robot-independent, of the kind its
+file declares) and a robot (by its registry name, :mod:`groundplan.robots`), the robot's start pose, the task (a goal or an
 LTL formula, parsed at this edge into the typed task spec), the plant
 (Drake's ``MultibodyPlantConfig``), the planner's rate and modelled latency,
 the robot's LIDAR and the Figure 3.6 perturbation; a corridor scenario also
 writes down each behaviour's ground truth (``behaviours``: the region the
-robot must end in, dissertation ch. 7). Scenario files are YAML
-read by Drake's ``yaml_load_typed`` (unknown keys and wrong types refused),
-with our checks on top: the robot exists and fits the world, and its start
-is free. ``robot=`` swaps the robot; embedded scenarios live in
+robot must end in, dissertation ch. 7). Scenario files are YAML 1.2
+read by Drake's ``yaml_load_typed`` (:mod:`.files`: unknown keys and wrong
+types refused), with this layer's checks on top (values, budget, the task
+against the world); the robot's own checks (it exists, fits the world, its
+start is free) are the robot layer's, :func:`groundplan.robots.load_scenario`,
+since worlds/ never imports robots/. Embedded scenarios live in
 ``models/scenarios/`` and are addressed by name.
 """
 
@@ -23,15 +25,14 @@ from pathlib import Path
 import yaml
 from pydrake.multibody.plant import MultibodyPlantConfig
 
-from ..planning.domains import pick_place
+from ..planning.domains.cleanup_binding import BindingError, bind_goal
 from ..planning.domains.corridor import ALL_BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
-from .table import TabletopWorld, load_tabletop_world
-from .schema import check_budget
-from .cleanup import (MODELS, WORLDS, ScenarioError, World, immutable, load_world, positive, read_yaml,
-                    resolve_embedded)
+from .files import SCENARIOS, immutable, positive, read_yaml, resolve_embedded
+from .kinds import load_world
+from .schema import ScenarioError, check_budget
+from .world import World
 
-SCENARIOS = MODELS / "scenarios"
 DEFAULT_SCENARIO = "cleanup-3room"
 
 
@@ -51,7 +52,7 @@ class Start:
 
 @immutable
 @dataclass
-class Task:
+class ScenarioTask:
     """Exactly one of ``goal`` (a reward function, lifted or grounded) or ``ltl`` (prefix or infix)."""
 
     goal: str = ""
@@ -111,7 +112,7 @@ class Scenario:
     world: str = ""
     robot: str = "turtlebot"
     start: Start = field(default_factory=Start)
-    task: Task = field(default_factory=Task)
+    task: ScenarioTask = field(default_factory=ScenarioTask)
     plant: MultibodyPlantConfig = field(default_factory=lambda: MultibodyPlantConfig(time_step=0.004))
     planner_rate_hz: float = 10.0
     planning_latency_s: float = 0.1
@@ -123,12 +124,6 @@ class Scenario:
     def __post_init__(self) -> None:
         self.world_data: World | None = None
         self.source = ""
-
-    # -- convenience views -------------------------------------------------------------------------
-    @property
-    def cleanup(self) -> World:
-        """The loaded world (set by :func:`load_scenario`)."""
-        return self.world_data
 
     def task_spec(self) -> TaskSpec:
         """The scenario's task as a typed spec (parsed here, at the edge)."""
@@ -146,9 +141,10 @@ class Scenario:
         return copy
 
 
-def task_spec_of(task: Task, world: World, where: str) -> TaskSpec | None:
-    """The task's spec; None for a corridor world's scenario without one (its commands come from the CLI)."""
-    if not task.goal and not task.ltl and getattr(world, "corridor_map", None) is not None:
+def task_spec_of(task: ScenarioTask, world: World, where: str) -> TaskSpec | None:
+    """The task's spec; None for a scenario without one where the world needs none (a corridor world's
+    commands come from the command line)."""
+    if not task.goal and not task.ltl and not world.needs_task:
         return None
     if bool(task.goal) == bool(task.ltl):
         raise ScenarioError(f"{where}: give exactly one of goal or ltl")
@@ -156,38 +152,19 @@ def task_spec_of(task: Task, world: World, where: str) -> TaskSpec | None:
         if task.goal:
             return parse_goal(task.goal)
         semantics = "gltl" if task.gltl_mu is not None else "exact"
-        return parse_formula_spec(task.ltl, formula_propositions(world), semantics,
+        return parse_formula_spec(task.ltl, world.formula_propositions(), semantics,
                                   task.gltl_mu if task.gltl_mu is not None else 0.99)
     except (TaskSpecError, ValueError) as err:
         raise ScenarioError(f"{where}: {err}") from None
-
-
-def formula_propositions(world) -> tuple[str, ...] | None:
-    """The propositions formulas over ``world`` may use (declared, they win over operator letters): the
-    Cleanup World's room letters, the pick-and-place domain's propositions at a table."""
-    if isinstance(world, TabletopWorld):
-        return tuple(pick_place.propositions())
-    return tuple(world.labels) or None
-
-
-def load_any_world(name_or_path: str | Path):
-    """A Cleanup (or corridor) world, or a table-top world (a world file with a ``table`` section)."""
-    path = resolve_embedded(name_or_path, WORLDS, "world")
-    try:
-        top = yaml.safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
-        raise ScenarioError(f"cannot read world {path}: {err}") from None
-    if isinstance(top, dict) and "table" in top:
-        return load_tabletop_world(path)
-    return load_world(path)
 
 
 def embedded_scenarios() -> list[str]:
     return sorted(p.stem for p in SCENARIOS.glob("*.yaml"))
 
 
-def load_scenario(name_or_path: str | Path | None = None, robot: str | None = None) -> Scenario:
-    """An embedded scenario by name or a scenario YAML file; ``robot`` swaps its robot."""
+def read_scenario(name_or_path: str | Path | None = None, robot: str | None = None) -> Scenario:
+    """An embedded scenario by name or a scenario YAML file, its world loaded, checked at this layer;
+    ``robot`` swaps its robot (checked against it by :func:`groundplan.robots.load_scenario`)."""
     path = resolve_embedded(name_or_path or DEFAULT_SCENARIO, SCENARIOS, "scenario")
     scenario = read_yaml(path, Scenario, "scenario")
     scenario.source = str(path)
@@ -197,7 +174,7 @@ def load_scenario(name_or_path: str | Path | None = None, robot: str | None = No
     if not Path(world_ref).is_absolute() and (path.parent / world_ref).exists():
         world_ref = str(path.parent / world_ref)
     try:
-        scenario.world_data = load_any_world(world_ref)
+        scenario.world_data = load_world(world_ref)
     except ScenarioError as err:
         raise ScenarioError(f"{path}: world: {err}") from None
     if robot is not None:
@@ -207,7 +184,7 @@ def load_scenario(name_or_path: str | Path | None = None, robot: str | None = No
 
 
 def validate(scenario: Scenario) -> None:
-    """The scenario's own values, its robot (known, fits the world) and where the robot starts."""
+    """The scenario's own values, its budget, its behaviours and its task against its world."""
     where = scenario.source or scenario.name
     positive(where, planner_rate_hz=scenario.planner_rate_hz, max_sim_s=scenario.max_sim_s,
               **{"plant.time_step": scenario.plant.time_step})
@@ -217,19 +194,6 @@ def validate(scenario: Scenario) -> None:
         check_budget(scenario)
     except ScenarioError as err:
         raise ScenarioError(f"{where}: {err}") from None
-    from ..robots import robot_module
-
-    try:
-        module = robot_module(scenario.robot)
-    except KeyError as err:
-        raise ScenarioError(f"{where}: robot: {err.args[0]}") from None
-    problem = module.fits(scenario.world_data)
-    if problem:
-        raise ScenarioError(f"{where}: robot {scenario.robot!r} does not fit world "
-                            f"{scenario.world_data.name!r}: {problem}")
-    problem = module.check_start(scenario.world_data, scenario.start)
-    if problem:
-        raise ScenarioError(f"{where}: start: {problem}")
     for name, goal in scenario.behaviours.items():
         if name not in ALL_BEHAVIOURS:
             raise ScenarioError(f"{where}: behaviours: {name!r} is no behaviour (known: {', '.join(ALL_BEHAVIOURS)})")
@@ -238,10 +202,7 @@ def validate(scenario: Scenario) -> None:
                                 "is empty")
     spec = task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
     if isinstance(spec, GoalSpec):
-        from ..planning.domains.cleanup_binding import BindingError, bind_goal
-        from ..systems.state_projection import state_template
-
         try:
-            bind_goal(spec, state_template(scenario.world_data))
+            bind_goal(spec, scenario.world_data.state_template())
         except BindingError as err:
             raise ScenarioError(f"{where}: task: {err}") from None

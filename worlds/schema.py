@@ -1,12 +1,12 @@
 """The typed schema of scenario and world files: types, ranges and units, checked before anything is built.
 
-Scenario, world and table-top world files are read into dataclasses
-(:mod:`.scenario`, :mod:`.world`, :mod:`.tabletop_world`) by Drake's
-``yaml_load_typed``. Before that, :func:`check_types` walks the raw YAML
+Scenario and world files are read into dataclasses (:mod:`.scenario`; the
+world kinds :mod:`.cleanup`, :mod:`.corridor`, :mod:`.table`) by Drake's
+``yaml_load_typed`` (:mod:`.files`, YAML 1.2). Before that, :func:`check_types` walks the raw YAML
 against the dataclasses' field types and names the key path of the first
 value of the wrong type (``perturbation.after_push_s: expected a number,
-got 'soon'``; ``lidar.enabled: expected true or false, got 'maybe'``; a
-``1e308`` that YAML reads as text gets a hint). After it,
+got 'soon'``; ``lidar.enabled: expected true or false, got 'maybe'``).
+After it,
 :func:`check_ranges` holds every number to its range and unit
 (:data:`RANGES`), and :func:`check_budget` bounds the work a run can ask
 for, so no value in a file can hang a simulation or allocate terabytes
@@ -19,7 +19,6 @@ at most :data:`MAX_WORLD_M` across.
 import dataclasses
 import math
 import typing
-
 
 
 class ScenarioError(ValueError):
@@ -45,8 +44,9 @@ RANGES: dict[str, dict[str, tuple[float, float, str]]] = {
     "BehaviourGoal": {"x0": _XY, "y0": _XY, "x1": _XY, "y1": _XY, "yaw_deg": (-720.0, 720.0, "deg"),
                       "yaw_tol_deg": (0.0, 180.0, "deg"), "straight_m": (0.0, MAX_WORLD_M, "m"),
                       "turn_deg": (-720.0, 720.0, "deg")},
-    "World": {"cell_size": (0.05, 2.0, "m"), "wall_thickness": (0.001, 1.0, "m"), "wall_height": (0.01, 5.0, "m"),
-              "door_width": (0.05, 4.0, "m")},
+    "CleanupWorld": {"cell_size": (0.05, 2.0, "m"), "wall_thickness": (0.001, 1.0, "m"),
+                     "wall_height": (0.01, 5.0, "m"), "door_width": (0.05, 4.0, "m")},
+    "CorridorWorld": {"wall_thickness": (0.001, 1.0, "m"), "wall_height": (0.01, 5.0, "m")},
     "Room": {"left": _CELLS, "bottom": _CELLS, "right": _CELLS, "top": _CELLS},
     "Door": {"x": _CELLS, "y": _CELLS},
     "Corridor": {"x0": _XY, "y0": _XY, "x1": _XY, "y1": _XY},
@@ -84,14 +84,7 @@ def _describe(value) -> str:
 
 
 def _wrong(path: str, expected: str, value) -> ScenarioError:
-    hint = ""
-    if isinstance(value, str):
-        try:
-            float(value)
-            hint = " (YAML reads a number without a decimal point, such as 1e308, as text: write 1.0e+308)"
-        except ValueError:
-            pass
-    return ScenarioError(f"{path or 'the file'}: expected {expected}, got {_describe(value)}{hint}")
+    return ScenarioError(f"{path or 'the file'}: expected {expected}, got {_describe(value)}")
 
 
 def check_types(data, schema, path: str = "") -> None:

@@ -3,7 +3,7 @@
 The corpus's states (:mod:`groundplan.planning.domains.cleanup_json`;
 Williams et al., ICRA 2018) are grids: rooms of any rectangle, one-cell
 doors, blocks with a shape and a colour, an agent with a heading. This
-module lays such a state out in metres as a :class:`~.world.World` (cell
+module lays such a state out in metres as a :class:`~.cleanup.CleanupWorld` (cell
 ``(i, j)`` centred at ``(i, j) * cell_size`` in W, as every world is), puts
 the robot at the agent's cell facing its heading, and gives the scenario the
 embedded ``cleanup-3room`` scenario's robot, plant, sensors and rates, so a
@@ -17,8 +17,9 @@ from pathlib import Path
 
 from ..planning.domains.cleanup import AGENT, BLOCK, DOOR, ROOM
 from ..planning.domains.cleanup_json import StateFormatError, config_from_json
-from .scenario import Scenario, Start, Task, load_scenario
-from .cleanup import Block, Door, Room, ScenarioError, World, validate_world
+from .scenario import Scenario, ScenarioTask, Start, read_scenario
+from .cleanup import Block, CleanupWorld, Door, Room
+from .schema import ScenarioError
 
 BASE_SCENARIO = "cleanup-3room"
 YAW_DEG = {"east": 0.0, "north": 90.0, "west": 180.0, "south": -90.0}
@@ -46,7 +47,7 @@ def read_state(path: str | Path) -> dict:
     return data
 
 
-def world_from_state(data: dict, name: str, cell_size: float = 0.3429) -> World:
+def world_from_state(data: dict, name: str, cell_size: float = 0.3429) -> CleanupWorld:
     """The continuous world of a corpus state; blocks at their cells' centres, tags numbered from 1."""
     objects = data["objects"]
     rooms = [Room(n, o["colour"], o["left"], o["bottom"], o["right"], o["top"])
@@ -54,20 +55,21 @@ def world_from_state(data: dict, name: str, cell_size: float = 0.3429) -> World:
     doors = [Door(n, o["left"], o["bottom"]) for n, o in sorted(objects.items()) if o["class"] == DOOR]
     blocks = [Block(n, o["x"] * cell_size, o["y"] * cell_size, 0.0, 0.11, o["shape"], o["colour"], tag)
               for tag, (n, o) in enumerate(sorted((n, o) for n, o in objects.items() if o["class"] == BLOCK), 1)]
-    return World(name=name, cell_size=cell_size, rooms=rooms, doors=doors, blocks=blocks)
+    return CleanupWorld(name=name, cell_size=cell_size, rooms=rooms, doors=doors, blocks=blocks)
 
 
 def scenario_from_state(path: str | Path, robot: str | None = None) -> Scenario:
-    """The scenario of the state in ``path``: its world, the robot at the agent; :class:`ScenarioError` if bad."""
+    """The scenario of the state in ``path``: its world, the robot at the agent; :class:`ScenarioError` if bad.
+    The robot's own checks are :func:`groundplan.robots.check_robot`'s."""
     data = read_state(path)
-    base = load_scenario(BASE_SCENARIO, robot=robot)
+    base = read_scenario(BASE_SCENARIO, robot=robot)
     world = world_from_state(data, Path(path).stem, base.world_data.cell_size)
-    validate_world(world, str(path))
+    world.validate(str(path))
     agent = next(o for o in data["objects"].values() if o["class"] == AGENT)
     c = world.cell_size
     room = world.layout.region_at.get((agent["x"], agent["y"]))
     if room is None:
         raise ScenarioError(f"{path} line 1: the agent at ({agent['x']}, {agent['y']}) is outside every room")
-    task = Task(goal=f"agentInRegion agent0 {room}")
+    task = ScenarioTask(goal=f"agentInRegion agent0 {room}")
     return base.replace(name=Path(path).stem, world=str(path), world_data=world, task=task,
                         start=Start(agent["x"] * c, agent["y"] * c, YAW_DEG[agent["direction"]]))

@@ -2,7 +2,7 @@
 
 How the lead uses it::
 
-    world = load_tabletop_world("baxter-table")       # or a path to a YAML file
+    world = load_world("baxter-table")                # or a path to a YAML file (kind: table)
     world.table.z, world.bin, world.aside, world.reveal, world.block_size
     world.tag_colours[7]                              # "green": the tag id table
     world.camera.width, world.camera.fov_y_deg        # the wrist camera's intrinsics
@@ -16,7 +16,7 @@ where a person puts new blocks down one at a time; the blocks are cubes of
 base is welded at the origin facing +x and its left arm does the work, so
 the table, the bin and the areas are placed in the left arm's reach. All
 rectangles are axis-aligned in W: a centre (``x``, ``y``) and a ``length``
-along x and a ``width`` along y. World files are YAML read by Drake's
+along x and a ``width`` along y. World files (``kind: table``) are YAML 1.2 read by Drake's
 ``yaml_load_typed`` (unknown keys and wrong types refused), with geometric
 checks on top; embedded worlds live in ``models/worlds/``.
 """
@@ -26,12 +26,13 @@ import functools
 import math
 import typing
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
+from ..planning.domains import pick_place
 from .apriltag_textures import TAG36H11_CODES
-from .cleanup import WORLDS, ScenarioError, immutable, positive, read_yaml, resolve_embedded
+from .files import immutable, positive
+from .schema import ScenarioError
 
 BLOCK_CONTACTS = ("hydroelastic", "corners")
 
@@ -119,6 +120,10 @@ class WristCamera:
     depth_max: float = 2.0
 
 
+TABLE, BIN_AREA, ASIDE_AREA = "table", "bin", "aside"
+"""The regions of the table top a block can be in."""
+
+
 @immutable
 @dataclass
 class TabletopWorld:
@@ -129,6 +134,7 @@ class TabletopWorld:
     half the simulation cost; see :func:`~groundplan.worlds.table_scene.add_tagged_block`).
     """
 
+    kind: str = "table"
     name: str = ""
     table: Table = field(default_factory=Table)
     bin: Bin = field(default_factory=Bin)
@@ -153,13 +159,24 @@ class TabletopWorld:
     def rgb(self, colour: str) -> np.ndarray:
         return np.asarray(self.colours[colour], dtype=float)
 
+    needs_task = True
+    blocks_start_hidden = True
+    """Blocks wait out of sight until a person puts them down (the table's perturbation)."""
 
-def load_tabletop_world(name_or_path: str | Path) -> TabletopWorld:
-    """An embedded table-top world by name (``baxter-table``) or a world YAML file, validated."""
-    path = resolve_embedded(name_or_path, WORLDS, "world")
-    world = read_yaml(path, TabletopWorld, "table-top world")
-    validate_tabletop_world(world, str(path))
-    return world
+    def region_of(self, x: float, y: float) -> str | None:
+        """``bin``, ``aside``, ``table`` or None (off the table) for a point of the table top."""
+        if self.bin.footprint.contains(x, y):
+            return BIN_AREA
+        if self.aside.contains(x, y):
+            return ASIDE_AREA
+        return TABLE if self.table.top.contains(x, y) else None
+
+    def formula_propositions(self) -> tuple[str, ...]:
+        """The pick-and-place domain's propositions (dissertation 5.3.2)."""
+        return tuple(pick_place.propositions())
+
+    def validate(self, where: str) -> None:
+        validate_tabletop_world(self, where)
 
 
 def _disjoint(a: Area, b: Area) -> bool:

@@ -4,6 +4,7 @@
 # axis-aligned: centre (x, y) in W, length along x, width along y (m). Bin, aside
 # and reveal lie where the left arm reaches the table top-down, holding a block (x 0.55 to 0.78;
 # nearer the body the elbow meets the torso).
+kind: table
 name: baxter-table
 table: {x: 0.75, y: 0.2, z: 0.75, length: 0.6, width: 1.2, thickness: 0.04}
 bin: {x: 0.57, y: 0.6, length: 0.2, width: 0.2, wall_height: 0.08, wall_thickness: 0.01, floor_thickness: 0.01}

@@ -1,6 +1,7 @@
 # The 3-room Cleanup World of the RSS 2017 corpus (datasets/cleanup-rss2017),
 # 9 ft x 9 ft between the outer walls' centre lines (8 cells of 0.3429 m).
 # Grid extents are walls-inclusive cell coordinates; poses are metres in W.
+kind: cleanup
 name: cleanup-3room
 cell_size: 0.3429
 wall_thickness: 0.04

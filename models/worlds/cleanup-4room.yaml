@@ -1,6 +1,7 @@
 # The four-room Cleanup World of the LTL experiments (Gopalan et al., RSS 2018;
 # planning/domains/cleanup_4room.py): red and green below, blue and yellow above,
 # a door in each shared wall. Propositions R, C (green: G is an operator), B, Y.
+kind: cleanup
 name: cleanup-4room
 cell_size: 0.3429
 wall_thickness: 0.04

@@ -1,6 +1,7 @@
 # A corridor world (unseen map) for learned symbols (dissertation ch. 7): corridors 1.05 m wide;
 # side openings at the start, a crossing ahead and a dead end beyond it, a T behind the start.
 # Corridors are boxes of free floor (x0, y0, x1, y1 in W, m); walls line their union.
+kind: corridor
 name: corridor-unseen-1
 wall_thickness: 0.05
 wall_height: 0.4

@@ -1,7 +1,7 @@
 """Planning domains and their named scenarios, as ``--domain NAME`` names them.
 
 :data:`SCENARIOS` maps each registered name to the builder of its
-:class:`PlanningScenario`; :func:`load_scenario` also accepts
+:class:`PlanningScenario`; :func:`load_planning_scenario` also accepts
 ``module:function`` and ``path/to/file.py:function`` for a scenario defined
 outside the package (the CLI tests use a tiny grid world that way).
 """
@@ -63,7 +63,7 @@ def scenario(name: str, **options) -> PlanningScenario:
     return build(**options)
 
 
-def load_scenario(spec: str) -> PlanningScenario:
+def load_planning_scenario(spec: str) -> PlanningScenario:
     """Build the scenario ``spec`` names.
 
     ``spec`` is a registered name (see :data:`SCENARIOS`),

@@ -11,7 +11,7 @@ from groundplan.cli import app
 from groundplan.planning.task_spec import GoalSpec, parse_reward_function
 from groundplan.bench import real_commands as command_bench
 from groundplan.bench.real_commands import CommandRun, GroundedCommand, draw_commands, realisable, summarise
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 
 SCENARIO = load_scenario()
 

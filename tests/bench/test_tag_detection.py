@@ -3,9 +3,9 @@
 import pytest
 
 from groundplan.bench.tag_detection import accuracy_table, measure_detection_accuracy, scan_pose
-from groundplan.worlds.table import load_tabletop_world
+from groundplan.worlds.kinds import load_world
 
-WORLD = load_tabletop_world("baxter-table")
+WORLD = load_world("baxter-table")
 
 
 def test_a_few_placements_are_scored_and_reproducible():

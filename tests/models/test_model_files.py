@@ -11,7 +11,7 @@ from pydrake.systems.framework import DiagramBuilder
 from groundplan.models import PACKAGE_XML
 from groundplan.robots.turtlebot import groundplan_parser
 from groundplan.worlds.cleanup_scene import world_sdf
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 
 MODELS = PACKAGE_XML.parent
 MODEL_FILES = sorted(p for p in MODELS.rglob("*") if p.suffix in (".sdf", ".urdf"))

@@ -18,7 +18,7 @@ import pytest
 from groundplan.planning.amdp import AMDPHierarchy, AMDPNode, Invocation, OnlineAMDPSolver
 from groundplan.planning.benchmark import Record, UnknownMethod, run_planning_benchmark
 from groundplan.planning.benchmark_summary import read_json, summarise, write_json
-from groundplan.planning.domains import UnknownDomain, load_scenario
+from groundplan.planning.domains import UnknownDomain, load_planning_scenario
 from groundplan.planning.execution import PolicyActor
 from groundplan.planning.mdp import Domain, PredicateTask, Problem
 from groundplan.planning.planners import BRTDP, ValueIteration
@@ -263,7 +263,7 @@ def test_workers_rebuild_the_scenario_by_name():
 
 def test_unknown_names():
     with pytest.raises(UnknownDomain, match="no-such-domain"):
-        load_scenario("no-such-domain")
+        load_planning_scenario("no-such-domain")
     with pytest.raises(UnknownMethod, match="astral"):
         run_planning_benchmark([grid_scenario()], methods=["astral"], trials=1, progress=False)
     with pytest.raises(ValueError, match="by name"):

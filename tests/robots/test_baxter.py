@@ -11,7 +11,7 @@ from groundplan.robots.baxter_arm import HOME, ArmPlanner, BlockObstacle, straig
 from groundplan.robots.baxter_model import (ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, actuated_joint_order,
                                             add_baxter, filter_self_collisions)
 from groundplan.worlds.table_scene import add_tabletop, add_world_blocks, block_pose, place_block
-from groundplan.worlds.table import load_tabletop_world
+from groundplan.worlds.kinds import load_world
 
 X_WBASE = RigidTransform([0.0, 0.0, 0.93])
 
@@ -23,7 +23,7 @@ def scene(plant, world):
 
 @pytest.fixture(scope="module")
 def world():
-    return load_tabletop_world("baxter-table")
+    return load_world("baxter-table")
 
 
 @pytest.fixture(scope="module")

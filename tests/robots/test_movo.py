@@ -13,7 +13,7 @@ from groundplan.robots import robot_module
 from groundplan.robots.movo_model import ARM_JOINTS, SIDES, TUCKED
 from groundplan.robots.movo_module import LIDAR_FORWARD, LIDAR_HEIGHT, MOVO_FOOTPRINT
 from groundplan.systems.lidar_localisation import ScanMatcher
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 from groundplan.systems.station import build_station
 
 

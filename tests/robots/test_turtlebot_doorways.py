@@ -18,9 +18,9 @@ from groundplan.robots.skills import Observation
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.robots.turtlebot_module import turtlebot_skill_table
 from groundplan.robots.turtlebot_skills import block_obstacles
-from groundplan.worlds.cleanup_geometry import door_crossing, occupancy_map, region_centre, region_of_point
+from groundplan.worlds.cleanup_geometry import door_crossing, occupancy_map, region_centre
 from groundplan.bench.episode import run_episode
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 
 
 def _entering_room1(block_ahead_cells: float | None):
@@ -41,7 +41,7 @@ def _entering_room1(block_ahead_cells: float | None):
 
 def test_entering_a_room_has_a_free_goal_beside_a_block_pushed_in_through_its_door():
     world, free_goals = _entering_room1(0.8)  # where a push through the doorway leaves the block
-    assert free_goals and all(region_of_point(world, g[0], g[1]) == "room1" for g in free_goals)
+    assert free_goals and all(world.region_of(g[0], g[1]) == "room1" for g in free_goals)
 
 
 def test_with_the_way_in_clear_the_goals_are_straight_in():

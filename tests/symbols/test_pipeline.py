@@ -12,7 +12,7 @@ from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.symbols.model import load_symbol_model, save_symbol_model
 from groundplan.symbols.pipeline import report_f1
 from groundplan.symbols.planning import NoSymbolTarget, plan_sequence, symbol_regions
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 
 
 def test_skills_symbols_and_sequences_match_the_demonstrated_structure(tiny_model):

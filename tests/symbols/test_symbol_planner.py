@@ -8,7 +8,7 @@ from groundplan.planning.domains.corridor import DRIVE_TO_POSE
 from groundplan.planning.oomdp import ObjectInstance, OOState
 from groundplan.planning.task_spec import SymbolSequenceSpec
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 from groundplan.symbols.symbol_planner import SymbolPlanner
 
 

@@ -19,12 +19,11 @@ from groundplan.bench.episode import random_starts, run_episode
 from groundplan.bench.formulas import (globally_forbidden, region_trace, trace_satisfies,
                                               trajectory_violations)
 from groundplan.planning.spec_planners.region_formula import formula_planner
-from groundplan.worlds.scenario import load_scenario
-from groundplan.systems.state_projection import state_template
+from groundplan.robots import load_scenario
 
 SCENARIO = load_scenario("cleanup-4room")
 WORLD = SCENARIO.world_data
-TEMPLATE = state_template(WORLD, "agent0")
+TEMPLATE = WORLD.state_template("agent0")
 RED = "room_red"
 
 

@@ -38,7 +38,7 @@ COLOURS = {"blue": BLUE, "red": RED, "green": GREEN, "yellow": YELLOW}
 def station_meshcat():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from groundplan.worlds.scenario import load_scenario
+    from groundplan.robots import load_scenario
     from groundplan.systems.station import build_station
 
     meshcat = Meshcat(MeshcatParams(host="127.0.0.1"))

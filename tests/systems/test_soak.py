@@ -2,7 +2,7 @@
 
 import pytest
 
-from groundplan.worlds.scenario import load_scenario
+from groundplan.robots import load_scenario
 from groundplan.bench.soak import random_goal, run_soak
 
 

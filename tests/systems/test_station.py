@@ -11,7 +11,8 @@ from groundplan.planning.motion.se2 import wrap_angle
 from groundplan.planning.task_spec import parse_formula_spec, parse_goal
 from groundplan.robots.turtlebot import body_pose_2d
 from groundplan.bench.episode import random_starts, run_episode
-from groundplan.worlds.scenario import Start, load_scenario
+from groundplan.robots import load_scenario
+from groundplan.worlds.scenario import Start
 from groundplan.systems.station import build_station
 
 SCENARIO = load_scenario()

@@ -30,7 +30,7 @@ MIN_PIXELS = {"table": 20000, "red": 15, "blue": 15}
 def table_meshcat():
     from pydrake.geometry import Meshcat, MeshcatParams
 
-    from groundplan.worlds.scenario import load_scenario
+    from groundplan.robots import load_scenario
     from groundplan.systems.station import build_station
     from groundplan.worlds.table_scene import place_block
 

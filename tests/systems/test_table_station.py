@@ -21,7 +21,7 @@ from groundplan.robots.skills import Observation, SkillStatus
 from groundplan.planning.spec_planners.pick_place import PickPlaceFormulaPlanner
 from groundplan.planning.domains.pick_place import TabletopState
 from groundplan.systems.tabletop_projection import TabletopProjection
-from groundplan.worlds.table import load_tabletop_world
+from groundplan.worlds.kinds import load_world
 from groundplan.systems.wrist_perception import BlockObservation
 
 PROPS = tuple(pick_place.propositions())
@@ -30,7 +30,7 @@ ORDER = [FINGER_JOINTS[1], FINGER_JOINTS[0], *ARM_JOINTS]
 
 @pytest.fixture(scope="module")
 def world():
-    return load_tabletop_world("baxter-table")
+    return load_world("baxter-table")
 
 
 def test_the_driver_latches_valid_commands_holds_on_zero_and_keeps_the_last_scan_request():

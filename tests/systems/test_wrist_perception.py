@@ -23,10 +23,10 @@ from groundplan.worlds.table_scene import (
     park_block,
     place_block,
 )
-from groundplan.worlds.table import load_tabletop_world
+from groundplan.worlds.kinds import load_world
 from groundplan.systems.wrist_perception import BlockObservation, WristPerception
 
-WORLD = load_tabletop_world("baxter-table")
+WORLD = load_world("baxter-table")
 R = WORLD.reveal
 # The wrist frame B sits 0.45 m above the reveal area's centre, turned a quarter turn about z; the camera C
 # hangs 5 cm below it looking down, so C's image right is W's +y: X_WC = X_WF X_FB(slide) X_BC.

@@ -5,9 +5,11 @@ import math
 import pytest
 
 from groundplan.planning.task_spec import FormulaSpec, GoalSpec
-from groundplan.worlds.cleanup_geometry import cell_of_point, region_of_point, wall_segments
-from groundplan.worlds.scenario import SCENARIOS, embedded_scenarios, load_scenario
-from groundplan.worlds.cleanup import WORLDS, ScenarioError
+from groundplan.worlds.cleanup_geometry import cell_of_point, wall_segments
+from groundplan.robots import load_scenario
+from groundplan.worlds.scenario import SCENARIOS, embedded_scenarios
+from groundplan.worlds.files import WORLDS
+from groundplan.worlds.schema import ScenarioError
 
 DEFAULT = load_scenario()
 WORLD = DEFAULT.world_data
@@ -28,10 +30,10 @@ def _scenario_with_world(tmp_path, world_text: str, scenario_text: str | None = 
 def test_default_is_the_rss2017_three_room_world_of_nine_feet():
     assert math.isclose(8 * WORLD.cell_size, 9 * 0.3048, rel_tol=1e-3)
     assert {r.colour for r in WORLD.rooms} == {"red", "green", "blue"}
-    assert region_of_point(WORLD, DEFAULT.start.x, DEFAULT.start.y) == "room2"
+    assert WORLD.region_of(DEFAULT.start.x, DEFAULT.start.y) == "room2"
     block = WORLD.block("block0")
     assert cell_of_point(WORLD, block.x, block.y) == (3, 2)
-    assert region_of_point(WORLD, 6 * WORLD.cell_size, 4 * WORLD.cell_size) == "door0"
+    assert WORLD.region_of(6 * WORLD.cell_size, 4 * WORLD.cell_size) == "door0"
     assert isinstance(DEFAULT.task_spec(), GoalSpec) and DEFAULT.robot == "turtlebot"
 
 

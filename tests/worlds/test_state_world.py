@@ -10,7 +10,7 @@ from groundplan.datasets import ICRA2018_CORPUS
 from groundplan.planning.task_spec import parse_logical_spec
 from groundplan.bench.episode import run_episode
 from groundplan.worlds.state_world import scenario_from_state
-from groundplan.worlds.cleanup import ScenarioError
+from groundplan.worlds.schema import ScenarioError
 
 PRE = json.loads(ICRA2018_CORPUS.read_text().splitlines()[0])["demos"][0]["pre"]
 

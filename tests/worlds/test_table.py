@@ -5,11 +5,13 @@ import math
 import numpy as np
 import pytest
 
-from groundplan.worlds.table import load_tabletop_world, sample_free_spot
-from groundplan.worlds.cleanup import WORLDS, ScenarioError
+from groundplan.worlds.kinds import load_world
+from groundplan.worlds.table import sample_free_spot
+from groundplan.worlds.files import WORLDS
+from groundplan.worlds.schema import ScenarioError
 
 TEXT = (WORLDS / "baxter-table.yaml").read_text()
-WORLD = load_tabletop_world("baxter-table")
+WORLD = load_world("baxter-table")
 OFF_TABLE = f"{{x: {WORLD.table.x + WORLD.table.length}, y: {WORLD.table.y}, length: 0.1, width: 0.1}}"
 ON_BIN = f"{{x: {WORLD.bin.x}, y: {WORLD.bin.y}, length: 0.1, width: 0.1}}"
 
@@ -17,7 +19,7 @@ ON_BIN = f"{{x: {WORLD.bin.x}, y: {WORLD.bin.y}, length: 0.1, width: 0.1}}"
 def _load(tmp_path, text: str):
     path = tmp_path / "table.yaml"
     path.write_text(text)
-    return load_tabletop_world(path)
+    return load_world(path)
 
 
 def test_embedded_world_has_four_colours_and_a_tag_per_block():
@@ -54,7 +56,7 @@ def test_bad_world_files_name_the_file_and_the_key(tmp_path, key, line, message)
 
 def test_an_unknown_world_name_lists_the_known_ones():
     with pytest.raises(ScenarioError, match="baxter-table"):
-        load_tabletop_world("no-such-table")
+        load_world("no-such-table")
 
 
 def test_free_spots_stay_in_the_area_and_apart():

@@ -22,9 +22,9 @@ from groundplan.worlds.table_scene import (
     set_block_pose,
     world_blocks,
 )
-from groundplan.worlds.table import load_tabletop_world
+from groundplan.worlds.kinds import load_world
 
-WORLD = load_tabletop_world("baxter-table")
+WORLD = load_world("baxter-table")
 
 
 def _simulator(approximation: str = "sap", contact: str = "hydroelastic"):

@@ -54,7 +54,9 @@ def test_the_drake_lidar_sees_what_the_ray_caster_casts():
     segments the slabs are built from) agree to within the sensor's noise at the same pose."""
     from pydrake.systems.analysis import Simulator
 
-    from groundplan.worlds.scenario import Start, load_scenario
+    from groundplan.robots import load_scenario
+
+    from groundplan.worlds.scenario import Start
     from groundplan.systems.station import build_station
 
     scenario = load_scenario("corridor-unseen-2")
