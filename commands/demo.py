@@ -20,27 +20,30 @@ SCENARIO_HELP = ("An embedded scenario by name (cleanup-3room, cleanup-4room, ba
                  "scenario YAML file.")
 ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter, movo); a robot that does not fit the world is refused. "
               "Without --scenario, the robot's own scenario (baxter: baxter-table, movo: corridor-unseen-1).")
-ROBOT_SCENARIOS = {"baxter": "baxter-table", "movo": "corridor-unseen-1"}
-"""The scenario ``--robot NAME`` runs in when no ``--scenario`` is given (else the default Cleanup World)."""
-TABLE_COMMAND = "put all the blocks except the red ones in the bin"
-"""Baxter's default command (dissertation 5.3.2), grounded by the pick-and-place seq2seq translator."""
-CORRIDOR_COMMANDS = {"movo": "go straight and then turn right"}
-"""A robot's default command in a corridor world (one of its behaviours, dissertation ch. 7), grounded by its
-default symbol model (:mod:`groundplan.symbols.default_model`) unless --model names another."""
-
-
 def default_symbol_model(robot: str) -> Path:
     """``robot``'s default symbol model file, recorded and trained once (a progress line) and cached."""
-    from ..symbols.default_model import DEFAULT_DEMOS, default_model_path, ensure_default_symbol_model
-    from .symbols import TRAINING_WORLDS, corridor_scenarios, record_set
+    from ..symbols.default_model import default_model_path, ensure_default_symbol_model
+    from .symbols import TRAINING_WORLDS, corridor_scenarios, record_set, robot_or_exit
 
+    profile = robot_or_exit(robot)
     if not default_model_path(robot).exists():
-        console.print(f"training the {robot}'s default symbol model once ({DEFAULT_DEMOS.get(robot)} recorded "
+        console.print(f"training the {robot}'s default symbol model once ({profile.default_demonstrations} recorded "
                       "demonstrations; under a minute) ...")
     scenarios = corridor_scenarios(TRAINING_WORLDS, robot)
     with console.status("training") as status:
         return ensure_default_symbol_model(
-            robot, lambda folder, count: record_set(scenarios, 0, folder, 0, count=count, robot=robot), status.update)
+            profile, lambda folder, count: record_set(scenarios, 0, folder, 0, count=count, robot=robot),
+            status.update)
+
+
+def robot_module_or_exit(name: str):
+    """The robot module called ``name``; an unknown one exits 2 naming the known robots."""
+    from ..robots import robot_module
+
+    try:
+        return robot_module(name)
+    except KeyError as err:
+        fail(f"--robot: {err.args[0]}", 2)
 
 
 def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "Scenario":
@@ -74,9 +77,9 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
              + ("a corridor world has no rooms or objects to name; use --grounder symbols --model MODEL" if corridor
                 else "learned symbols are for corridor worlds; choose a corridor scenario or another grounder"), 2)
     if grounder.kind == "symbols":
-        from ..symbols.robots import DEMO_ROBOTS
+        from ..robots import robot_module
 
-        profile = DEMO_ROBOTS.get(scenario.robot)
+        profile = robot_module(scenario.robot).symbol_profile
         if profile is not None and grounder.model.scanner != profile.scanner:
             fail(f"--model {model}: its symbols were learned from another robot's scans than the {scenario.robot}'s", 2)
     world_state = None if table else scenario.world_data.state_template()
@@ -176,17 +179,18 @@ def demo(
     from ..bench.episode import random_starts, run_episode
     from ..worlds.cleanup_plot import draw_episode
 
-    if scenario_name is None and robot in ROBOT_SCENARIOS:
-        scenario_name = ROBOT_SCENARIOS[robot]
+    if scenario_name is None and robot is not None:
+        scenario_name = robot_module_or_exit(robot).demo.scenario
     scenario = load_scenario_or_exit(scenario_name, robot)
+    defaults = robot_module_or_exit(scenario.robot).demo
     if scenario.world_data.kind == "table":
         if not (goal or ltl or command):
-            command, grounder = [TABLE_COMMAND], grounder or "seq2seq"
+            command, grounder = [defaults.command], grounder or defaults.grounder
         specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
         run_table_demo(scenario, specs[0], seed or 0, blocks, headless, realtime, meshcat_host, out, replay)
         return
     if scenario.world_data.kind == "corridor" and not (goal or ltl):
-        command = command or ([CORRIDOR_COMMANDS[scenario.robot]] if scenario.robot in CORRIDOR_COMMANDS else [])
+        command = command or ([defaults.command] if defaults.command else [])
         if command and model is None and grounder in (None, "symbols"):
             grounder, model = "symbols", default_symbol_model(scenario.robot)
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)

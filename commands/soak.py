@@ -42,9 +42,9 @@ def bench_soak(
     from ..bench.soak import SoakReport, resident_mb, run_soak
 
     scenario = load_scenario_or_exit(scenario_name)
-    if scenario.robot != "turtlebot" or not getattr(scenario.world_data, "rooms", None):
-        fail(f"--scenario {scenario_name}: bench soak drives the Turtlebot among a Cleanup world's rooms; this is "
-             f"the {scenario.robot} in a world without rooms", 2)
+    if scenario.world_data.kind != "cleanup":
+        fail(f"--scenario {scenario_name}: bench soak gives goals among a Cleanup World's rooms and blocks; this is "
+             f"a {scenario.world_data.kind} world", 2)
     sim_s = sim_hours * 3600.0
     report = SoakReport()
     columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} sim s"),

@@ -71,9 +71,7 @@ def record_set(scenarios, per_behaviour: int, out: Path, seed: int, count: Optio
     from ..symbols.demos import save_demo
     from ..symbols.language import InstructionGenerator
     from ..symbols.recorder import Route, record_demo
-    from ..symbols.robots import demo_robot
-
-    profile = demo_robot(robot)
+    profile = robot_or_exit(robot)
     behaviours = profile.behaviours
     rng = np.random.default_rng(seed)
     generator = InstructionGenerator(seed=seed)
@@ -97,7 +95,6 @@ def load_demos_or_exit(folder: Path, profile=None):
     """The demonstrations in ``folder``; with a robot ``profile``, also refused (exit 2) unless they are its
     scanner's width and rate and its demonstrator's twist rate (another robot's demonstrations train nonsense)."""
     from ..symbols.demos import RATE_TOLERANCE, DemoError, load_demos
-    from ..symbols.robots import DEMO_ROBOTS
 
     try:
         demos = load_demos(folder)
@@ -114,7 +111,7 @@ def load_demos_or_exit(folder: Path, profile=None):
                     and abs(twist_hz - twist) <= RATE_TOLERANCE * twist)
 
         if not fits(profile):
-            other = [r.name for r in DEMO_ROBOTS.values() if fits(r)]
+            other = [r.name for r in symbol_robots().values() if fits(r)]
             fail(f"{folder}: scans {width} wide at {scan_hz:.1f} Hz and twists at {twist_hz:.1f} Hz, but the {profile.name}'s "
                  f"scanner gives {profile.scanner.rays} at {profile.scanner.rate_hz:.1f} Hz and its twists come at "
                  f"{profile.expert.control_hz:.1f} Hz" + (f" (these fit --robot {other[0]})" if other else ""), 2)
@@ -170,14 +167,22 @@ def record_demos(
         console.print(f"wrote test-phrasing commands to {commands_out}")
 
 
-def robot_or_exit(name: str):
-    """The symbol pipeline's description of robot ``name`` (:mod:`groundplan.symbols.robots`); unknown: exit 2."""
+def symbol_robots() -> dict:
+    """The symbol pipeline's description (:mod:`groundplan.symbols.robots`) of every robot that learns symbols,
+    read from its robot module's profile."""
+    from ..robots import ROBOTS, robot_module
     from ..symbols.robots import demo_robot
 
-    try:
-        return demo_robot(name)
-    except KeyError as err:
-        fail(f"--robot: {err.args[0]}", 2)
+    modules = {name: robot_module(name) for name in ROBOTS}
+    return {name: demo_robot(name, m.symbol_profile) for name, m in modules.items() if m.symbol_profile is not None}
+
+
+def robot_or_exit(name: str):
+    """The symbol pipeline's description of robot ``name``; unknown, or a robot that learns no symbols: exit 2."""
+    robots = symbol_robots()
+    if name not in robots:
+        fail(f"--robot: no symbol-learning robot {name!r} (known: {', '.join(robots)})", 2)
+    return robots[name]
 
 
 def write_commands(path: Path, per_behaviour: int, seed: int, behaviours: Optional[tuple] = None) -> Path:

@@ -28,7 +28,7 @@ from .options import (address_option, backend_option, check_sweep, output_dir_op
                       output_file_option, seed_option, workers_option)
 from .symbol_maps import MapsInterrupted, evaluate_on_maps
 from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
-                      progress_bar, record_set, robot_or_exit, start_of, write_commands, read_commands)
+                      progress_bar, record_set, robot_or_exit, start_of, symbol_robots, write_commands, read_commands)
 
 
 def eval_symbols(
@@ -65,9 +65,8 @@ def eval_symbols(
         fail(str(err), 2)
     profile = robot_or_exit(robot)
     if model.scanner != profile.scanner:
-        from ..symbols.robots import DEMO_ROBOTS
 
-        own = [name for name, r in DEMO_ROBOTS.items() if r.scanner == model.scanner]
+        own = [name for name, r in symbol_robots().items() if r.scanner == model.scanner]
         fail(f"{model_path}: its symbols were learned from another robot's scans than the {robot}'s"
              + (f" (the {own[0]}'s: --robot {own[0]})" if own else ""), 2)
     pairs = read_commands(commands)
@@ -119,9 +118,6 @@ def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
 DEFAULT_OUT = Path("out/symbols")
 MAX_SET = 5000
 """The most demonstrations bench symbols records for one set (the published sets are 26 and 150)."""
-PUBLISHED_SYMBOLS = {"turtlebot": 4, "movo": 5}
-"""How many symbols the dissertation's DBSCAN found (7.4)."""
-PUBLISHED_TRANSLATION = {"turtlebot": "52.8% +- 4.6 on 26", "movo": "75.7%"}
 
 
 def bench_symbols(
@@ -165,7 +161,7 @@ def bench_symbols(
 
     profile = robot_or_exit(robot)
     check_sweep(backend, address)
-    default_sizes = "26,150" if robot == "turtlebot" else str(profile.demonstrations)
+    default_sizes = ",".join(str(n) for n in sorted({profile.demonstrations, profile.default_demonstrations}))
     try:
         counts = [int(n) for n in (default_sizes if sizes is None else sizes).split(",")]
     except ValueError:
@@ -174,7 +170,7 @@ def bench_symbols(
         fail(f"--sizes {sizes!r}: a set holds at least --folds {folds} and at most {MAX_SET} demonstrations", 2)
     torch.set_num_threads(1)
     training, unseen = corridor_scenarios(TRAINING_WORLDS, robot), corridor_scenarios(UNSEEN_WORLDS, robot)
-    if out == DEFAULT_OUT and robot != "turtlebot":
+    if out == DEFAULT_OUT:
         out = out / robot
     commands_file = write_commands(out / "commands.tsv", 6, seed, profile.behaviours)
     pairs = read_commands(commands_file)
@@ -197,7 +193,7 @@ def bench_symbols(
             train_s = time.perf_counter() - t0
             save_symbol_model(model, out / f"model{n}.pt", str(folder))
             console.rule(f"{n} demonstrations")
-            entry = describe_training(demos, model, report, PUBLISHED_SYMBOLS.get(robot))
+            entry = describe_training(demos, model, report, profile.published.get("symbols"))
             entry.update({"record_s": record_s, "pipeline_s": train_s, "ruptures_f1": ruptures_f1(demos)})
             console.print("change-point baseline (ruptures, binary segmentation, L2): boundary F1 "
                           f"{entry['ruptures_f1']:.3f}")
@@ -208,7 +204,7 @@ def bench_symbols(
             entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
                           "cross_validation_s": time.perf_counter() - t0})
             console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published "
-                          f"{PUBLISHED_TRANSLATION.get(robot, '-')})")
+                          f"{profile.published.get('translation', '-')})")
             largest = n == max(counts)
             entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot,
                                                     workers, backend, address)
@@ -239,7 +235,7 @@ def bench_symbols(
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
     payload = {"robot": robot, "sizes": results, "kernels": kernels, "interrupted": False}
-    if robot != "turtlebot" and rate_seconds > 0:
+    if rate_seconds > 0:
         payload["rate_test"] = symbol_rate_test(unseen[0], model, pairs, rate_seconds, seed)
     if json_path is not None:
         write_json(json_path, payload, {"seed": seed})

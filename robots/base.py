@@ -13,11 +13,13 @@ the systems import the robots).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Mapping
 
 from pydrake.math import RigidTransform
 
+from ..planning.motion.occupancy import Footprint
+from ..planning.motion.raycast import ScanModel
 from ..worlds.scenario import Scenario, Start
 from ..worlds.world import World
 from .skills import SkillFactory, SkillTable
@@ -85,6 +87,35 @@ class LidarLocalisationMount:
     outline: tuple[float, float]
 
 
+@dataclass(frozen=True)
+class DemoDefaults:
+    """What ``groundplan demo --robot NAME`` runs when nothing else is given: the robot's scenario, and a
+    command with the grounder that reads it (None: the scenario's own task)."""
+
+    scenario: str
+    command: str | None = None
+    grounder: str | None = None
+
+
+@dataclass(frozen=True)
+class SymbolProfile:
+    """The robot's side of symbol learning (dissertation ch. 7), as data the symbol pipeline reads
+    (:func:`groundplan.symbols.robots.demo_robot`): the behaviours it demonstrates, its scripted demonstrator
+    (:class:`groundplan.symbols.recorder.ExpertConfig` fields), the scanner its symbols see, the symbol
+    features (:class:`groundplan.symbols.classifiers.SymbolConfig` fields), the shortest skill kept, its
+    published training set's size and the demonstrations its default model is trained on; ``published``
+    holds the paper's figures (symbols found, translation accuracy) the benchmark prints beside ours."""
+
+    behaviours: tuple[str, ...]
+    scanner: ScanModel
+    demonstrator: Mapping[str, Any] = field(default_factory=dict)
+    features: Mapping[str, Any] = field(default_factory=dict)
+    min_skill_s: float = 1.0
+    demonstrations: int = 26
+    default_demonstrations: int = 150
+    published: Mapping[str, Any] = field(default_factory=dict)
+
+
 class RobotModule(ABC):
     """One robot. Subclasses set ``name``, ``control_rate_hz``, ``command_size`` (a zero command holds the
     robot still) and ``tag``."""
@@ -95,6 +126,12 @@ class RobotModule(ABC):
     tag: TagMount
     hand: str | None = None
     """The body of the robot's working hand (a scripted person keeps clear of it), or None."""
+    footprint: Footprint | None = None
+    """A mobile base's outline for planning (None: the base is welded)."""
+    demo: DemoDefaults
+    """What ``groundplan demo`` runs with this robot."""
+    symbol_profile: SymbolProfile | None = None
+    """How the robot learns symbols from demonstrations (None: it does not)."""
 
     world_kinds: tuple[str, ...] = ()
     """The kinds of world (:attr:`groundplan.worlds.world.World.kind`) the robot works in."""

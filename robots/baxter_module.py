@@ -25,7 +25,7 @@ from pydrake.geometry import Role
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.systems.primitives import MatrixGain
 
-from .base import RobotModel, RobotModule, WristCameraMount
+from .base import DemoDefaults, RobotModel, RobotModule, WristCameraMount
 from .baxter_arm import HOME, X_WBASE, ArmPlanner, arm_planner_for, top_down
 from .baxter_model import ARM_JOINTS, CAMERA_BODY, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, add_baxter, filter_self_collisions
 from .baxter_skills import COMMAND_SIZE, PERIOD_S, TableGeometry, skill_factories
@@ -135,6 +135,7 @@ class BaxterModule(RobotModule):
         return self._geometry
 
     world_kinds = ("table",)
+    demo = DemoDefaults("baxter-table", "put all the blocks except the red ones in the bin", "seq2seq")
 
     def check_start(self, world, start, margin: float = 0.0) -> str | None:
         return None  # the base is welded; the arm starts at HOME

@@ -23,11 +23,12 @@ from pydrake.math import RigidTransform
 
 from ..planning.amdp import Invocation
 from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION, GRID_STEP
-from ..planning.domains.corridor import DRIVE_TO_POSE
+from ..planning.domains.corridor import BEHAVIOURS, DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
+from ..planning.motion.raycast import ScanModel
 from ..worlds.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
                                         region_of_point)
-from .base import LidarMount, RobotModel, RobotModule, TagMount
+from .base import DemoDefaults, LidarMount, RobotModel, RobotModule, SymbolProfile, TagMount
 from .skills import Observation, SkillTable
 from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
                         add_turtlebot, set_planar_pose)
@@ -166,6 +167,12 @@ class TurtlebotModule(RobotModule):
     lidar = LidarMount(body="base", height=LIDAR_HEIGHT)
     footprint = TURTLEBOT_FOOTPRINT
     world_kinds = ("cleanup", "corridor")
+    demo = DemoDefaults("cleanup-3room")
+    symbol_profile = SymbolProfile(BEHAVIOURS, ScanModel(), min_skill_s=1.0, demonstrations=26,
+                                   default_demonstrations=150,
+                                   published={"symbols": 4, "translation": "52.8% +- 4.6 on 26"})
+    """Dissertation 7.4: five behaviours, twist at 20 Hz, the 270-degree LIDAR at 30 Hz on the base's centre,
+    symbols learned on the whole scan in metres (DBSCAN eps 4 m), skills of at least 1 s."""
 
     def fits(self, world) -> str | None:
         problem = super().fits(world)

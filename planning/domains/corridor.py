@@ -28,11 +28,9 @@ from ..motion.se2 import wrap_angle
 BEHAVIOURS = ("turn_right", "turn_left", "corridor_end", "intersection_left", "intersection_right")
 """The Turtlebot's five demonstrated behaviours (dissertation 7.4): turn right or left on the spot, go straight
 to the end of the corridor, go straight and turn left or right at the intersection."""
-MOVO_BEHAVIOURS = ("intersection_left", "intersection_right", "inplace_left", "inplace_right", "intersection")
-"""The Movo's five (dissertation 7.4): straight then left or right at the intersection, a holonomic turn left or
-right in place, go to the intersection."""
-ALL_BEHAVIOURS = BEHAVIOURS + tuple(b for b in MOVO_BEHAVIOURS if b not in BEHAVIOURS)
-"""Every behaviour a corridor scenario may write down and a demonstration may be labelled with."""
+ALL_BEHAVIOURS = BEHAVIOURS + ("inplace_left", "inplace_right", "intersection")
+"""Every behaviour a corridor scenario may write down and a demonstration may be labelled with: the Turtlebot's
+five, a holonomic turn left or right in place and going to the intersection (the Movo's, dissertation 7.4)."""
 
 YAW = "yaw"
 """The agent's heading attribute in a corridor world's state (rad, W frame; ``x``/``y`` as in Cleanup)."""

@@ -11,14 +11,16 @@ from typer.testing import CliRunner
 
 from groundplan.cli import app
 from groundplan.commands.symbols import TRAINING_WORLDS, corridor_scenarios, record_set, start_of
-from groundplan.planning.domains.corridor import MOVO_BEHAVIOURS
 from groundplan.planning.motion.raycast import ScanModel
 from groundplan.symbols.classifiers import symbol_features
 from groundplan.symbols.demos import load_demos
 from groundplan.symbols.hmm import StickyHmmConfig
 from groundplan.symbols.pipeline import train_symbol_model
 from groundplan.symbols.recorder import Route, record_demo
-from groundplan.symbols.robots import MOVO, demo_robot
+from groundplan.robots.movo_module import MOVO_BEHAVIOURS, MovoModule
+from groundplan.symbols.robots import demo_robot
+
+MOVO = demo_robot("movo", MovoModule.symbol_profile)
 
 
 @pytest.fixture(scope="module")
@@ -91,9 +93,9 @@ def test_the_same_pipeline_learns_the_movos_five_behaviours(movo_model):
 
 def test_an_unknown_robot_exits_2(tmp_path):
     result = CliRunner().invoke(app, ["record-demos", "--robot", "r2d2", "--out", str(tmp_path / "d")])
-    assert result.exit_code == 2 and "r2d2" in result.output
-    with pytest.raises(KeyError, match="known: turtlebot, movo"):
-        demo_robot("r2d2")
+    assert result.exit_code == 2 and "r2d2" in result.output and "known: turtlebot, movo" in result.output
+    result = CliRunner().invoke(app, ["record-demos", "--robot", "baxter", "--out", str(tmp_path / "d")])
+    assert result.exit_code == 2 and "no symbol-learning robot 'baxter'" in result.output
 
 
 
