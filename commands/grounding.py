@@ -51,10 +51,11 @@ def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 
     error with exit code 2."""
     from ..grounding.default_models import GrounderError, grounder_for
     from ..grounding.model_file import ModelFileError
+    from ..symbols.grounder import ALL_READERS
 
     try:
         return grounder_for(kind, model, progress=True, threshold=threshold, expected_labels=expected_labels,
-                            recipe=recipe)
+                            recipe=recipe, readers=ALL_READERS)
     except (GrounderError, ModelFileError) as err:
         _fail(str(err), code=2)
 

@@ -32,7 +32,7 @@ import os
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Callable, Iterator, Sequence, Union
+from typing import Callable, Iterator, Mapping, Sequence, Union
 
 import torch
 
@@ -40,7 +40,7 @@ from ..cache import cache_root
 from ..datasets import ICRA2018_CORPUS, RSS2017_CORPUS
 from ..planning.domains import cleanup_4room
 from .dataset import load_multilevel_corpus
-from .grounders import CLASSIFIER, FILE_KINDS, GROUNDER_KINDS, PARSER, SEQ2SEQ, Grounder, load_grounder
+from .grounders import CLASSIFIER, GROUNDER_KINDS, PARSER, READERS, SEQ2SEQ, Grounder, Reader, load_grounder
 from .ltl_corpus_gen import GENERATORS
 from .model_file import FORMAT_VERSION, ModelFileError, classifier_payload
 from .prediction import LiftedExample
@@ -248,23 +248,25 @@ def default_grounder(kind: str, progress: bool = True, *, recipe: Recipe | None 
 
 def grounder_for(kind: str | None = None, model: str | Path | None = None, progress: bool = True, *,
                  threshold: float = DEFAULT_THRESHOLD, cache: Path | None = None,
-                 expected_labels: Sequence[tuple[int, str]] | None = None, recipe: Recipe | None = None) -> Grounder:
+                 expected_labels: Sequence[tuple[int, str]] | None = None, recipe: Recipe | None = None,
+                 readers: Mapping[str, tuple[str, Reader]] = READERS) -> Grounder:
     """The grounder the CLI's ``--grounder KIND`` / ``--model FILE`` name.
 
     A model file's kind is read from the file (``kind`` then only has to
     agree); without a file, ``kind`` (``classifier`` when None) picks its
     default grounder (``recipe`` another default of that kind, e.g. the
     seq2seq translator of the pick-and-place domain); ``expected_labels``
-    refuses a classifier file trained for other labels. Raises :class:`GrounderError` for an unknown kind, a
+    refuses a classifier file trained for other labels; ``readers`` the model-file kinds it reads. Raises :class:`GrounderError` for an unknown kind, a
     kind that disagrees with the file or has no default, and
     :class:`.model_file.ModelFileError` for a missing or bad file.
     """
     if kind is not None and kind not in GROUNDER_KINDS:
         raise GrounderError(f"unknown grounder {kind!r}; choose one of {', '.join(GROUNDER_KINDS)}")
-    if kind is not None and kind not in FILE_KINDS.values():
-        raise GrounderError(f"the {kind} grounder is not built yet; choose one of {', '.join(FILE_KINDS.values())}")
+    known = [grounder_kind for grounder_kind, _ in readers.values()]
+    if kind is not None and kind not in known:
+        raise GrounderError(f"the {kind} grounder is not built yet; choose one of {', '.join(known)}")
     if model is not None:
-        grounder = load_grounder(model, threshold, expected_labels)
+        grounder = load_grounder(model, threshold, expected_labels, readers)
         if kind is not None and kind != grounder.kind:
             raise GrounderError(f"--grounder {kind} but {model} holds a {grounder.kind} model")
         return grounder

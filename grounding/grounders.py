@@ -15,19 +15,21 @@ the planner consumes (design card, Key interfaces):
 - :class:`.parser.grounder.ParserGrounder`: the weakly supervised CCG
   parser (Williams et al., ICRA 2018; dissertation ch. 6) gives a
   :class:`LogicalGoalSpec`, its references resolved in ``world`` for display.
-- :class:`SymbolsGrounder`: learned symbols (dissertation ch. 7) give a
-  :class:`SymbolSequenceSpec` carrying its symbol model.
+- learned symbols (dissertation ch. 7, :class:`groundplan.symbols.grounder.SymbolsGrounder`)
+  give a :class:`SymbolSequenceSpec` carrying its symbol model.
 
-:func:`load_grounder` reads any grounding model file
-(:mod:`.model_file`, checked and loaded with ``torch.load(weights_only=True)``)
-and dispatches on its ``kind`` field.
+:func:`load_grounder` reads a grounding model file (:mod:`.model_file`,
+checked and loaded with ``torch.load(weights_only=True)``) and dispatches
+on its ``kind`` field to a reader in ``readers`` (:data:`READERS`, this
+package's kinds; :data:`groundplan.symbols.grounder.ALL_READERS` adds the
+symbol models, so grounding/ never imports symbols/).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol, Sequence
+from typing import Callable, Mapping, Protocol, Sequence
 
 from ..planning.oomdp import OOState
 from . import model_file
@@ -40,14 +42,10 @@ from .result import DEFAULT_THRESHOLD, FormulaGrounding, GoalGrounding, Groundin
 from .seq2seq import translator as seq2seq_translator
 from .seq2seq.end_to_end import ground_formula
 from .seq2seq.translator import LtlTranslator
-from ..symbols import model as symbol_model
 
 CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", parser_grounder.KIND, "symbols"
 GROUNDER_KINDS = (CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS)
 """Every ``--grounder`` kind of the CLI."""
-FILE_KINDS = {model_file.CLASSIFIER: CLASSIFIER, seq2seq_translator.KIND: SEQ2SEQ, symbol_model.KIND: SYMBOLS,
-              parser_model_file.KIND: PARSER}
-"""A model file's ``kind`` field -> the grounder kind that reads it."""
 
 
 class Grounder(Protocol):
@@ -83,41 +81,35 @@ class Seq2SeqGrounder:
         return ground_formula(self.translator, text, self.threshold)
 
 
-@dataclass
-class SymbolsGrounder:
-    """A learned symbol model (:mod:`groundplan.symbols.model`) as a grounder: instructions to symbol sequences."""
+Reader = Callable[[dict, "str | Path", float], Grounder]
+"""A model file's checked payload, its path (for errors) and the threshold -> its grounder."""
 
-    model: symbol_model.SymbolModel
-    threshold: float = DEFAULT_THRESHOLD
-    kind = SYMBOLS
+READERS: Mapping[str, tuple[str, Reader]] = {
+    model_file.CLASSIFIER: (CLASSIFIER, lambda p, path, t: ClassifierGrounder(classifier_from_payload(p, path), t)),
+    seq2seq_translator.KIND: (SEQ2SEQ, lambda p, path, t: Seq2SeqGrounder(LtlTranslator.from_payload(p, path), t)),
+    parser_model_file.KIND: (PARSER, lambda p, path, t: ParserGrounder(parser_model_file.parser_from_payload(p, path), t)),
+}
+"""A model file's ``kind`` field -> (the grounder kind it is, its reader), for this package's grounders."""
 
-    def ground(self, text: str, world: OOState | None = None) -> symbol_model.SymbolGrounding:
-        return self.model.ground(text, world, self.threshold)
 
-
-def grounder_from_payload(payload: dict, path: str | Path = "<model>",
-                          threshold: float = DEFAULT_THRESHOLD) -> Grounder:
+def grounder_from_payload(payload: dict, path: str | Path = "<model>", threshold: float = DEFAULT_THRESHOLD,
+                          readers: Mapping[str, tuple[str, Reader]] = READERS) -> Grounder:
     """The grounder for a checked model-file payload (:func:`.model_file.read_model_file`)."""
-    kind = FILE_KINDS.get(payload["kind"])
-    if kind == CLASSIFIER:
-        return ClassifierGrounder(classifier_from_payload(payload, path), threshold)
-    if kind == SEQ2SEQ:
-        return Seq2SeqGrounder(LtlTranslator.from_payload(payload, path), threshold)
-    if kind == SYMBOLS:
-        return SymbolsGrounder(symbol_model.SymbolModel.from_payload(payload, path), threshold)
-    if kind == PARSER:
-        return ParserGrounder(parser_model_file.parser_from_payload(payload, path), threshold)
-    raise ModelFileError(f"{path} holds a {payload['kind']!r} model; groundplan grounds with model files of kind "
-                         f"{', '.join(map(repr, FILE_KINDS))}")
+    entry = readers.get(payload["kind"])
+    if entry is None:
+        raise ModelFileError(f"{path} holds a {payload['kind']!r} model; groundplan grounds with model files of kind "
+                             f"{', '.join(map(repr, readers))}")
+    return entry[1](payload, path, threshold)
 
 
 def load_grounder(path: str | Path, threshold: float = DEFAULT_THRESHOLD,
-                  expected_labels: Sequence[tuple[int, str]] | None = None) -> Grounder:
+                  expected_labels: Sequence[tuple[int, str]] | None = None,
+                  readers: Mapping[str, tuple[str, Reader]] = READERS) -> Grounder:
     """The grounder a model file holds, of the kind the file records; a missing, foreign, unreadable or
     inconsistent file raises :class:`ModelFileError` naming it. ``expected_labels`` (a corpus's label
     space) refuses a classifier trained for other labels, as :func:`.model_file.load_classifier` does."""
     payload = read_model_file(path)
-    grounder = grounder_from_payload(payload, path, threshold)
+    grounder = grounder_from_payload(payload, path, threshold, readers)
     if expected_labels is not None and isinstance(grounder, ClassifierGrounder):
         check_labels(grounder.model, expected_labels, payload, path)
     return grounder

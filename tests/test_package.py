@@ -7,7 +7,6 @@ import graph is read from the source here, so the test needs nothing
 outside the repository.
 """
 
-import ast
 import json
 import subprocess
 import sys
@@ -15,6 +14,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 import groundplan
+from package_imports import ROOT, _imported, _modules
 
 
 def test_import_and_version():
@@ -30,38 +30,8 @@ def test_console_script_registered():
 
 # --------------------------------------------------------------------------- the design's import rules
 
-ROOT = Path(groundplan.__file__).resolve().parent
 #: The symbolic core: never imports ``pydrake.systems`` (DESIGN.md, "Layout"), so it tests fast and runs without a simulator.
 SYMBOLIC = ("planning", "grounding", "symbols")
-#: Folders under the repository root that are no part of the package's import graph.
-NOT_PACKAGE = ("tests", ".venv", "venv", "build", "out")
-
-
-def _modules(root: Path = ROOT) -> dict[str, Path]:
-    """Every module of the package, by dotted name, read from the source tree."""
-    modules = {}
-    for path in root.rglob("*.py"):
-        rel = path.relative_to(root)
-        if rel.parts[0] in NOT_PACKAGE or any(part.startswith(".") for part in rel.parts):
-            continue
-        name = ".".join(("groundplan", *rel.with_suffix("").parts))
-        modules[name.removesuffix(".__init__")] = path
-    return modules
-
-
-def _imported(module: str, path: Path) -> set[str]:
-    """The absolute names ``module`` imports, anywhere in its body (late imports inside functions too)."""
-    base = module.split(".") if path.name == "__init__.py" else module.split(".")[:-1]
-    names = set()
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
-        if isinstance(node, ast.Import):
-            names.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            prefix = base[: len(base) - node.level + 1] if node.level else []
-            source = ".".join(prefix + ([node.module] if node.module else []))
-            names.add(source)
-            names.update(f"{source}.{alias.name}" for alias in node.names)
-    return names
 
 
 def test_symbolic_core_never_imports_pydrake_systems_in_its_source():

@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from groundplan.grounding.grounders import load_grounder
+from groundplan.symbols.grounder import ALL_READERS
 from groundplan.grounding.model_file import ModelFileError
 from groundplan.planning.domains.corridor import BEHAVIOURS
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
@@ -29,7 +30,7 @@ def test_skills_symbols_and_sequences_match_the_demonstrated_structure(tiny_mode
 def test_model_file_round_trip_grounds_the_same(tiny_model, tmp_path):
     _, model, _ = tiny_model
     path = save_symbol_model(model, tmp_path / "symbols.pt")
-    grounder = load_grounder(path)
+    grounder = load_grounder(path, readers=ALL_READERS)
     assert grounder.kind == "symbols"
     text = "go straight and turn left at the intersection"
     assert grounder.ground(text).spec.symbols == model.ground(text).spec.symbols
