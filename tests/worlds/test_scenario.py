@@ -5,10 +5,10 @@ import math
 import pytest
 
 from groundplan.planning.task_spec import FormulaSpec, GoalSpec
-from groundplan.worlds.cleanup_geometry import cell_of_point, wall_segments
 from groundplan.robots import load_scenario
-from groundplan.worlds.scenario import SCENARIOS, embedded_scenarios
+from groundplan.worlds.cleanup_geometry import cell_of_point, wall_segments
 from groundplan.worlds.files import WORLDS
+from groundplan.worlds.scenario import SCENARIOS, embedded_scenarios
 from groundplan.worlds.schema import ScenarioError
 
 DEFAULT = load_scenario()
@@ -102,3 +102,30 @@ def test_non_positive_time_step_is_refused(tmp_path):
     text = (SCENARIOS / "cleanup-3room.yaml").read_text().replace("time_step: 0.004", "time_step: -1")
     with pytest.raises(ScenarioError, match=r"plant.time_step: -1.0 s is outside \[1e-05, 0.1\] s"):
         load_scenario(_write(tmp_path, "s.yaml", text))
+
+
+def test_a_world_file_declares_its_kind(tmp_path):
+    text = (WORLDS / "cleanup-3room.yaml").read_text()
+    with pytest.raises(ScenarioError, match=r"world\.yaml: no 'kind' key: a world file declares its kind, one of "
+                                            r"cleanup, corridor, table"):
+        load_scenario(_scenario_with_world(tmp_path, text.replace("kind: cleanup\n", "")))
+    with pytest.raises(ScenarioError, match=r"kind 'moon'"):
+        load_scenario(_scenario_with_world(tmp_path, text.replace("kind: cleanup", "kind: moon")))
+    with pytest.raises(ScenarioError, match=r"world\.yaml: cell_size: unknown key \(known: kind, name, table, bin"):
+        load_scenario(_scenario_with_world(tmp_path, text.replace("kind: cleanup", "kind: table")))
+
+
+def test_files_are_yaml_1_2(tmp_path):
+    """``1.0e9`` and ``1e2`` are numbers (YAML 1.1 read them as text), ``yes`` is text."""
+    base = (SCENARIOS / "cleanup-3room.yaml").read_text()
+    assert load_scenario(_write(tmp_path, "a.yaml", base.replace("max_sim_s: 300", "max_sim_s: 3e2"))).max_sim_s == 300
+    with pytest.raises(ScenarioError, match=r"start.x: 1000000000.0 m is outside"):
+        load_scenario(_write(tmp_path, "b.yaml", base.replace("start: {x: 2.06", "start: {x: 1.0e9")))
+    with pytest.raises(ScenarioError, match=r"lidar.enabled: expected true or false, got 'yes'"):
+        load_scenario(_write(tmp_path, "c.yaml", base.replace("enabled: true", "enabled: yes")))
+
+
+def test_robots_declare_the_world_kinds_they_fit():
+    with pytest.raises(ScenarioError, match=r"robot 'baxter' does not fit world 'cleanup-3room': it works in table "
+                                            r"worlds, and 'cleanup-3room' is a cleanup world"):
+        load_scenario("cleanup-3room", robot="baxter")
