@@ -424,8 +424,8 @@ def test_train_symbols_on_too_few_demonstrations_fails_cleanly(tmp_path):
     (["bench", "baxter", "--conditions", ""], "name at least one"),
     (["bench", "baxter", "--rate-seconds", "1e12"], "--rate-seconds"),
     (["bench", "baxter", "--tag-placements", "100000000"], "--tag-placements"),
-    (["bench", "soak", "--scenario", "baxter-table"], "drives the Turtlebot"),
-    (["bench", "soak", "--scenario", "corridor-unseen-1"], "drives the Turtlebot"),
+    (["bench", "soak", "--scenario", "baxter-table"], "bench soak gives goals among a Cleanup World"),
+    (["bench", "soak", "--scenario", "corridor-unseen-1"], "bench soak gives goals among a Cleanup World"),
 ])
 def test_benchmarks_refuse_inputs_that_cannot_run_or_never_end(tmp_path, args, words):
     result = invoke(*args, *(["--out", str(tmp_path)] if args[1] in ("symbols", "soak") else []))
