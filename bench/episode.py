@@ -1,13 +1,17 @@
-"""Run one episode on a station: simulate until each task ends or time runs out.
+"""Run one episode on a station: simulate until each task ends, with pluggable success checks and perturbations.
 
-:func:`run_episode` advances the station's simulator in control periods,
-optionally paced to wall clock, applies the Figure 3.6 perturbation (a person
-lifts the block out of the prongs and puts it elsewhere) and reports success
-(the planner's root goal holds in the projected state, and the true poses
-lie in the goal regions), sim and wall time, planner tick times and the
-subtasks it went through. Several task specs run one after another in the
-same simulation. :func:`random_starts` draws the seeded episodes of
-``groundplan bench turtlebot``.
+:func:`run_station_episode` advances the station's simulator in control
+periods, optionally paced to wall clock. Before each period every
+perturbation may act (:mod:`.perturbations`: Figure 3.6's block lift, the
+table's scripted person, the soak's goal schedule); after it, the task ends
+on the planner's error, on the skill executor giving up on a leaf (the
+skill's reason), on the first verdict of its success checks (:mod:`.checks`;
+by default a Cleanup goal's: the planner's verdict and the true poses in
+the goal regions) or at its sim-time limit. Several task specs run one after
+another in the same simulation, until one fails. The report has sim and
+wall time, planner tick times, the subtasks it went through and the
+executor's typed skill events. :func:`random_starts` draws the seeded
+episodes of ``groundplan bench turtlebot``.
 """
 
 from __future__ import annotations
@@ -22,27 +26,25 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import Simulator
 
-from ..planning.domains.cleanup_binding import bind_goal
-from ..planning.task_spec import GoalSpec, TaskSpec
+from ..planning.task_spec import TaskSpec
 from ..robots import robot_module
+from ..robots.skills import Skill, SkillEvent
 from ..robots.turtlebot import body_pose_2d
-from ..robots.turtlebot_push import PushBlock
-from ..worlds.scenario import Perturbation, Scenario, Start
 from ..systems.station import AGENT, Station, build_station
-
-
-BLOCK_CLEARANCE = 0.45
-"""How far from every wall line random blocks are placed (m): the robot must fit behind a block to push it."""
+from ..worlds.scenario import Scenario, Start
+from .checks import GoalReached, SuccessCheck, Verdict
+from .perturbations import BLOCK_CLEARANCE, EpisodePerturbation
 
 
 @dataclass
 class TaskResult:
-    """How one task of an episode ended: success is the planner's verdict and the ground truth."""
+    """How one task of an episode ended: success is the checks' verdict, ``true_goal_holds`` the ground truth."""
 
-    spec: TaskSpec
+    spec: TaskSpec | None
     success: bool
     true_goal_holds: bool
     reason: str
+    given_at: float
     ended_at: float
 
 
@@ -55,131 +57,152 @@ class EpisodeReport:
     reason: str
     tick_ms: np.ndarray
     stack_history: list[tuple[float, tuple[str, ...]]]
-    skill_log: list[tuple[float, str, str]]
-    failures: list[str]
+    events: list[SkillEvent]
     perturbed_at: float | None = None
     trajectory: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
     tasks: list[TaskResult] = field(default_factory=list)
     plan_waits: int = 0
 
     @property
+    def failures(self) -> list[str]:
+        """Every skill failure and give-up, as "leaf: reason"."""
+        return [str(e) for e in self.events if e.reason]
+
+    @property
     def realtime_factor(self) -> float:
         return self.sim_s / self.wall_s if self.wall_s > 0 else math.inf
 
 
-def _goal_regions(station: Station, spec: TaskSpec) -> list[tuple[str, str]]:
-    """(entity, region) pairs of a goal spec, for the ground-truth check (none for steps and formulas)."""
-    if not isinstance(spec, GoalSpec) or spec.step is not None:
-        return []
-    props = bind_goal(spec, station.world.state_template(AGENT))
-    return [tuple(p.arguments) for p in props]
+class Episode:
+    """An episode under way, as its checks and perturbations see it: the station and root Context, the task
+    running (``spec``, None between tasks) since ``given_at``, and the tasks ended so far."""
 
+    def __init__(self, station: Station, context, checks: Sequence[SuccessCheck],
+                 on_task: Callable[[int, TaskSpec], None] | None):
+        self.station, self.context, self._checks, self._on_task = station, context, checks, on_task
+        self.spec: TaskSpec | None = None
+        self.given_at = 0.0
+        self.tasks: list[TaskResult] = []
+        plant = station.plant
+        self._plant_context = plant.GetMyContextFromRoot(context)
+        self._bodies = {AGENT: plant.GetBodyByName(station.robot_model.base_body, station.robot_model.instance)}
+        self._bodies.update({name: plant.GetBodyByName("block", plant.GetModelInstanceByName(name))
+                             for name in station.block_joints})
 
-def _perturb_target(scenario: Scenario, robot: np.ndarray, block: np.ndarray) -> tuple[float, float]:
-    """Where the person puts the block: the given point, or the spot of its room farthest from the robot
-    (0.1 m farther from the walls than :data:`BLOCK_CLEARANCE`)."""
-    p = scenario.perturbation or Perturbation()
-    if p.x is not None and p.y is not None:
-        return p.x, p.y
-    world = scenario.world_data
-    room = world.region_of(block[0], block[1])
-    if room not in world.layout.rooms:
-        room = world.rooms[0].name
-    r, c = world.layout.rooms[room], world.cell_size
-    margin = BLOCK_CLEARANCE + 0.1
-    xs = np.linspace(r.left * c + margin, r.right * c - margin, 9)
-    ys = np.linspace(r.bottom * c + margin, r.top * c - margin, 5)
-    candidates = np.array([(x, y) for x in xs for y in ys])
-    far = np.hypot(candidates[:, 0] - robot[0], candidates[:, 1] - robot[1])
-    x, y = candidates[int(np.argmax(far))]
-    return float(x), float(y)
+    @property
+    def now(self) -> float:
+        return self.context.get_time()
 
+    @property
+    def planner(self):
+        """The task planner's memory (:class:`groundplan.systems.task_planner.PlannerMemory`)."""
+        return self.station.planner.memory(self.context)
 
-def move_block_if_due(station: Station, root_context) -> float | None:
-    """Figure 3.6's person: once the robot has pushed a block for the scenario's ``after_push_s``, lift it
-    out of the prongs and put it elsewhere (:func:`_perturb_target`); returns when it happened, else None."""
-    skill = station.executor.memory(root_context).skill
-    after = (station.scenario.perturbation or Perturbation()).after_push_s
-    now = root_context.get_time()
-    if not (isinstance(skill, PushBlock) and skill.phase == "push" and skill.pushed_for(now) >= after):
+    @property
+    def skill(self) -> Skill | None:
+        """The skill the executor runs now."""
+        return self.station.executor.memory(self.context).skill
+
+    def true_pose(self, entity: str) -> np.ndarray:
+        """(x, y, yaw) in W of the robot (``AGENT``) or a Cleanup block, from the plant."""
+        return body_pose_2d(self.station.plant.EvalBodyPoseInWorld(self._plant_context, self._bodies[entity]))
+
+    def give_task(self, spec: TaskSpec | None) -> None:
+        """Give the robot ``spec`` now (preempting nothing: end the running task first)."""
+        self.station.set_task(self.context, spec)
+        self.spec, self.given_at = spec, self.now
+        for check in self._checks:
+            check.begin(self)
+        if self._on_task is not None:
+            self._on_task(len(self.tasks), spec)
+
+    def end_task(self, verdict: Verdict) -> None:
+        """End the running task with ``verdict``."""
+        truth = verdict.success if verdict.true_goal_holds is None else verdict.true_goal_holds
+        self.tasks.append(TaskResult(self.spec, verdict.success, truth, verdict.reason, self.given_at, self.now))
+        self.spec = None
+
+    def verdict(self, limit_s: float) -> Verdict | None:
+        """How the running task has ended, if it has (see the module docstring)."""
+        memory = self.planner
+        if memory.spec != self.spec:
+            return None  # the planner has not taken the task yet (its next tick does)
+        if memory.error:
+            return Verdict(False, memory.error, False)
+        executor = self.station.executor.memory(self.context)
+        if executor.gave_up:
+            return Verdict(False, str(executor.events.last()), False)
+        for check in self._checks:
+            verdict = check.verdict(self)
+            if verdict is not None:
+                return verdict
+        if self.now >= self.given_at + limit_s - 1e-9:
+            return Verdict(False, f"time out after {limit_s:.0f} s of sim time", False)
         return None
-    plant = station.plant
-    plant_context = plant.GetMyContextFromRoot(root_context)
-    base = plant.GetBodyByName(station.robot_model.base_body, station.robot_model.instance)
-    block_body = plant.GetBodyByName("block", plant.GetModelInstanceByName(skill.block))
-    robot = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, base))
-    block = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, block_body))
-    x, y = _perturb_target(station.scenario, robot, block)
-    station.set_block_pose(root_context, skill.block, x, y, 0.0)
-    return now
 
 
-def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshcat: Meshcat | None = None,
-                realtime: bool = False, specs: Sequence[TaskSpec] | None = None, record_html: str | None = None,
-                on_stack: Callable[[float, tuple[str, ...]], None] | None = None,
-                station: Station | None = None, on_task: Callable[[int, TaskSpec], None] | None = None,
-                on_end: Callable[[object], None] | None = None) -> EpisodeReport:
-    """Simulate ``scenario`` until its task (or each of ``specs`` in turn, in the same simulation) ends.
+def run_station_episode(station_or_scenario: Station | Scenario, specs: Sequence[TaskSpec] | None = None,
+                        seed: int = 0, checks: Sequence[SuccessCheck] | None = None,
+                        perturbations: Sequence[EpisodePerturbation] = (), max_sim_s: float | None = None,
+                        pace: bool = False, meshcat: Meshcat | None = None, record_html: str | None = None,
+                        record_trajectory: bool = True,
+                        on_stack: Callable[[float, tuple[str, ...]], None] | None = None,
+                        on_task: Callable[[int, TaskSpec], None] | None = None,
+                        on_end: Callable[[object], None] | None = None) -> EpisodeReport:
+    """Run ``specs`` (default: the scenario's task; none: the perturbations give the tasks) one after another.
 
-    ``realtime`` paces the simulation to wall clock; plans then arrive when
-    the worker finishes them, otherwise at their modelled sim-time latency
-    (deterministic). ``record_html`` writes a self-contained Meshcat replay; ``on_end(context)`` sees the
-    final root Context (what the station's systems logged).
+    A scenario is built into a station (``meshcat``, ``seed``). ``checks``
+    default to :class:`.checks.GoalReached`; ``max_sim_s`` (default the
+    scenario's; ``math.inf``: none) limits each task. ``pace`` paces the
+    simulation to wall clock; plans then arrive when the worker finishes
+    them, otherwise at their modelled sim-time latency (deterministic).
+    ``record_html`` writes a self-contained Meshcat replay; ``record_trajectory``
+    keeps (t, robot x, y, yaw, first block x, y) every period; ``on_stack(t,
+    stack)`` is told of every change of the planner's task stack,
+    ``on_task(index, spec)`` of every task given, ``on_end(context)`` sees the
+    final root Context.
     """
-    if perturb and scenario.perturbation is None:
-        scenario = scenario.replace(perturbation=Perturbation())
-    station = station or build_station(scenario, meshcat=meshcat, seed=seed)
-    specs = list(specs) if specs else [scenario.task_spec()]
-    context = station.create_context(specs[0], blocking=not realtime)
+    station = station_or_scenario if isinstance(station_or_scenario, Station) else build_station(
+        station_or_scenario, meshcat=meshcat, seed=seed)
+    queue = list(specs) if specs is not None else [station.scenario.task_spec()]
+    checks = list(checks) if checks is not None else [GoalReached()]
+    limit = max_sim_s if max_sim_s is not None else station.scenario.max_sim_s
+    context = station.create_context(queue[0] if queue else None, blocking=not pace)
     simulator = Simulator(station.diagram, context)
-    simulator.set_target_realtime_rate(1.0 if realtime else 0.0)
+    simulator.set_target_realtime_rate(1.0 if pace else 0.0)
     if station.visualizer is not None and record_html:
         station.visualizer.StartRecording()
     simulator.Initialize()
-    plant, plant_context = station.plant, station.plant.GetMyMutableContextFromRoot(context)
-    base = plant.GetBodyByName(station.robot_model.base_body, station.robot_model.instance)
-    block_bodies = {name: plant.GetBodyByName("block", plant.GetModelInstanceByName(name)) for name in station.block_joints}
+    episode = Episode(station, context, checks, on_task)
+    first_block = next(iter(station.block_joints), None)
     period = 1.0 / station.robot.control_rate_hz
-    perturbed_at, shown, results = None, 0, []
-    trajectory = []
+    trajectory, shown = [], 0
     wall0 = time.perf_counter()
-    for index, spec in enumerate(specs):
-        if index:
-            station.set_task(context, spec)
-        if on_task is not None:
-            on_task(index, spec)
-        finished_at, deadline = None, context.get_time() + scenario.max_sim_s
-        while context.get_time() < deadline:
-            simulator.AdvanceTo(context.get_time() + period)
-            memory = station.planner.memory(context)
-            robot = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, base))
-            blocks = [body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, b)) for b in block_bodies.values()]
-            first = blocks[0] if blocks else np.full(3, np.nan)
-            trajectory.append((context.get_time(), *robot, first[0], first[1]))
-            if on_stack is not None and shown < len(memory.history):
-                for entry in list(memory.history)[shown:]:
-                    on_stack(*entry)
-                shown = len(memory.history)
-            skill = station.executor.memory(context).skill
-            if memory.spec != spec:
-                continue  # the planner has not taken the new task yet (its next tick does)
-            if memory.error or (memory.done and (skill is None or context.get_time() > (finished_at or 1e18) + 5.0)):
-                break
-            if memory.done and finished_at is None:
-                finished_at = context.get_time()
-            if perturb and perturbed_at is None:
-                perturbed_at = move_block_if_due(station, context)
-        memory = station.planner.memory(context)
-        truth = memory.success
-        for entity, region in _goal_regions(station, spec) if memory.error is None else []:
-            body = base if entity == AGENT else block_bodies[entity]
-            final = body_pose_2d(plant.EvalBodyPoseInWorld(plant_context, body))
-            truth = truth and station.world.region_of(final[0], final[1]) == region
-        reason = memory.error or (memory.task.status.reason if memory.task is not None and memory.done else
-                                  f"time out after {scenario.max_sim_s:.0f} s of sim time")
-        results.append(TaskResult(spec, memory.success and truth, truth, reason, context.get_time()))
-        if not results[-1].success:
+    def idle() -> bool:
+        """No task runs and none will be given: the episode is over."""
+        return episode.spec is None and not any(p.more_tasks for p in perturbations)
+
+    while True:
+        if episode.spec is None and queue and all(t.success for t in episode.tasks):
+            episode.give_task(queue.pop(0))
+        if idle():
             break
+        for perturbation in perturbations:
+            perturbation.step(episode)
+        if idle():
+            break
+        simulator.AdvanceTo(context.get_time() + period)
+        history = episode.planner.history
+        if on_stack is not None and shown < len(history):
+            for entry in history.since(shown):
+                on_stack(*entry)
+            shown = len(history)
+        if record_trajectory:
+            block = episode.true_pose(first_block) if first_block else np.full(3, np.nan)
+            trajectory.append((context.get_time(), *episode.true_pose(AGENT), block[0], block[1]))
+        verdict = episode.verdict(limit) if episode.spec is not None else None
+        if verdict is not None:
+            episode.end_task(verdict)
     wall = time.perf_counter() - wall0
     if station.visualizer is not None and record_html:
         station.visualizer.StopRecording()
@@ -188,15 +211,15 @@ def run_episode(scenario: Scenario, seed: int = 0, perturb: bool = False, meshca
             f.write(station.meshcat.StaticHtml())
     if on_end is not None:
         on_end(context)
-    memory = station.planner.memory(context)
-    executor = station.executor.memory(context)
-    last = results[-1]
-    return EpisodeReport(success=len(results) == len(specs) and all(r.success for r in results),
+    memory, executor, results = episode.planner, station.executor.memory(context), episode.tasks
+    last = results[-1] if results else TaskResult(None, False, False, "no task was given", 0.0, context.get_time())
+    acted = [p.acted_at[0] for p in perturbations if p.acted_at]
+    return EpisodeReport(success=bool(results) and not queue and all(r.success for r in results),
                          true_goal_holds=last.true_goal_holds, sim_s=context.get_time(), wall_s=wall,
                          reason=last.reason, tick_ms=np.asarray(list(memory.tick_wall_s)) * 1e3,
-                         stack_history=list(memory.history), skill_log=list(executor.log),
-                         failures=list(executor.failures), perturbed_at=perturbed_at,
-                         trajectory=np.asarray(trajectory), tasks=results, plan_waits=executor.plan_waits)
+                         stack_history=list(memory.history), events=list(executor.events),
+                         perturbed_at=min(acted) if acted else None, trajectory=np.asarray(trajectory),
+                         tasks=results, plan_waits=executor.plan_waits)
 
 
 def random_starts(scenario: Scenario, seed: int, block_room: str | None = None,

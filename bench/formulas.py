@@ -14,7 +14,7 @@ trajectory (poses x, y, yaw in W), independent of the planner:
   keep out of, the room's interior polygon between its wall faces.
 
 :func:`formula_benchmark` runs seeded episodes per formula with
-:func:`groundplan.bench.episode.run_episode` and reports both, with
+:func:`groundplan.bench.episode.run_station_episode` and reports both, with
 success and sim and wall time.
 """
 
@@ -31,7 +31,7 @@ from ..planning.ltl.progression import satisfies
 from ..planning.motion.occupancy import Footprint
 from ..planning.task_spec import FormulaSpec, parse_formula_spec
 from ..robots.turtlebot import TURTLEBOT_FOOTPRINT
-from .episode import random_starts, run_episode
+from .episode import random_starts, run_station_episode
 from ..planning.spec_planners.region_formula import RegionProduct
 from ..worlds.scenario import Scenario
 
@@ -152,7 +152,7 @@ def formula_benchmark(scenario: Scenario, formulas: Sequence[str | FormulaSpec],
         keep_out = globally_forbidden(world, spec.formula)
         for seed in seeds:
             start = formula_start(scenario, seed, keep_out, start_outside)
-            report = run_episode(start, seed=seed, specs=[spec])
+            report = run_station_episode(start, seed=seed, specs=[spec])
             s = start.start
             poses = np.vstack([[s.x, s.y, s.yaw], report.trajectory[:, 1:4]])
             rows.append({

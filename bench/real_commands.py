@@ -25,7 +25,7 @@ from ..planning.domains.cleanup_binding import BindingError, bind_goal
 from ..grounding.reward_functions import load_label_space
 from ..grounding.training import train_classifier
 from ..planning.task_spec import GoalSpec, TaskSpec, parse_reward_function
-from .episode import run_episode
+from .episode import run_station_episode
 from ..worlds.scenario import Scenario
 
 
@@ -124,7 +124,7 @@ def run_grounded(scenario: Scenario, command: GroundedCommand) -> CommandRun:
     """The command's episode in the station (when it is executed) and its row."""
     succeeded, sim_s, reason = False, 0.0, command.reason
     if command.executed:
-        report = run_episode(scenario, seed=command.episode_seed, specs=[command.spec])
+        report = run_station_episode(scenario, seed=command.episode_seed, specs=[command.spec])
         succeeded, sim_s, reason = report.success, report.sim_s, report.reason
     return CommandRun(command.text, command.level, command.gold, str(command.spec), command.probability,
                       command.unsure, command.grounded_correctly, command.executed, succeeded, sim_s, reason)

@@ -3,31 +3,37 @@
 A long run finds what short episodes hide: state that grows without bound
 (logs, caches, Meshcat-free systems that still keep history), a planner that
 stops answering after many preemptions, a failure that leaves the station
-unable to take the next task. :func:`run_soak` builds the station of a
-Cleanup scenario once (headless) and, every ``goal_every_s`` of sim time,
-gives the planner a new random goal (the block, or the robot, into a room
-of a random colour), preempting whatever runs; on a random half of the
-goals, a person lifts the block out of the prongs mid-push (Figure 3.6,
-:func:`.episode.move_block_if_due`). Each goal's outcome (success, or the
+unable to take the next task. :func:`run_soak` is a configuration of
+:func:`.episode.run_station_episode`: it builds the station of a Cleanup
+scenario once (headless) and its :class:`GoalSchedule`, every
+``goal_every_s`` of sim time, gives the planner a new random goal (the
+block, or the robot, into a room of a random colour), preempting whatever
+runs; on a random half of the goals, a person lifts the block out of the
+prongs mid-push (Figure 3.6, :class:`.perturbations.BlockLift`). Each goal's outcome (success, or the
 failure with its reason) and the process's resident memory, sampled at
 every goal, are reported; ``groundplan bench soak`` prints and plots them.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
-from pydrake.systems.analysis import Simulator
 
 from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import parse_goal
-from .episode import move_block_if_due
-from ..worlds.scenario import Perturbation, Scenario
 from ..systems.station import build_station
+from ..worlds.scenario import Perturbation, Scenario
+from .checks import PlannerVerdict, Verdict
+from .episode import run_station_episode
+from .perturbations import BlockLift, EpisodePerturbation
+
+if TYPE_CHECKING:
+    from .episode import Episode
 
 
 @dataclass
@@ -71,51 +77,72 @@ def random_goal(scenario: Scenario, rng: np.random.Generator) -> str:
     return f"agentInRoom agent0 roomIs{colour}"
 
 
+class GoalSchedule(EpisodePerturbation):
+    """The soak's person at the keyboard: every ``every_s`` of sim time (until ``sim_s``) ends the goal that
+    runs, if it has not ended ("not reached"), samples resident memory into ``report``, tells ``on_goal`` of
+    the goal's outcome, and gives a new random goal; each goal arms ``lift`` with chance ``push_chance``."""
+
+    def __init__(self, scenario: Scenario, sim_s: float, every_s: float, push_chance: float,
+                 rng: np.random.Generator, lift: BlockLift, report: SoakReport,
+                 on_goal: Callable[[SoakGoal, float], None] | None):
+        self.scenario, self.sim_s, self.every_s, self.push_chance = scenario, sim_s, every_s, push_chance
+        self.rng, self.lift, self.report, self.on_goal = rng, lift, report, on_goal
+        self.template = scenario.world_data.state_template()
+        self.next_at: float | None = None
+        self.finished = False
+        self.goals: list[str] = []
+        self.acted_at: list[float] = []
+        self.wall0 = time.perf_counter()
+
+    @property
+    def more_tasks(self) -> bool:
+        return not self.finished
+
+    def step(self, episode: "Episode") -> None:
+        now = episode.now
+        if self.next_at is None:
+            self.report.memory.append((0.0, 0.0, resident_mb()))
+        elif self.next_at - now > 0.5 / episode.station.robot.control_rate_hz:
+            return
+        else:
+            self._close(episode)
+        if self.sim_s - now > 0.5 / episode.station.robot.control_rate_hz:
+            goal = random_goal(self.scenario, self.rng)
+            spec = parse_goal(goal)
+            bind_goal(spec, self.template)
+            self.lift.armed = bool(self.rng.random() < self.push_chance)
+            self.goals.append(goal)
+            self.acted_at.append(now)
+            episode.give_task(spec)
+        else:
+            self.finished = True
+        self.next_at = min(now + self.every_s, self.sim_s)
+
+    def _close(self, episode: "Episode") -> None:
+        """The window's end: the goal's outcome (ended by now, or not reached) and a memory sample."""
+        if episode.spec is not None:
+            history = episode.planner.history
+            doing = " > ".join(history.last()[1]) if history else "no subtask"
+            episode.end_task(Verdict(False, f"not reached within {self.every_s:g} s of sim time (then: {doing})"))
+        task = episode.tasks[-1]
+        pushed = any(task.given_at <= t <= task.ended_at for t in self.lift.acted_at)
+        outcome = SoakGoal(self.goals[-1], task.given_at, task.ended_at, task.success, task.reason, pushed)
+        self.report.goals.append(outcome)
+        self.report.memory.append((episode.now, time.perf_counter() - self.wall0, resident_mb()))
+        if self.on_goal is not None:
+            self.on_goal(outcome, self.report.memory[-1][2])
+
+
 def run_soak(scenario: Scenario, sim_s: float, goal_every_s: float = 180.0, push_chance: float = 0.5,
              seed: int = 0, on_goal: Callable[[SoakGoal, float], None] | None = None) -> SoakReport:
     """Drive ``scenario``'s station for ``sim_s`` of sim time (see the module docstring); deterministic in ``seed``."""
     if scenario.perturbation is None:
         scenario = scenario.replace(perturbation=Perturbation())
-    rng = np.random.default_rng(seed)
-    station = build_station(scenario, seed=seed)
-    template = scenario.world_data.state_template()
-    period = 1.0 / station.robot.control_rate_hz
     report = SoakReport()
-    wall0 = time.perf_counter()
-    goal = random_goal(scenario, rng)
-    spec = parse_goal(goal)
-    bind_goal(spec, template)
-    context = station.create_context(spec, blocking=True)
-    simulator = Simulator(station.diagram, context)
-    simulator.set_target_realtime_rate(0.0)
-    simulator.Initialize()
-    report.memory.append((0.0, 0.0, resident_mb()))
-    while sim_s - context.get_time() > period / 2:
-        given = context.get_time()
-        window_end = min(given + goal_every_s, sim_s)
-        push = bool(rng.random() < push_chance)
-        pushed_at, outcome = None, None
-        while window_end - context.get_time() > period / 2:
-            simulator.AdvanceTo(min(context.get_time() + period, window_end))
-            memory = station.planner.memory(context)
-            if outcome is None and memory.spec == spec and (memory.error or memory.done):
-                outcome = SoakGoal(goal, given, context.get_time(), memory.error is None and memory.success,
-                                   memory.error or memory.task.status.reason, pushed_at is not None)
-            if push and pushed_at is None and outcome is None:
-                pushed_at = move_block_if_due(station, context)
-        if outcome is None:
-            memory = station.planner.memory(context)
-            doing = " > ".join(memory.history.last()[1]) if memory.history else "no subtask"
-            outcome = SoakGoal(goal, given, context.get_time(), False,
-                               f"not reached within {goal_every_s:g} s of sim time (then: {doing})",
-                               pushed_at is not None)
-        report.goals.append(outcome)
-        report.memory.append((context.get_time(), time.perf_counter() - wall0, resident_mb()))
-        if on_goal is not None:
-            on_goal(outcome, report.memory[-1][2])
-        goal = random_goal(scenario, rng)
-        spec = parse_goal(goal)
-        bind_goal(spec, template)
-        station.set_task(context, spec)
-    report.sim_s, report.wall_s = context.get_time(), time.perf_counter() - wall0
+    lift = BlockLift(armed=False)
+    schedule = GoalSchedule(scenario, sim_s, goal_every_s, push_chance, np.random.default_rng(seed), lift, report,
+                            on_goal)
+    episode = run_station_episode(build_station(scenario, seed=seed), specs=[], seed=seed, checks=[PlannerVerdict()],
+                                  perturbations=[schedule, lift], max_sim_s=math.inf, record_trajectory=False)
+    report.sim_s, report.wall_s = episode.sim_s, time.perf_counter() - schedule.wall0
     return report

@@ -81,7 +81,7 @@ def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
     by the scripted person, every 10 Hz arm command timed."""
     from ..bench.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
-    from ..bench.table_episode import Person
+    from ..bench.perturbations import Person
 
     station = build_station(scenario, seed=seed)
     paced, logger = with_command_logger(station.diagram, "command", 1.0 / station.robot.control_rate_hz)
@@ -91,7 +91,7 @@ def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
     station.set_blocking(context, False)
     person = Person(station, seed, blocks=8, gap_s=(6.0, 12.0))
     _warm_up(station, context)
-    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person.step)
+    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person.put_down_if_due)
     return {"sim_seconds": seconds, "commands": report.publications, "jitter_ms": report.jitter_ms(),
             "deadline_misses": report.deadline_misses, "achieved_realtime_rate": report.measured_realtime_factor,
             "blocks_put_down": len(person.revealed)}

@@ -176,7 +176,8 @@ def demo(
     self-contained Meshcat replay) and OUT/trajectory.png. Exit 0 on
     success, 1 when the task failed or a command was not understood, 2 on bad input.
     """
-    from ..bench.episode import random_starts, run_episode
+    from ..bench.episode import random_starts, run_station_episode
+    from ..bench.perturbations import BlockLift
     from ..worlds.cleanup_plot import draw_episode
 
     if scenario_name is None and robot is not None:
@@ -229,9 +230,9 @@ def demo(
     def show(t: float, stack: tuple[str, ...]) -> None:
         console.print(f"  {t:6.2f} s  " + ("  >  ".join(stack) if stack else "(the task has ended)"))
 
-    report = run_episode(scenario, seed=seed or 0, perturb=perturb, meshcat=meshcat, realtime=realtime, specs=specs,
-                         record_html=str(out / "replay.html") if replay else None, on_stack=show,
-                         on_task=show_task)
+    report = run_station_episode(scenario, specs, seed=seed or 0, perturbations=[BlockLift()] if perturb else [],
+                                 meshcat=meshcat, pace=realtime, record_html=str(out / "replay.html") if replay else None,
+                                 on_stack=show, on_task=show_task)
     if report.perturbed_at is not None:
         console.print(f"  (the block was moved by hand at {report.perturbed_at:.2f} s)")
     for result in report.tasks:
@@ -276,7 +277,7 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
     except ValueError as err:
         fail(str(err), 2)
     episode = run_table_episode(
-        station, spec, seed=seed, blocks=blocks, realtime=realtime,
+        station, spec, seed=seed, blocks=blocks, pace=realtime,
         record_html=str(out / "replay.html") if replay else None,
         on_place=lambda t, name, colour: console.print(f"  {t:6.1f} s  a person puts down {name} ({colour})"),
         on_stack=lambda t, stack: console.print(f"  {t:6.1f} s  " + ("  >  ".join(stack) or "(idle)")))
@@ -291,8 +292,7 @@ def run_table_demo(scenario, spec, seed: int, blocks: int, headless: bool, realt
         console.print(f"saved {out / 'replay.html'}")
     red_kept_out = bool({"N_red", "binned_red"} & atoms(from_corpus_letters(spec.formula)))
     if not episode.finished or (red_kept_out and episode.binned("red")):
-        console.print("[red]failure[/red]: " + ("a red block is in the bin" if episode.finished else
-                                                 "blocks are still on the table at the time limit"))
+        console.print("[red]failure[/red]: " + ("a red block is in the bin" if episode.finished else episode.reason))
         raise typer.Exit(1)
     console.print("[green]success[/green]: every block put down was dealt with")
 

@@ -46,10 +46,12 @@ def _scenario(name: Optional[str]):
 
 def turtlebot_episode(job: tuple) -> object:
     """A sweep's unit of work: episode ``seed`` of the scenario ``name`` names, with or without the perturbation."""
-    from ..bench.episode import random_starts, run_episode
+    from ..bench.episode import random_starts, run_station_episode
+    from ..bench.perturbations import BlockLift
 
     name, perturb, seed = job
-    return run_episode(random_starts(_scenario(name), seed), seed=seed, perturb=perturb)
+    return run_station_episode(random_starts(_scenario(name), seed), seed=seed,
+                               perturbations=[BlockLift()] if perturb else [])
 
 
 def _write_json(path: Optional[Path], result: dict, origin: dict) -> None:
@@ -73,7 +75,7 @@ def formula_episode(job: tuple) -> list[dict]:
 def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     """The whole station paced at real-time rate 1.0 for ``seconds``, every command timed; with
     ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
-    from ..bench.episode import move_block_if_due
+    from ..bench.perturbations import BlockLift
     from ..bench.rate_harness import run_paced, with_command_logger
     from ..worlds.scenario import Perturbation
     from ..systems.station import build_station
@@ -85,15 +87,10 @@ def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     context = paced.CreateDefaultContext()
     paced.GetInputPort("task").FixValue(context, scenario.task_spec())
     station.set_blocking(context, False)
-    moved: list[float] = []
-
-    def person(root) -> None:
-        if perturb and not moved:
-            when = move_block_if_due(station, root)
-            if when is not None:
-                moved.append(when)
-
-    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0, on_period=person)
+    lift = BlockLift(armed=perturb)
+    report = run_paced(paced, logger, seconds, context=context, realtime_rate=1.0,
+                       on_period=lambda root: lift.lift_if_due(station, root))
+    moved = lift.acted_at
     memory = station.planner.memory(context)
     return {"sim_seconds": seconds, "commands": report.publications, "jitter_ms": report.jitter_ms(),
             "deadline_misses": report.deadline_misses, "achieved_realtime_rate": report.measured_realtime_factor,

@@ -18,11 +18,11 @@ from .symbols import corridor_scenarios, progress_bar, start_of
 def drake_run(scenario, spec, seed: int, localisation_errors: Optional[list] = None):
     """One symbol sequence run by the Drake station from the scenario's start: (final pose, report); a robot that
     localises itself appends its estimate's position error at every scan to ``localisation_errors``."""
-    from ..bench.episode import run_episode
+    from ..bench.episode import run_station_episode
     from ..systems.station import build_station
 
     station = build_station(scenario, seed=seed)
-    report = run_episode(scenario, seed=seed, specs=[spec], station=station, on_end=(
+    report = run_station_episode(station, specs=[spec], seed=seed, on_end=(
         None if localisation_errors is None else lambda context: localisation_errors.extend(localiser_errors(station, context))))
     return tuple(float(v) for v in report.trajectory[-1][1:4]), report
 

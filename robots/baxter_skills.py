@@ -14,7 +14,8 @@ control period ahead.
   (pre-grasp 10 cm above, straight descent, close, lift), carried over the
   bin and released above it. ``aside(block)``: the same, set down at a free
   spot of the aside area. A grasp that closes on nothing (the fingers
-  reach :data:`MISSED_GRASP` of closed) fails: the next scan finds the block.
+  reach :data:`MISSED_GRASP` of closed) fails with
+  :attr:`~.skills.SkillStatus.GRASP_EMPTY`: the next scan finds the block.
 - ``wait()``: hold still for :data:`WAIT_S`.
 """
 
@@ -79,6 +80,10 @@ class Follow:
         return command(self.trajectory.sample(now - self.t0 + PERIOD_S), self.finger)
 
 
+class GraspMissed(JointPathFailure):
+    """The fingers closed on nothing: the skill fails with :attr:`SkillStatus.GRASP_EMPTY`."""
+
+
 @dataclass(frozen=True)
 class Phase:
     """One step of a skill, as data (a skill is copied with the Context every tick, so no closures):
@@ -102,13 +107,14 @@ class PhasedSkill(Skill):
         self.world, self.geometry, self.seed = world, geometry, seed
         self.phases, self.poses = tuple(phases), dict(poses or {})
         self.block, self.to_bin = block, to_bin
+        self.grasps = block is not None
         self.repeats_while_asked = block is None  # a moved block is only known where it is after the next scan
         self._index, self._follow, self._hold, self._until = 0, None, None, 0.0
         self.failure = None
 
-    def fail(self, reason: str) -> tuple[tuple[float, ...], SkillStatus]:
+    def fail(self, reason: str, status: SkillStatus = SkillStatus.FAILED) -> tuple[tuple[float, ...], SkillStatus]:
         self.failure = reason
-        return (0.0,) * COMMAND_SIZE, SkillStatus.FAILED
+        return (0.0,) * COMMAND_SIZE, status
 
     def step(self, obs: Observation) -> tuple[tuple[float, ...], SkillStatus]:
         if obs.joints is None:
@@ -123,6 +129,8 @@ class PhasedSkill(Skill):
                 return command(obs.joints[:7], obs.joints[7]), SkillStatus.DONE
             try:
                 self._start(self.phases[self._index], obs)
+            except GraspMissed as err:
+                return self.fail(str(err), SkillStatus.GRASP_EMPTY)
             except JointPathFailure as err:
                 return self.fail(str(err))
             self._index += 1
@@ -145,7 +153,7 @@ class PhasedSkill(Skill):
                 raise JointPathFailure(f"{self.block} has not been seen")
             self.poses = deferred_call(arm_poses, self.world, g, obs, self.block, self.to_bin)
         elif phase.kind == "check" and float(np.max(np.abs(obs.joints[7:]))) < MISSED_GRASP:
-            raise JointPathFailure(f"the fingers closed on nothing: the grasp of {self.block} missed")
+            raise GraspMissed(f"the fingers closed on nothing: the grasp of {self.block} missed")
 
 
 def scan_skill(world, geometry: TableGeometry, seed: int) -> PhasedSkill:

@@ -5,7 +5,10 @@ the hierarchy (``agentToRegion``, ``blockToRegion``, ``gridStep``) mapped to
 a factory that builds the :class:`Skill` executing one invocation. The skill
 executor looks skills up there by node name and steps the running one at
 the robot's control rate with an :class:`Observation`; a skill returns a
-command for the robot's command port and its status. Motion planning inside
+command for the robot's command port and its status, and declares what it
+is doing (the block it moves, whether it grasps it, since when it has been
+pushing it) so that the executor's events and an episode's perturbations
+need not know skill classes. Motion planning inside
 a skill goes through :func:`groundplan.planning.deferred.deferred_call`, so
 it never delays a control tick.
 """
@@ -23,9 +26,17 @@ from ..planning.amdp import Invocation
 
 
 class SkillStatus(Enum):
+    """How a skill's tick ended: still running, done, or failed (``GRASP_EMPTY``: the gripper closed on
+    nothing, a failure the table's benchmark counts as a missed grasp)."""
+
     RUNNING = "running"
     DONE = "done"
     FAILED = "failed"
+    GRASP_EMPTY = "grasp_empty"
+
+    @property
+    def failed(self) -> bool:
+        return self in (SkillStatus.FAILED, SkillStatus.GRASP_EMPTY)
 
 
 @dataclass(frozen=True)
@@ -55,10 +66,50 @@ class Skill(ABC):
     repeats_while_asked = True
     """False for a skill whose effect the robot can only see after it looks again (a pick and place): once
     done, it is not started again for the same leaf, and the robot holds still until the planner's leaf changes."""
+    block: str | None = None
+    """The block this skill moves (a push, a pick and place); None for a skill that moves only the robot."""
+    grasps = False
+    """True for a skill that closes a gripper on its block: its finishing is a grasp that held."""
+
+    @property
+    def pushing_since(self) -> float | None:
+        """The sim time the skill began pushing its block ahead of the robot (the moment Figure 3.6's person
+        may lift it away), or None while it is not pushing."""
+        return None
 
     @abstractmethod
     def step(self, obs: Observation) -> tuple[tuple[float, ...], SkillStatus]:
         """The command for this tick and whether the skill is running, done or failed."""
+
+
+class SkillEventKind(Enum):
+    """What happened to a leaf's skill (:class:`SkillEvent`)."""
+
+    STARTED = "started"
+    RECOVERING = "recovering"
+    """The robot's recovery skill started after repeated failures."""
+    FINISHED = "finished"
+    FAILED = "failed"
+    GRASP_EMPTY = "grasp_empty"
+    """The skill failed: its grasp closed on nothing."""
+    GAVE_UP = "gave_up"
+    """The skill failed as often as the scenario allows: the executor stops trying the leaf."""
+
+
+@dataclass(frozen=True)
+class SkillEvent:
+    """One event of the skill executor at sim time ``t``: the leaf, the skill's name, why it failed or gave up
+    (None otherwise) and whether the skill grasps its block (a finished grasping skill is a grasp that held)."""
+
+    t: float
+    kind: SkillEventKind
+    leaf: Invocation | None
+    skill: str
+    reason: str | None = None
+    grasps: bool = False
+
+    def __str__(self) -> str:
+        return f"{self.leaf}: {self.reason}" if self.reason else f"{self.leaf}: {self.skill} {self.kind.value}"
 
 
 SkillFactory = Callable[[Invocation, Observation, int], Skill]

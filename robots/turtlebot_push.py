@@ -157,9 +157,10 @@ class PushBlock(MotionSkill):
         """A push under way ends at its target (the goal holds at the wall line: the block would stay in the door)."""
         return self.phase in ("push", "release")
 
-    def pushed_for(self, now: float) -> float:
-        """Seconds the current push phase has been running (0 outside it)."""
-        return now - self._push_started if self.phase == "push" else 0.0
+    @property
+    def pushing_since(self) -> float | None:
+        """When the current push phase began (None outside it)."""
+        return self._push_started if self.phase == "push" else None
 
     def _restart(self) -> None:
         self._restarts += 1

@@ -27,6 +27,14 @@ class Log:
             raise IndexError("the log is empty")
         return self._last
 
+    def since(self, length: int) -> list[Any]:
+        """The entries appended after the log had ``length`` of them, oldest first (walks only those)."""
+        entries, node = [], self
+        while node._length > length:
+            entries.append(node._last)
+            node = node._before
+        return entries[::-1]
+
     def __len__(self) -> int:
         return self._length
 

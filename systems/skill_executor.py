@@ -7,14 +7,19 @@ leaf starts its skill; a skill that finishes while the planner still asks
 for the same leaf (the abstract state has not changed yet) starts again from
 where things are, unless it says it must not (``Skill.repeats_while_asked``:
 a pick and place whose effect is only seen on the next scan); a one-cell grid step finishes its move even after its
-goal cell is reached (``Skill.completes_after_goal``). A running skill is
+goal cell is reached (``Skill.completes_after_goal``). Every start, end,
+failure and give-up is a typed :class:`~groundplan.robots.skills.SkillEvent`
+in the executor's memory (a persistent :class:`~.log.Log`, so a cloned
+Context's events are its own); runners read them, not messages. A running skill is
 committed to (Algorithm 1 executes a subtask until it terminates): a new
 leaf replaces it only once it ends or
 when an object other than the robot has changed region since it started (the
 world changed under it). A skill that fails is retried after
 ``retry_delay_s`` of standing still, and after every third failure in a row
 the robot first runs the robot's recovery skill (backing away) so that the
-next attempt starts from a freer pose.
+next attempt starts from a freer pose; once the leaf's skill has failed
+``retries`` + 1 times in a row the executor gives up on the leaf (an event
+with the skill's reason: the task fails with it) and holds the robot still.
 
 Each tick is a transaction (:mod:`groundplan.planning.deferred`): when a
 skill asks for a motion plan that is not due yet, everything the tick changed
@@ -36,27 +41,37 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from ..planning.amdp import Invocation
 from ..planning.deferred import PendingPlan, PlanPending, Transaction, run_transaction
-from ..robots.skills import Observation, Skill, SkillFactory, SkillStatus, SkillTable
+from ..robots.skills import Observation, Skill, SkillEvent, SkillEventKind, SkillFactory, SkillStatus, SkillTable
 from .log import Log
 from .state_projection import ProjectedState
 
 
+RECOVER_EVERY = 3
+"""The robot's recovery skill runs after every this many failed tries of a leaf's skill in a row."""
+
+
 @dataclass
 class ExecutorMemory:
-    """The executor's state in the Context; ``pending`` and ``frozen`` belong to a tick being replayed."""
+    """The executor's state in the Context; ``pending`` and ``frozen`` belong to a tick being replayed.
+
+    ``failed_tries`` counts the current leaf's failed skills in a row (its
+    recovery runs do not count), ``gave_up`` is set once they exceed the
+    executor's ``retries``; ``events`` is every :class:`SkillEvent` so far.
+    """
 
     leaf: Invocation | None = None
     skill: Skill | None = None
     recovering: bool = False
     starts: int = 0
-    consecutive_failures: int = 0
+    failed_tries: int = 0
+    recoveries: int = 0
     retry_at: float = 0.0
     finished: bool = False
+    gave_up: bool = False
     block_regions: dict = field(default_factory=dict)
     pending: list[PendingPlan] = field(default_factory=list)
     frozen: tuple | None = None
-    failures: Log = field(default_factory=Log)
-    log: Log = field(default_factory=Log)
+    events: Log = field(default_factory=Log)
     plan_waits: int = 0
 
 
@@ -66,16 +81,18 @@ class SkillExecutor(LeafSystem):
     ``region_of(x, y)`` names the region of a point (to notice the world
     changing under a running skill); ``recovery(leaf, obs, seed)`` builds the
     skill run after repeated failures; ``robot`` is the agent's entity name in the
-    projected state. Numeric parameter ``blocking`` as in the planner system.
+    projected state; ``retries``: how many times a leaf's failed skill is
+    started again before the executor gives up on the leaf. Numeric parameter
+    ``blocking`` as in the planner system.
     """
 
     def __init__(self, skills: SkillTable, robot: str, command_size: int, rate_hz: float,
                  region_of: Callable[[float, float], str | None], recovery: SkillFactory | None = None,
-                 latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0):
+                 latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0, retries: int = 3):
         super().__init__()
         self._skills: Mapping = dict(skills)
         self._robot, self._region_of, self._recovery = robot, region_of, recovery
-        self._latency, self._seed, self._retry_delay = latency_s, seed, retry_delay_s
+        self._latency, self._seed, self._retry_delay, self._retries = latency_s, seed, retry_delay_s, retries
         self._hold = np.zeros(command_size)
         self.leaf_port = self.DeclareAbstractInputPort("leaf_subtask", AbstractValue.Make(None))
         self.state_port = self.DeclareAbstractInputPort("state", AbstractValue.Make(ProjectedState({}, {}, None)))
@@ -99,21 +116,63 @@ class SkillExecutor(LeafSystem):
         self.GetMyMutableContextFromRoot(root_context).get_mutable_numeric_parameter(self._blocking).SetAtIndex(
             0, 1.0 if blocking else 0.0)
 
+    def start_over(self, root_context) -> None:
+        """A new task: the leaf given up on (if any) and the failed tries are forgotten."""
+        state = self.GetMyMutableContextFromRoot(root_context).get_mutable_abstract_state(self._memory)
+        memory = copy.copy(state.get_value())
+        memory.gave_up, memory.failed_tries, memory.recoveries = False, 0, 0
+        state.set_value(memory)
+
     def _calc_path(self, context, output) -> None:
         """The (N, 3) poses of the path the current skill follows, or None."""
         skill = context.get_abstract_state(self._memory).get_value().skill
         path = getattr(skill, "path", None)
         output.set_value(None if path is None else path.poses)
 
-    def _new_skill(self, leaf: Invocation, obs: Observation, memory: ExecutorMemory) -> Skill | None:
-        seed = self._seed + 7919 * memory.starts
-        memory.starts += 1
-        factory = self._skills.get(leaf.node)
-        if factory is None:
-            memory.failures = memory.failures.append(
-                f"{leaf}: no skill executes {leaf.node!r} (this robot has {', '.join(self._skills)})")
-            return None
-        return factory(leaf, obs, seed)
+    @staticmethod
+    def _record(memory: ExecutorMemory, now: float, kind: SkillEventKind, skill: Skill | None,
+                reason: str | None = None) -> None:
+        name, grasps = (skill.name, skill.grasps) if skill is not None else ("", False)
+        memory.events = memory.events.append(SkillEvent(now, kind, memory.leaf, name, reason, grasps))
+
+    def _start(self, memory: ExecutorMemory, leaf: Invocation, obs: Observation, now: float) -> None:
+        """Start the leaf's skill, or the recovery skill when the failed tries call for it."""
+        recover = self._recovery is not None and memory.failed_tries // RECOVER_EVERY > memory.recoveries
+        if recover:
+            memory.skill, memory.recoveries = self._recovery(leaf, obs, self._seed), memory.recoveries + 1
+        else:
+            seed = self._seed + 7919 * memory.starts
+            memory.starts += 1
+            factory = self._skills.get(leaf.node)
+            if factory is None:
+                memory.gave_up = True
+                self._record(memory, now, SkillEventKind.GAVE_UP, None,
+                             f"no skill executes {leaf.node!r} (this robot has {', '.join(self._skills)})")
+                return
+            memory.skill = factory(leaf, obs, seed)
+        memory.recovering = recover
+        self._record(memory, now, SkillEventKind.RECOVERING if recover else SkillEventKind.STARTED, memory.skill)
+
+    def _ended(self, memory: ExecutorMemory, status: SkillStatus, now: float) -> None:
+        """Record how the running skill ended; count a failed try, give up past ``retries``."""
+        skill = memory.skill
+        if status.failed:
+            reason = skill.failure or f"the {skill.name} skill failed"
+            kind = SkillEventKind.GRASP_EMPTY if status is SkillStatus.GRASP_EMPTY else SkillEventKind.FAILED
+            self._record(memory, now, kind, skill, reason)
+            memory.retry_at = now + self._retry_delay
+            if not memory.recovering:
+                memory.failed_tries += 1
+                if memory.failed_tries > self._retries:
+                    memory.gave_up = True
+                    self._record(memory, now, SkillEventKind.GAVE_UP, skill,
+                                 f"{reason} (failed {memory.failed_tries} times in a row: gave up)")
+        else:
+            self._record(memory, now, SkillEventKind.FINISHED, skill)
+            if not memory.recovering:
+                memory.failed_tries, memory.recoveries = 0, 0
+                memory.finished = not skill.repeats_while_asked
+        memory.skill, memory.recovering = None, False
 
     def _step(self, memory: ExecutorMemory, leaf: Invocation | None, obs: Observation | None, now: float) -> np.ndarray:
         """One tick's decisions on ``memory``; may raise :class:`PlanPending`."""
@@ -122,32 +181,19 @@ class SkillExecutor(LeafSystem):
             regions = {n: self._region_of(p[0], p[1]) for n, p in obs.objects.items()}
             if leaf != memory.leaf and not (memory.skill is not None and regions == memory.block_regions):
                 memory.leaf, memory.skill, memory.recovering, memory.finished = leaf, None, False, False
-                memory.consecutive_failures, memory.retry_at = 0, 0.0
-            if memory.skill is None and now >= memory.retry_at and not memory.finished:
-                recover = (self._recovery is not None and memory.consecutive_failures > 0
-                           and memory.consecutive_failures % 3 == 0)
-                memory.skill = self._recovery(leaf, obs, self._seed) if recover else self._new_skill(leaf, obs, memory)
-                memory.recovering = recover
+                memory.failed_tries, memory.recoveries, memory.retry_at, memory.gave_up = 0, 0, 0.0, False
+            if memory.skill is None and now >= memory.retry_at and not (memory.finished or memory.gave_up):
                 memory.block_regions = regions
-                memory.log = memory.log.append((now, str(leaf), "recover" if recover else "start"))
-                if recover:
-                    memory.consecutive_failures += 1
+                self._start(memory, leaf, obs, now)
             if memory.skill is not None:
                 command, status = memory.skill.step(obs)
                 if status is not SkillStatus.RUNNING:
-                    memory.log = memory.log.append((now, str(memory.leaf), status.value))
-                    if status is SkillStatus.FAILED:
-                        memory.failures = memory.failures.append(f"{memory.leaf}: {memory.skill.failure}")
-                        memory.consecutive_failures += 1
-                        memory.retry_at = now + self._retry_delay
-                    elif not memory.recovering:
-                        memory.consecutive_failures = 0
-                        memory.finished = not memory.skill.repeats_while_asked
-                    memory.skill, memory.recovering = None, False
+                    self._ended(memory, status, now)
         elif leaf is None and memory.skill is not None and memory.skill.completes_after_goal and obs is not None:
             command, status = memory.skill.step(obs)
             if status is not SkillStatus.RUNNING:
-                memory.leaf, memory.skill = None, None
+                self._ended(memory, status, now)
+                memory.leaf = None
         elif leaf is None:
             memory.leaf, memory.skill = None, None
         return np.asarray(command, dtype=float)

@@ -86,8 +86,9 @@ class Station:
         self.executor.set_blocking(context, blocking)
 
     def set_task(self, context, spec: TaskSpec | None) -> None:
-        """Give the planner a new task (it preempts the running one)."""
+        """Give the planner a new task (it preempts the running one); the executor's tries start over."""
         self.diagram.GetInputPort("task").FixValue(context, spec)
+        self.executor.start_over(context)
 
     def set_robot_pose(self, root_context, x: float, y: float, yaw: float) -> None:
         plant_context = self.plant.GetMyMutableContextFromRoot(root_context)
@@ -121,7 +122,8 @@ def build_station(scenario: Scenario, meshcat: Meshcat | None = None, seed: int 
     builder.ExportInput(planner.GetInputPort("task"), "task")
     executor = builder.AddNamedSystem("executor", SkillExecutor(
         robot.skill_table(scenario), AGENT, robot.command_size, robot.control_rate_hz, parts.region_of,
-        robot.recovery_skill(scenario), latency_s=scenario.planning_latency_s, seed=seed))
+        robot.recovery_skill(scenario), latency_s=scenario.planning_latency_s, seed=seed,
+        retries=scenario.skill_retries))
     builder.Connect(planner.GetOutputPort("leaf_subtask"), executor.GetInputPort("leaf_subtask"))
     builder.Connect(projection.GetOutputPort("projected"), executor.GetInputPort("state"))
     builder.Connect(executor.GetOutputPort("command"), command_port)

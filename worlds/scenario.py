@@ -117,6 +117,8 @@ class Scenario:
     planner_rate_hz: float = 10.0
     planning_latency_s: float = 0.1
     max_sim_s: float = 300.0
+    skill_retries: int = 3
+    """How many times a leaf's failed skill is started again before the task fails with the skill's reason."""
     lidar: Lidar = field(default_factory=Lidar)
     perturbation: typing.Optional[Perturbation] = None
     behaviours: typing.Dict[str, BehaviourGoal] = field(default_factory=dict)

@@ -33,7 +33,7 @@ _XY = (-MAX_WORLD_M, MAX_WORLD_M, "m")
 _CELLS = (0, 300, "cells")
 RANGES: dict[str, dict[str, tuple[float, float, str]]] = {
     "Scenario": {"planner_rate_hz": (0.1, 1000.0, "Hz"), "planning_latency_s": (0.0, 60.0, "s"),
-                 "max_sim_s": (0.01, 86400.0, "s")},
+                 "max_sim_s": (0.01, 86400.0, "s"), "skill_retries": (0, 1000, "tries")},
     "MultibodyPlantConfig": {"time_step": (1e-5, 0.1, "s"), "penetration_allowance": (1e-6, 1.0, "m"),
                              "stiction_tolerance": (1e-6, 1.0, "m/s")},
     "Start": {"x": _XY, "y": _XY, "yaw_deg": (-720.0, 720.0, "deg")},

@@ -19,7 +19,7 @@ from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.robots.turtlebot_module import turtlebot_skill_table
 from groundplan.robots.turtlebot_skills import block_obstacles
 from groundplan.worlds.cleanup_geometry import door_crossing, occupancy_map, region_centre
-from groundplan.bench.episode import run_episode
+from groundplan.bench.episode import run_station_episode
 from groundplan.robots import load_scenario
 
 
@@ -54,5 +54,5 @@ def test_after_pushing_the_block_into_a_room_the_robot_can_leave_and_come_back_i
     scenario = load_scenario("cleanup-3room")
     specs = [parse_goal(g) for g in ("blockInRoom block0 roomIsGreen", "agentInRoom agent0 roomIsRed",
                                      "agentInRoom agent0 roomIsGreen")]
-    report = run_episode(scenario.replace(max_sim_s=90.0), seed=0, specs=specs)
+    report = run_station_episode(scenario.replace(max_sim_s=90.0), seed=0, specs=specs)
     assert report.success, (report.reason, report.failures[-3:])

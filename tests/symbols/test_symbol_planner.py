@@ -45,12 +45,12 @@ def test_a_spec_without_model_or_symbols_is_refused(unseen):
 
 
 def test_turn_left_in_the_drake_station(tiny_model, unseen):
-    from groundplan.bench.episode import run_episode
+    from groundplan.bench.episode import run_station_episode
 
     _, model, _ = tiny_model
     spec = model.ground("turn left please").spec
     assert spec.symbols == model.references["turn_left"]
-    report = run_episode(unseen, seed=0, specs=[spec])
+    report = run_station_episode(unseen, seed=0, specs=[spec])
     assert report.success, report.reason
     final = report.trajectory[-1]
     assert unseen.behaviours["turn_left"].region().holds(final[1], final[2], final[3])

@@ -15,7 +15,7 @@ from groundplan.robots.skills import Observation, SkillStatus
 from groundplan.robots.turtlebot import TURTLEBOT_FOOTPRINT
 from groundplan.robots.turtlebot_module import TurtlebotModule, keep_out_rectangle, turtlebot_skill_table
 from groundplan.worlds.cleanup_geometry import region_centre
-from groundplan.bench.episode import random_starts, run_episode
+from groundplan.bench.episode import random_starts, run_station_episode
 from groundplan.bench.formulas import (globally_forbidden, region_trace, trace_satisfies,
                                               trajectory_violations)
 from groundplan.planning.spec_planners.region_formula import formula_planner
@@ -149,7 +149,7 @@ def test_episode_satisfies_the_formula_on_the_continuous_trajectory(text):
     scenario = random_starts(SCENARIO, 0, robot_outside=(RED,))
     s = scenario.start
     assert not trajectory_violations(WORLD, [(s.x, s.y, s.yaw)], [RED])
-    report = run_episode(scenario, seed=0, specs=[spec(text)])
+    report = run_station_episode(scenario, seed=0, specs=[spec(text)])
     assert report.success, report.reason
     poses = np.vstack([[s.x, s.y, s.yaw], report.trajectory[:, 1:4]])
     assert trace_satisfies(WORLD, spec(text).formula, poses), region_trace(WORLD, poses)

@@ -183,7 +183,7 @@ def test_skills_scan_requests_an_image_per_view_and_pick_place_fails_on_an_unsee
     assert unseen.step(_obs(world, joints, {}))[1] is SkillStatus.FAILED and "has not been seen" in unseen.failure
     closed = np.concatenate([HOME, [0.0, 0.0]])
     check = PhasedSkill(world, geometry, 0, [Phase("check")], block="block4")
-    assert check.step(_obs(world, closed, {}))[1] is SkillStatus.FAILED and "closed on nothing" in check.failure
+    assert check.step(_obs(world, closed, {}))[1] is SkillStatus.GRASP_EMPTY
 
 
 def test_bench_baxter_quick_runs_an_episode_the_tag_test_and_the_paced_test(tmp_path):

@@ -8,7 +8,7 @@ import pytest
 
 from groundplan.datasets import ICRA2018_CORPUS
 from groundplan.planning.task_spec import parse_logical_spec
-from groundplan.bench.episode import run_episode
+from groundplan.bench.episode import run_station_episode
 from groundplan.worlds.state_world import scenario_from_state
 from groundplan.worlds.schema import ScenarioError
 
@@ -37,7 +37,7 @@ def test_the_world_is_the_state_laid_out_in_metres(state_file):
     ("(near agent (the chair))", "gridStep"),  # A* on the grid
 ])
 def test_a_logical_goal_runs_to_success_in_the_station(state_file, form, leaf):
-    report = run_episode(scenario_from_state(state_file), specs=[parse_logical_spec(form)])
+    report = run_station_episode(scenario_from_state(state_file), specs=[parse_logical_spec(form)])
     assert report.success, report.reason
     assert any(leaf in " ".join(stack) for _, stack in report.stack_history)
 
