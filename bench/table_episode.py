@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Sequence
 
 from ..planning.task_spec import TaskSpec
 from ..robots.skills import SkillEvent, SkillEventKind
@@ -26,7 +27,7 @@ from ..systems.station import Station
 from ..worlds.table import BIN_AREA
 from .checks import BlocksBinned
 from .episode import run_station_episode
-from .perturbations import Person
+from .perturbations import EpisodePerturbation, Person
 
 
 @dataclass
@@ -70,13 +71,13 @@ def grasp_counts(events: list[SkillEvent]) -> tuple[int, int]:
 def run_table_episode(station: Station, spec: TaskSpec, seed: int = 0, blocks: int = 8,
                       gap_s: tuple[float, float] = (6.0, 16.0), max_sim_s: float | None = None,
                       pace: bool = False, record_html: str | None = None, on_place=None,
-                      on_stack=None) -> TableEpisode:
+                      on_stack=None, perturbations: Sequence[EpisodePerturbation] = ()) -> TableEpisode:
     """Run ``spec`` at the table while ``blocks`` blocks are put down (seeded); see the module docstring.
     ``on_place(t, block, colour)`` is told of every block put down, ``on_stack(t, stack)`` of every change of
-    the planner's task stack."""
+    the planner's task stack; ``perturbations`` act beside the person."""
     person = Person(station, seed, blocks, gap_s, on_place)
     binned = BlocksBinned(person)
-    report = run_station_episode(station, [spec], seed=seed, checks=[binned], perturbations=[person],
+    report = run_station_episode(station, [spec], seed=seed, checks=[binned], perturbations=[person, *perturbations],
                                  max_sim_s=max_sim_s, pace=pace, record_html=record_html, record_trajectory=False,
                                  on_stack=on_stack, on_end=lambda context: binned.measure(station, context))
     attempts, successes = grasp_counts(report.events)

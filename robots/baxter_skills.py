@@ -103,8 +103,9 @@ class PhasedSkill(Skill):
     """A skill as a list of :class:`Phase` run in order; a phase that cannot be done fails the skill."""
 
     def __init__(self, world, geometry: TableGeometry, seed: int, phases: Sequence[Phase],
-                 poses: dict[str, np.ndarray] | None = None, block: str | None = None, to_bin: bool = True):
-        self.world, self.geometry, self.seed = world, geometry, seed
+                 poses: dict[str, np.ndarray] | None = None, block: str | None = None, to_bin: bool = True,
+                 name: str = "skill"):
+        self.name, self.world, self.geometry, self.seed = name, world, geometry, seed
         self.phases, self.poses = tuple(phases), dict(poses or {})
         self.block, self.to_bin = block, to_bin
         self.grasps = block is not None
@@ -163,7 +164,7 @@ def scan_skill(world, geometry: TableGeometry, seed: int) -> PhasedSkill:
         poses[f"view{k}"] = view
         phases += [Phase("move", f"view{k}"), Phase("hold", seconds=PERIOD_S, scan=True),
                    Phase("hold", seconds=2 * PERIOD_S)]
-    return PhasedSkill(world, geometry, seed, phases, poses)
+    return PhasedSkill(world, geometry, seed, phases, poses, name="scan")
 
 
 def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
@@ -176,7 +177,7 @@ def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
     else:
         phases += [Phase("move", "above", finger=0.0, holding=True), Phase("straight", "set-down", finger=0.0),
                    Phase("hold", seconds=GRIP_S), Phase("straight", "above")]
-    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin)
+    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name="bin" if to_bin else "aside")
 
 
 def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: bool) -> dict[str, np.ndarray]:
@@ -239,4 +240,5 @@ def skill_factories(world, geometry: TableGeometry):
 
     return {"scan": lambda leaf, obs, seed: scan_skill(world, geometry, seed),
             "bin": pick_place(True), "aside": pick_place(False),
-            "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)])}
+            "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)],
+                                                        name="wait")}

@@ -23,3 +23,12 @@ def test_random_goals_name_the_worlds_rooms_and_block():
     goals = {random_goal(scenario, np.random.default_rng(s)) for s in range(40)}
     assert goals == {f"{kind} roomIs{c}" for kind in ("blockInRoom block0", "agentInRoom agent0")
                      for c in ("Red", "Green", "Blue")}
+
+
+def test_the_soak_is_a_goal_schedule_on_the_one_runner():
+    scenario = load_scenario("cleanup-3room")
+    told = []
+    report = run_soak(scenario, sim_s=6.0, goal_every_s=3.0, seed=0, on_goal=lambda goal, mb: told.append(goal))
+    assert [g.given_s for g in report.goals] == pytest.approx([0.0, 3.0], abs=0.06) and told == report.goals
+    assert all(g.given_s <= g.ended_s <= g.given_s + 3.0 + 1e-6 and g.reason for g in report.goals)
+    assert len(report.memory) == 3 and report.sim_s == pytest.approx(6.0, abs=0.06)

@@ -17,7 +17,10 @@ from groundplan.robots.baxter_arm import HOME
 from groundplan.robots.baxter_module import BaxterDriver
 from groundplan.robots.baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN
 from groundplan.robots.baxter_skills import COMMAND_SIZE, Phase, PhasedSkill, pick_place_skill, skill_factories
-from groundplan.robots.skills import Observation, SkillStatus
+from groundplan.robots.skills import Observation, SkillEventKind, SkillStatus
+from groundplan.bench.perturbations import EpisodePerturbation
+from groundplan.bench.table_episode import run_table_episode
+from groundplan.worlds.table_scene import block_pose, place_block
 from groundplan.planning.spec_planners.pick_place import PickPlaceFormulaPlanner
 from groundplan.planning.domains.pick_place import TabletopState
 from groundplan.systems.tabletop_projection import TabletopProjection
@@ -224,3 +227,42 @@ def test_a_block_is_released_over_the_emptiest_part_of_the_bin(world):
     assert set(poses) == {"pre-grasp", "grasp", "release"}
     p_release = arm_planner_for(world).hand_pose(poses["release"]).translation()
     assert p_release[:2] == pytest.approx(first, abs=0.01) and p_release[2] > z + 0.08  # above the walls
+
+
+class Snatch(EpisodePerturbation):
+    """Takes the block from under the gripper once, as its fingers start to close: the grasp closes on nothing."""
+
+    def __init__(self, station):
+        self.station, self.acted_at = station, []
+
+    def step(self, episode):
+        skill = episode.skill
+        if self.acted_at or skill is None or not skill.grasps:
+            return
+        plant = self.station.plant
+        plant_context = plant.GetMyMutableContextFromRoot(episode.context)
+        if plant.GetJointByName(FINGER_JOINTS[0]).get_translation(plant_context) > 0.8 * FINGER_OPEN:
+            return
+        world = self.station.world
+        block = next(b for b in self.station.parts.blocks if b.name == skill.block)
+        xmin, ymin, xmax, ymax = world.reveal.bounds
+        p = block_pose(plant, plant_context, block).translation()
+        x = xmin + 0.03 if p[0] > (xmin + xmax) / 2 else xmax - 0.03
+        y = ymin + 0.03 if p[1] > (ymin + ymax) / 2 else ymax - 0.03
+        place_block(plant, plant_context, block, world, x, y, 0.0)
+        self.acted_at.append(episode.now)
+
+
+def test_a_grasp_that_closes_on_nothing_is_counted_from_the_events_as_a_missed_attempt():
+    from groundplan.robots import load_scenario
+    from groundplan.systems.station import build_station
+
+    station = build_station(load_scenario("baxter-table"), seed=0)
+    snatch = Snatch(station)
+    episode = run_table_episode(station, parse_formula_spec(pick_place.ALL_BUT_RED, PROPS), seed=0, blocks=1,
+                                max_sim_s=120.0, perturbations=[snatch])
+    assert snatch.acted_at, "the block was taken from under the closing gripper"
+    kinds = [e.kind for e in episode.events if e.grasps]
+    assert SkillEventKind.GRASP_EMPTY in kinds and kinds[-1] is SkillEventKind.FINISHED, kinds
+    assert episode.finished and (episode.grasp_attempts, episode.grasp_successes) == (2, 1)
+    assert episode.final_area[episode.revealed[0]] in ("bin", "aside"), "the next scan found it and it was moved"
