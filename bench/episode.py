@@ -50,6 +50,9 @@ class TaskResult:
 
 @dataclass
 class EpisodeReport:
+    """A whole episode: success is every task given succeeding; ``reason`` and ``true_goal_holds`` are the last
+    task's; ``events`` are the skill executor's typed events, oldest first."""
+
     success: bool
     true_goal_holds: bool
     sim_s: float

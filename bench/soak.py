@@ -27,7 +27,7 @@ import numpy as np
 from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import parse_goal
 from ..systems.station import build_station
-from ..worlds.scenario import Perturbation, Scenario
+from ..worlds.scenario import Scenario
 from .checks import PlannerVerdict, Verdict
 from .episode import run_station_episode
 from .perturbations import BlockLift, EpisodePerturbation
@@ -136,8 +136,6 @@ class GoalSchedule(EpisodePerturbation):
 def run_soak(scenario: Scenario, sim_s: float, goal_every_s: float = 180.0, push_chance: float = 0.5,
              seed: int = 0, on_goal: Callable[[SoakGoal, float], None] | None = None) -> SoakReport:
     """Drive ``scenario``'s station for ``sim_s`` of sim time (see the module docstring); deterministic in ``seed``."""
-    if scenario.perturbation is None:
-        scenario = scenario.replace(perturbation=Perturbation())
     report = SoakReport()
     lift = BlockLift(armed=False)
     schedule = GoalSchedule(scenario, sim_s, goal_every_s, push_chance, np.random.default_rng(seed), lift, report,

@@ -77,11 +77,8 @@ def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
     ``perturb`` the scripted person moves the block after the first 3 s of pushing."""
     from ..bench.perturbations import BlockLift
     from ..bench.rate_harness import run_paced, with_command_logger
-    from ..worlds.scenario import Perturbation
     from ..systems.station import build_station
 
-    if scenario.perturbation is None:
-        scenario = scenario.replace(perturbation=Perturbation())
     station = build_station(scenario)
     paced, logger = with_command_logger(station.diagram, "command", 1.0 / station.robot.control_rate_hz)
     context = paced.CreateDefaultContext()

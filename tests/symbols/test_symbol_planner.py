@@ -45,13 +45,14 @@ def test_a_spec_without_model_or_symbols_is_refused(unseen):
 
 
 def test_turn_left_in_the_drake_station(tiny_model, unseen):
+    from groundplan.bench.checks import RobotInRegion
     from groundplan.bench.episode import run_station_episode
 
     _, model, _ = tiny_model
     spec = model.ground("turn left please").spec
     assert spec.symbols == model.references["turn_left"]
-    report = run_station_episode(unseen, seed=0, specs=[spec])
-    assert report.success, report.reason
+    turned_left = RobotInRegion(unseen.behaviours["turn_left"].region())
+    report = run_station_episode(unseen, seed=0, specs=[spec], checks=[turned_left])
+    assert report.success and report.true_goal_holds, report.reason
     final = report.trajectory[-1]
-    assert unseen.behaviours["turn_left"].region().holds(final[1], final[2], final[3])
     assert not unseen.behaviours["turn_right"].region().holds(final[1], final[2], final[3])
