@@ -14,7 +14,8 @@ control period ahead.
   (pre-grasp 10 cm above, straight descent, close, lift), carried over the
   bin and released above it. ``aside(block)``: the same, set down at a free
   spot of the aside area. A grasp that closes on nothing (the fingers
-  reach :data:`MISSED_GRASP` of closed) fails: the next scan finds the block.
+  reach :data:`MISSED_GRASP` of closed) fails with
+  :attr:`~.skills.SkillStatus.GRASP_EMPTY`: the next scan finds the block.
 - ``wait()``: hold still for :data:`WAIT_S`.
 """
 
@@ -79,6 +80,10 @@ class Follow:
         return command(self.trajectory.sample(now - self.t0 + PERIOD_S), self.finger)
 
 
+class GraspMissed(JointPathFailure):
+    """The fingers closed on nothing: the skill fails with :attr:`SkillStatus.GRASP_EMPTY`."""
+
+
 @dataclass(frozen=True)
 class Phase:
     """One step of a skill, as data (a skill is copied with the Context every tick, so no closures):
@@ -98,17 +103,19 @@ class PhasedSkill(Skill):
     """A skill as a list of :class:`Phase` run in order; a phase that cannot be done fails the skill."""
 
     def __init__(self, world, geometry: TableGeometry, seed: int, phases: Sequence[Phase],
-                 poses: dict[str, np.ndarray] | None = None, block: str | None = None, to_bin: bool = True):
-        self.world, self.geometry, self.seed = world, geometry, seed
+                 poses: dict[str, np.ndarray] | None = None, block: str | None = None, to_bin: bool = True,
+                 name: str = "skill"):
+        self.name, self.world, self.geometry, self.seed = name, world, geometry, seed
         self.phases, self.poses = tuple(phases), dict(poses or {})
         self.block, self.to_bin = block, to_bin
+        self.grasps = block is not None
         self.repeats_while_asked = block is None  # a moved block is only known where it is after the next scan
         self._index, self._follow, self._hold, self._until = 0, None, None, 0.0
         self.failure = None
 
-    def fail(self, reason: str) -> tuple[tuple[float, ...], SkillStatus]:
+    def fail(self, reason: str, status: SkillStatus = SkillStatus.FAILED) -> tuple[tuple[float, ...], SkillStatus]:
         self.failure = reason
-        return (0.0,) * COMMAND_SIZE, SkillStatus.FAILED
+        return (0.0,) * COMMAND_SIZE, status
 
     def step(self, obs: Observation) -> tuple[tuple[float, ...], SkillStatus]:
         if obs.joints is None:
@@ -123,6 +130,8 @@ class PhasedSkill(Skill):
                 return command(obs.joints[:7], obs.joints[7]), SkillStatus.DONE
             try:
                 self._start(self.phases[self._index], obs)
+            except GraspMissed as err:
+                return self.fail(str(err), SkillStatus.GRASP_EMPTY)
             except JointPathFailure as err:
                 return self.fail(str(err))
             self._index += 1
@@ -145,7 +154,7 @@ class PhasedSkill(Skill):
                 raise JointPathFailure(f"{self.block} has not been seen")
             self.poses = deferred_call(arm_poses, self.world, g, obs, self.block, self.to_bin)
         elif phase.kind == "check" and float(np.max(np.abs(obs.joints[7:]))) < MISSED_GRASP:
-            raise JointPathFailure(f"the fingers closed on nothing: the grasp of {self.block} missed")
+            raise GraspMissed(f"the fingers closed on nothing: the grasp of {self.block} missed")
 
 
 def scan_skill(world, geometry: TableGeometry, seed: int) -> PhasedSkill:
@@ -155,7 +164,7 @@ def scan_skill(world, geometry: TableGeometry, seed: int) -> PhasedSkill:
         poses[f"view{k}"] = view
         phases += [Phase("move", f"view{k}"), Phase("hold", seconds=PERIOD_S, scan=True),
                    Phase("hold", seconds=2 * PERIOD_S)]
-    return PhasedSkill(world, geometry, seed, phases, poses)
+    return PhasedSkill(world, geometry, seed, phases, poses, name="scan")
 
 
 def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
@@ -168,7 +177,7 @@ def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
     else:
         phases += [Phase("move", "above", finger=0.0, holding=True), Phase("straight", "set-down", finger=0.0),
                    Phase("hold", seconds=GRIP_S), Phase("straight", "above")]
-    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin)
+    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name="bin" if to_bin else "aside")
 
 
 def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: bool) -> dict[str, np.ndarray]:
@@ -231,4 +240,5 @@ def skill_factories(world, geometry: TableGeometry):
 
     return {"scan": lambda leaf, obs, seed: scan_skill(world, geometry, seed),
             "bin": pick_place(True), "aside": pick_place(False),
-            "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)])}
+            "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)],
+                                                        name="wait")}
