@@ -15,8 +15,6 @@ configuration that made it to report.
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from ..planning.domains.cleanup_binding import bind_goal
@@ -24,37 +22,17 @@ from ..planning.task_spec import GoalSpec
 from ..systems.station import AGENT
 from ..worlds.table import ASIDE_AREA, BIN_AREA
 from ..worlds.table_scene import block_pose
+from .episode_state import Episode, SuccessCheck, Verdict
 
 if TYPE_CHECKING:
     from ..planning.domains.corridor import GoalRegion
-    from .episode import Episode
     from .perturbations import Person
 
 SETTLE_S = 5.0
 """How long after the planner is done a still-running skill may go on before the goal is checked (s)."""
 
 
-@dataclass(frozen=True)
-class Verdict:
-    """How a task ended: ``true_goal_holds`` is the ground truth where a check looked at it (else ``success``)."""
-
-    success: bool
-    reason: str
-    true_goal_holds: bool | None = None
-
-
-class SuccessCheck(ABC):
-    """Decides when a task has ended and how; :meth:`begin` is told of each new task."""
-
-    def begin(self, episode: "Episode") -> None:
-        """A task was given (reset what is measured per task)."""
-
-    @abstractmethod
-    def verdict(self, episode: "Episode") -> Verdict | None:
-        """None while the task goes on; else how it ended."""
-
-
-def _done_reason(episode: "Episode") -> str:
+def _done_reason(episode: Episode) -> str:
     task = episode.planner.task
     return task.status.reason if task is not None else "the planner is done"
 
@@ -62,7 +40,7 @@ def _done_reason(episode: "Episode") -> str:
 class PlannerVerdict(SuccessCheck):
     """The task ends when the planner is done; its verdict is the task's."""
 
-    def verdict(self, episode: "Episode") -> Verdict | None:
+    def verdict(self, episode: Episode) -> Verdict | None:
         memory = episode.planner
         return Verdict(memory.success, _done_reason(episode)) if memory.done else None
 
@@ -71,10 +49,10 @@ class GoalReached(SuccessCheck):
     """The planner is done and the robot's skill has stopped (or :data:`SETTLE_S` have passed); success is the
     planner's verdict and, for a goal, every entity's true pose in its goal region."""
 
-    def begin(self, episode: "Episode") -> None:
+    def begin(self, episode: Episode) -> None:
         self._done_at: float | None = None
 
-    def verdict(self, episode: "Episode") -> Verdict | None:
+    def verdict(self, episode: Episode) -> Verdict | None:
         memory = episode.planner
         if not memory.done:
             return None
@@ -86,7 +64,7 @@ class GoalReached(SuccessCheck):
         return Verdict(memory.success and truth, _done_reason(episode), truth)
 
     @staticmethod
-    def _goal_regions(episode: "Episode") -> list[tuple[str, str]]:
+    def _goal_regions(episode: Episode) -> list[tuple[str, str]]:
         """(entity, region) pairs of a goal spec (none for steps and formulas)."""
         spec = episode.spec
         if not isinstance(spec, GoalSpec) or spec.step is not None:
@@ -101,7 +79,7 @@ class RobotInRegion(SuccessCheck):
     def __init__(self, region: "GoalRegion"):
         self.region = region
 
-    def verdict(self, episode: "Episode") -> Verdict | None:
+    def verdict(self, episode: Episode) -> Verdict | None:
         if not episode.planner.done:
             return None
         inside = self.region.holds(*episode.true_pose(AGENT))
@@ -120,7 +98,7 @@ class BlocksBinned(SuccessCheck):
         self.areas: dict[str, str | None] = {}
         self.first_red_binned_after: int | None = None
 
-    def verdict(self, episode: "Episode") -> Verdict | None:
+    def verdict(self, episode: Episode) -> Verdict | None:
         self.measure(episode.station, episode.context)
         if not (self.person.done and all(a in (BIN_AREA, ASIDE_AREA) for a in self.areas.values())):
             return None

@@ -28,24 +28,12 @@ from pydrake.systems.analysis import Simulator
 
 from ..planning.task_spec import TaskSpec
 from ..robots import robot_module
-from ..robots.skills import Skill, SkillEvent
-from ..robots.turtlebot import body_pose_2d
+from ..robots.skills import SkillEvent
 from ..systems.station import AGENT, Station, build_station
 from ..worlds.scenario import Scenario, Start
-from .checks import GoalReached, SuccessCheck, Verdict
+from .checks import GoalReached
+from .episode_state import Episode, SuccessCheck, TaskResult
 from .perturbations import BLOCK_CLEARANCE, EpisodePerturbation
-
-
-@dataclass
-class TaskResult:
-    """How one task of an episode ended: success is the checks' verdict, ``true_goal_holds`` the ground truth."""
-
-    spec: TaskSpec | None
-    success: bool
-    true_goal_holds: bool
-    reason: str
-    given_at: float
-    ended_at: float
 
 
 @dataclass
@@ -74,74 +62,6 @@ class EpisodeReport:
     @property
     def realtime_factor(self) -> float:
         return self.sim_s / self.wall_s if self.wall_s > 0 else math.inf
-
-
-class Episode:
-    """An episode under way, as its checks and perturbations see it: the station and root Context, the task
-    running (``spec``, None between tasks) since ``given_at``, and the tasks ended so far."""
-
-    def __init__(self, station: Station, context, checks: Sequence[SuccessCheck],
-                 on_task: Callable[[int, TaskSpec], None] | None):
-        self.station, self.context, self._checks, self._on_task = station, context, checks, on_task
-        self.spec: TaskSpec | None = None
-        self.given_at = 0.0
-        self.tasks: list[TaskResult] = []
-        plant = station.plant
-        self._plant_context = plant.GetMyContextFromRoot(context)
-        self._bodies = {AGENT: plant.GetBodyByName(station.robot_model.base_body, station.robot_model.instance)}
-        self._bodies.update({name: plant.GetBodyByName("block", plant.GetModelInstanceByName(name))
-                             for name in station.block_joints})
-
-    @property
-    def now(self) -> float:
-        return self.context.get_time()
-
-    @property
-    def planner(self):
-        """The task planner's memory (:class:`groundplan.systems.task_planner.PlannerMemory`)."""
-        return self.station.planner.memory(self.context)
-
-    @property
-    def skill(self) -> Skill | None:
-        """The skill the executor runs now."""
-        return self.station.executor.memory(self.context).skill
-
-    def true_pose(self, entity: str) -> np.ndarray:
-        """(x, y, yaw) in W of the robot (``AGENT``) or a Cleanup block, from the plant."""
-        return body_pose_2d(self.station.plant.EvalBodyPoseInWorld(self._plant_context, self._bodies[entity]))
-
-    def give_task(self, spec: TaskSpec | None) -> None:
-        """Give the robot ``spec`` now (preempting nothing: end the running task first)."""
-        self.station.set_task(self.context, spec)
-        self.spec, self.given_at = spec, self.now
-        for check in self._checks:
-            check.begin(self)
-        if self._on_task is not None:
-            self._on_task(len(self.tasks), spec)
-
-    def end_task(self, verdict: Verdict) -> None:
-        """End the running task with ``verdict``."""
-        truth = verdict.success if verdict.true_goal_holds is None else verdict.true_goal_holds
-        self.tasks.append(TaskResult(self.spec, verdict.success, truth, verdict.reason, self.given_at, self.now))
-        self.spec = None
-
-    def verdict(self, limit_s: float) -> Verdict | None:
-        """How the running task has ended, if it has (see the module docstring)."""
-        memory = self.planner
-        if memory.spec != self.spec:
-            return None  # the planner has not taken the task yet (its next tick does)
-        if memory.error:
-            return Verdict(False, memory.error, False)
-        executor = self.station.executor.memory(self.context)
-        if executor.gave_up:
-            return Verdict(False, str(executor.events.last()), False)
-        for check in self._checks:
-            verdict = check.verdict(self)
-            if verdict is not None:
-                return verdict
-        if self.now >= self.given_at + limit_s - 1e-9:
-            return Verdict(False, f"time out after {limit_s:.0f} s of sim time", False)
-        return None
 
 
 def run_station_episode(station_or_scenario: Station | Scenario, specs: Sequence[TaskSpec] | None = None,

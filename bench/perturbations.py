@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 import numpy as np
 
@@ -26,9 +26,7 @@ from ..systems.station import Station
 from ..worlds.scenario import Perturbation as LiftSettings
 from ..worlds.table import ASIDE_AREA, BIN_AREA
 from ..worlds.table_scene import block_pose, place_block
-
-if TYPE_CHECKING:
-    from .episode import Episode
+from .episode_state import Episode
 
 BLOCK_CLEARANCE = 0.45
 """How far from every wall line random blocks are placed (m): the robot must fit behind a block to push it."""
@@ -49,7 +47,7 @@ class EpisodePerturbation(ABC):
     """True while this perturbation will still give the robot a task (the episode waits for it)."""
 
     @abstractmethod
-    def step(self, episode: "Episode") -> None:
+    def step(self, episode: Episode) -> None:
         """Act, if due, before the next control period."""
 
 
@@ -81,7 +79,7 @@ class BlockLift(EpisodePerturbation):
     def __init__(self, armed: bool = True):
         self.armed, self.acted_at = armed, []
 
-    def step(self, episode: "Episode") -> None:
+    def step(self, episode: Episode) -> None:
         if episode.spec is not None:
             self.lift_if_due(episode.station, episode.context)
 
@@ -142,7 +140,7 @@ class Person(EpisodePerturbation):
     def done(self) -> bool:
         return len(self.revealed) == len(self.chosen)
 
-    def step(self, episode: "Episode") -> None:
+    def step(self, episode: Episode) -> None:
         self.put_down_if_due(episode.context)
 
     def _low_hand(self, plant_context) -> np.ndarray | None:

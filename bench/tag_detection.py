@@ -256,7 +256,7 @@ if __name__ == "__main__":
     from rich.progress import Progress
 
     from ..console import console
-    from ..worlds.table import load_tabletop_world
+    from ..worlds.kinds import load_world
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--world", default="baxter-table")

@@ -26,8 +26,8 @@ from ..planning.domains.cleanup_amdp import AGENT_TO_REGION, BLOCK_TO_REGION, GR
 from ..planning.domains.corridor import BEHAVIOURS, DRIVE_TO_POSE
 from ..planning.motion.occupancy import Footprint, Rectangle
 from ..planning.motion.raycast import ScanModel
-from ..worlds.cleanup_geometry import (check_base_start, door_crossing, occupancy_map, region_centre,
-                                        region_of_point)
+from ..worlds.cleanup_geometry import check_base_start, door_crossing, occupancy_map, region_centre
+from ..worlds.scenario import Scenario
 from .base import DemoDefaults, LidarMount, RobotModel, RobotModule, SymbolProfile, TagMount
 from .skills import Observation, SkillTable
 from .turtlebot import (BODY_RADIUS, LIDAR_HEIGHT, TAG_HEIGHT, TURTLEBOT_FOOTPRINT, DifferentialDriveServo,
@@ -183,7 +183,7 @@ class TurtlebotModule(RobotModule):
     def check_start(self, world, start, margin: float = 0.0) -> str | None:
         return check_base_start(world, TURTLEBOT_FOOTPRINT, start.x, start.y, start.yaw, BODY_RADIUS, margin)
 
-    def add_model(self, plant, scenario: "Scenario") -> RobotModel:
+    def add_model(self, plant, scenario: Scenario) -> RobotModel:
         instance, joint = add_turtlebot(plant)
         start = scenario.start
         joint.set_default_translation([start.x, start.y])
@@ -199,13 +199,13 @@ class TurtlebotModule(RobotModule):
         builder.Connect(servo.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
         return servo.GetInputPort("command")
 
-    def lidar_mounts(self, scenario: "Scenario") -> dict[str, LidarMount]:
+    def lidar_mounts(self, scenario: Scenario) -> dict[str, LidarMount]:
         return {"ranges": self.lidar} if scenario.lidar.enabled else {}
 
-    def skill_table(self, scenario: "Scenario") -> SkillTable:
+    def skill_table(self, scenario: Scenario) -> SkillTable:
         return turtlebot_skill_table(scenario.world_data)
 
-    def recovery_skill(self, scenario: "Scenario"):
+    def recovery_skill(self, scenario: Scenario):
         world, config = scenario.world_data, SkillConfig()
         walls = occupancy_map(world)
         return lambda leaf, obs, seed: BackAway(allowed_space(world, walls, leaf, obs, config), config, seed)

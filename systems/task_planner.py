@@ -28,7 +28,7 @@ from typing import Mapping
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from ..planning.amdp import Invocation, SolverStatus
+from ..planning.amdp import Invocation
 from ..planning.deferred import PendingPlan, plan_worker
 from ..planning.oomdp import OOState
 from ..planning.spec_planners.base import ActiveTask, SpecPlanner

@@ -22,7 +22,6 @@ import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 from ..planning.domains.cleanup_binding import BindingError, bind_goal
