@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import typer
 
+from .commands.renamed import RenamedSpellings
 from .console import console
 
 #: Verbs listed first in ``groundplan --help``, in this order (the main demo, then the planner views).
@@ -26,15 +27,17 @@ app = typer.Typer(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan demo[/cyan]                              the Turtlebot in Meshcat\n\n"
         "  [cyan]groundplan watch --domain taxi --seed 3[/cyan]      the AMDP task stack in Taxi\n\n"
-        "  [cyan]groundplan plan --domain taxi -m brtdp[/cyan]       one episode, flat BRTDP\n\n"
+        "  [cyan]groundplan plan --domain taxi --method brtdp[/cyan] one episode, flat BRTDP\n\n"
         "  [cyan]groundplan bench planning -d cleanup-3rm[/cyan]     completion vs backup budget\n\n"
         "Run [cyan]groundplan COMMAND --help[/cyan] for a command's options.\n\n"
         "Exit codes (every command): 0 success; 1 the task failed (no plan, unsatisfiable, goal not reached, a "
         "command not understood, interrupted by Ctrl-C); 2 bad input (an option, a file, a formula, a scenario), "
-        "named in one line. A benchmark reports failed trials as data and exits 0; interrupted, a sweep (bench "
-        "planning, eval grounding, eval seq2seq, bench turtlebot, formulas, baxter, symbols) first writes what "
-        "finished to --json, marked interrupted. Sweeps run on --backend local|ray (README)."
+        "named in one line. A benchmark reports failed episodes as data and exits 0; interrupted, a sweep (bench "
+        "planning, eval grounding, eval seq2seq, bench turtlebot, formulas, table, symbols) first writes what "
+        "finished to --json, marked interrupted. Sweeps run on --backend local|ray (README). A spelling renamed "
+        "in this release is refused with its new name."
     ),
+    cls=RenamedSpellings,
     no_args_is_help=True,
     add_completion=False,
     rich_markup_mode="rich",
@@ -44,8 +47,9 @@ app = typer.Typer(
 bench_app = typer.Typer(
     help=(
         "Benchmarks that reproduce the dissertation's experiments.\n\n"
-        "Example: [cyan]groundplan bench planning --domain taxi --trials 20[/cyan]"
+        "Example: [cyan]groundplan bench planning --domain taxi --episodes 20[/cyan]"
     ),
+    cls=RenamedSpellings,
     no_args_is_help=True,
     rich_markup_mode="rich",
 )
@@ -53,11 +57,13 @@ app.add_typer(bench_app, name="bench")
 
 train_app = typer.Typer(
     help="Train models (grounding, seq2seq, ...) on a corpus and save them to a file.",
+    cls=RenamedSpellings,
     no_args_is_help=True,
     rich_markup_mode="rich",
 )
 eval_app = typer.Typer(
     help="Evaluate models by cross-validation on a corpus and print the published tables.",
+    cls=RenamedSpellings,
     no_args_is_help=True,
     rich_markup_mode="rich",
 )

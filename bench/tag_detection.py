@@ -1,6 +1,6 @@
 """How well the wrist camera finds blocks: seeded placements in the reveal area, tags alone vs fused with depth.
 
-How the lead uses it (``bench baxter``; also ``python -m groundplan.bench.tag_detection``)::
+How the lead uses it (``bench table``; also ``python -m groundplan.bench.tag_detection``)::
 
     result = measure_detection_accuracy(world, placements=100, seed=0, X_WC=scan_pose(world))
     console.print(accuracy_table(result))

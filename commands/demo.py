@@ -10,14 +10,13 @@ import typer
 
 from ..console import console, fail
 from . import Apps
-from .options import output_dir_option, seed_option
+from .options import (check_gltl, gltl_option, grounder_option, model_option, out_dir_option, robot_option,
+                      scenario_option, seed_option)
 
 if TYPE_CHECKING:
     from ..planning.task_spec import TaskSpec
     from ..worlds.scenario import Scenario
 
-SCENARIO_HELP = ("An embedded scenario by name (cleanup-3room, cleanup-4room, baxter-table, corridor-...) or a "
-                 "scenario YAML file.")
 ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter, movo); a robot that does not fit the world is refused. "
               "Without --scenario, the robot's own scenario (baxter: baxter-table, movo: corridor-unseen-1).")
 def default_symbol_model(robot: str) -> Path:
@@ -120,6 +119,7 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
     given = [name for name, value in (("--goal", goal), ("--ltl", ltl), ("--command", commands)) if value]
     if len(given) > 1:
         fail(f"give one of --goal, --ltl, --command, not {' and '.join(given)}", 2)
+    check_gltl(gltl)
     try:
         if goal:
             from ..planning.domains.cleanup_binding import bind_goal
@@ -142,17 +142,16 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
 
 
 def demo(
-    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    robot: Optional[str] = typer.Option(None, "--robot", metavar="NAME", help=ROBOT_HELP),
-    command: List[str] = typer.Option([], "--command", "-c", metavar="TEXT",
+    scenario_name: Optional[str] = scenario_option(),
+    robot: Optional[str] = robot_option(None, help=ROBOT_HELP),
+    command: List[str] = typer.Option([], "--command", metavar="TEXT",
                                       help="A command in English, grounded by --grounder/--model; repeat to run several in turn."),
-    grounder: Optional[str] = typer.Option(None, "--grounder", metavar="KIND",
-                                           help="classifier (default) or seq2seq; the default model trains once and is cached."),
-    model: Optional[Path] = typer.Option(None, "--model", metavar="FILE", help="A trained grounding model file (its kind is read from it)."),
-    goal: Optional[str] = typer.Option(None, "--goal", "-g", metavar="GOAL",
+    grounder: Optional[str] = grounder_option(),
+    model: Optional[Path] = model_option(),
+    goal: Optional[str] = typer.Option(None, "--goal", metavar="GOAL",
                                        help="A goal, lifted or grounded (blockInRoom block0 roomIsBlue), or goNorth/..."),
     ltl: Optional[str] = typer.Option(None, "--ltl", metavar="FORMULA", help="An LTL formula over the world's room letters (& F B G ! R)."),
-    gltl: Optional[float] = typer.Option(None, "--gltl", metavar="MU", help="Plan --ltl as GLTL with this mu."),
+    gltl: Optional[float] = gltl_option(None, help="Plan --ltl as GLTL with this MU."),
     seed: Optional[int] = seed_option(None, help="Random robot start (and block placement) instead of the scenario's."),
     perturb: bool = typer.Option(False, "--perturb", help="Mid-push, lift the block out of the prongs and put it elsewhere."),
     headless: bool = typer.Option(False, "--headless", help="No live view (servers, CI): simulate, report, and still "
@@ -163,7 +162,7 @@ def demo(
     meshcat_host: str = typer.Option("127.0.0.1", "--meshcat-host", "--host", metavar="HOST",
                                      help="Interface Meshcat listens on (default: this machine only; '*' for every "
                                           "interface)."),
-    out: Path = output_dir_option(Path("out/demo"), "--out", "-o", metavar="DIR", help="Folder for replay.html and trajectory.png."),
+    out: Path = out_dir_option(Path("out/demo"), help="Folder for replay.html and trajectory.png."),
     blocks: int = typer.Option(8, "--blocks", min=1, max=16, metavar="N",
                                help="At a table: blocks the scripted person puts down, one at a time."),
 ) -> None:

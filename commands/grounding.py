@@ -7,11 +7,12 @@ command with it or with an LTL translator (ch. 5) and plan for it, and time
 command-to-policy for three planners (the cross-validated tables are
 :mod:`.grounding_eval`).
 
-:func:`cli_grounder` with :data:`GROUNDER_OPTION` and :data:`MODEL_FILE_OPTION`
-is the one ``--grounder KIND`` / ``--model FILE`` vocabulary for every verb
-that grounds a command: a file's kind is read from the file; without one, the
-kind's default model is trained once and cached
-(:mod:`groundplan.grounding.default_models`).
+:func:`cli_grounder` reads the one ``--grounder KIND`` / ``--model FILE``
+vocabulary (:func:`.options.grounder_option`, :func:`.options.model_option`)
+of every verb that grounds a command: a file's kind is read from the file;
+without one, the kind's default model is trained once and cached
+(:mod:`groundplan.grounding.default_models`). A classifier's architecture is
+``--arch NAME``.
 """
 
 from __future__ import annotations
@@ -29,20 +30,17 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
 from ..provenance import write_json
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_dir_option, output_file_option,
-                      seed_option, workers_option)
+from .options import (Sweep, backend_errors, corpus_option, epochs_option, glove_option, grounder_option, json_option,
+                      model_option, out_file_option, plot_option, runs_option, seed_option, set_torch_threads,
+                      threads_option, with_sweep)
 
 CORPUS_ENV = "GROUNDPLAN_CLEANUP_CORPUS"
 # The RSS 2017 corpus shipped in the package (datasets/README.md), unless the env var says otherwise.
 DEFAULT_CORPUS = Path(os.environ.get(CORPUS_ENV, RSS2017_CORPUS))
 DEFAULT_MODEL = Path("out/grounding/model.pt")
 CORPUS_HELP = f"Corpus directory (L0.en/L0.ml, ...). Default: the shipped cleanup-rss2017 (or ${CORPUS_ENV})."
-GROUNDER_OPTION = typer.Option(None, "--grounder", "-g", metavar="KIND",
-                               help="classifier, seq2seq, parser or symbols; without --model, "
-                                    "its default model, trained on first use and cached. Default: classifier.")
-MODEL_FILE_OPTION = typer.Option(None, "--model", metavar="FILE",
-                                 help="A trained model file (`train grounding`, `train seq2seq`); its kind is read "
-                                      "from the file.")
+ARCH_HELP = ("ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder; minilm-ft fine-tunes "
+             "MiniLM end to end (slow); NAME*N trains N seeds whose probabilities are averaged.")
 
 
 def cli_grounder(kind: Optional[str], model: Optional[Path], threshold: float = 0.5,
@@ -81,17 +79,11 @@ def _corpus(corpus: Optional[Path]):
     return path, list(loaded.examples), loaded.labels
 
 
-def _threads(threads: int) -> None:
-    import torch
-
-    torch.set_num_threads(threads)
-
-
 def register(apps: Apps) -> None:
     apps.train.command("grounding", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan train grounding --out out/grounding/single-rnn.pt[/cyan]\n\n"
-        "  [cyan]groundplan train grounding --model single-rnn+minilm --epochs 20 --out out/grounding/minilm.pt[/cyan]"))(
+        "  [cyan]groundplan train grounding --arch single-rnn+minilm --epochs 20 --out out/grounding/minilm.pt[/cyan]"))(
         train_grounding)
     apps.train.command("default-models", epilog=(
         "[bold]Examples[/bold]\n\n"
@@ -106,21 +98,17 @@ def register(apps: Apps) -> None:
     apps.bench.command("response", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench response --json out/bench/response.json[/cyan]\n\n"
-        "  [cyan]groundplan bench response --model out/grounding/single-rnn.pt --repeats 3[/cyan]"))(bench_response)
+        "  [cyan]groundplan bench response --model out/grounding/single-rnn.pt --runs 3[/cyan]"))(bench_response)
 
 
 def train_grounding(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    model: str = typer.Option("single-rnn", "--model", "-m", metavar="NAME",
-                              help="ibm2, multi-nn, multi-rnn, single-rnn; add +minilm for the frozen sentence encoder; "
-                                   "minilm-ft fine-tunes MiniLM end to end (slow); NAME*N trains N seeds whose "
-                                   "probabilities are averaged."),
-    out: Path = output_file_option(DEFAULT_MODEL, "--out", "-o", metavar="FILE", help="Model file to write."),
-    epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
+    corpus: Optional[Path] = corpus_option(None, help=CORPUS_HELP),
+    arch: str = typer.Option("single-rnn", "--arch", metavar="NAME", help=ARCH_HELP),
+    out: Path = out_file_option(DEFAULT_MODEL),
+    epochs: Optional[int] = epochs_option(None, help="Training epochs (default 20)."),
     seed: int = seed_option(0, help="Seed for initialisation, dropout and batches."),
-    glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE",
-                                         help="GloVe-format text vectors to start an RNN's word embeddings from."),
-    threads: int = typer.Option(1, "--threads", min=1, metavar="N", help="torch CPU threads."),
+    glove: Optional[Path] = glove_option(help="GloVe-format text vectors to start an RNN's word embeddings from."),
+    threads: int = threads_option(),
 ) -> None:
     """Train a reward-function classifier on the whole corpus and save it (vocabulary, labels, settings, weights)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -131,10 +119,10 @@ def train_grounding(
     from ..grounding.training import check_model_name, display_name, split_members, train_classifier
 
     try:
-        check_model_name(model)
+        check_model_name(arch)
     except ValueError as err:
-        raise typer.BadParameter(str(err), param_hint="'--model'") from None
-    single, members = split_members(model)
+        raise typer.BadParameter(str(err), param_hint="'--arch'") from None
+    single, members = split_members(arch)
     path, examples, labels = _corpus(corpus)
     vectors = None
     if glove is not None:
@@ -149,14 +137,14 @@ def train_grounding(
         except EmbeddingError as err:
             _fail(str(err), code=2)
         console.print(f"word vectors: {len(vectors.words)} corpus words found in {glove} ({vectors.dim} dimensions)")
-    _threads(threads)
+    set_torch_threads(threads)
     default_epochs = FineTuneSettings().epochs if single == "minilm-ft" else Hyperparameters().epochs
     total = 1 if single == "ibm2" else (epochs or default_epochs) * members
-    console.print(f"training [bold]{display_name(model)}[/bold] on {len(examples)} commands, {len(labels)} labels")
+    console.print(f"training [bold]{display_name(arch)}[/bold] on {len(examples)} commands, {len(labels)} labels")
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console, transient=False) as progress:
         task = progress.add_task("train", total=total, loss="—")
-        trained = train_classifier(model, examples, labels, seed=seed, epochs=epochs, word_vectors=vectors,
+        trained = train_classifier(arch, examples, labels, seed=seed, epochs=epochs, word_vectors=vectors,
                                    word_vectors_name=glove.name if glove else "", on_epoch=lambda e, loss: progress.update(task, advance=1, loss=f"{loss:.3f}"))
         progress.update(task, completed=total)
     save_classifier(trained, out, corpus=str(path))
@@ -164,9 +152,9 @@ def train_grounding(
 
 
 def train_default_models(
-    grounder: Optional[List[str]] = typer.Option(None, "--grounder", "-g", metavar="KIND",
-                                                 help="Build only this kind's default (repeat for several). "
-                                                      "Default: every kind with a default (classifier, seq2seq, parser)."),
+    grounder: Optional[List[str]] = grounder_option(help="Build only this kind's default (repeat for several). "
+                                                         "Default: every kind with a default (classifier, seq2seq, "
+                                                         "parser)."),
     retrain: bool = typer.Option(False, "--retrain", help="Train again even when the cache holds the model."),
 ) -> None:
     """Train the default grounders into the cache (models/ under $GROUNDPLAN_CACHE or ~/.cache/groundplan), so that
@@ -193,14 +181,13 @@ def train_default_models(
 
 def ground(
     text: str = typer.Argument(..., metavar="TEXT", help="The command, in quotes."),
-    grounder: Optional[str] = GROUNDER_OPTION,
-    model: Optional[Path] = MODEL_FILE_OPTION,
+    grounder: Optional[str] = grounder_option(),
+    model: Optional[Path] = model_option(),
     plan: bool = typer.Option(False, "--plan", metavar="", help="Also plan for the task: a goal with the AMDP in the "
                                                                  "corpus's Cleanup layout, a formula in its LTL scenario."),
     threshold: float = typer.Option(0.5, "--threshold", min=0.0, max=1.0, metavar="P",
                                     help="Below this probability the grounding is flagged unsure."),
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR",
-                                          help="Check a classifier file was trained for this corpus's labels."),
+    corpus: Optional[Path] = corpus_option(None, help="Check a classifier file was trained for this corpus's labels."),
     state: Optional[Path] = typer.Option(None, "--state", metavar="STATE.json",
                                          help="Parser: one Cleanup state in the ICRA 2018 schema to resolve the goal "
                                               "and plan in."),
@@ -211,7 +198,7 @@ def ground(
 
     expected = _corpus(corpus)[2].labels if corpus is not None else None
     chosen = cli_grounder(grounder, model, threshold, expected)
-    _threads(1)
+    set_torch_threads(1)
     if chosen.kind == PARSER:
         from .parser import ground_with_parser
 
@@ -261,18 +248,17 @@ def print_grounding(grounding) -> None:
     console.print(table)
 
 
+@with_sweep(help="Goals timed at once (processes, or Ray tasks); each timing is one thread's CPU time, but "
+                 "workers share the machine's caches.")
 def bench_response(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    model: Optional[Path] = typer.Option(None, "--model", "-m", metavar="FILE",
-                                         help="Time only the commands this model grounds correctly, and add its "
-                                              "inference time (default: every command, with its gold goal)."),
-    repeats: int = typer.Option(3, "--repeats", "-n", min=1, metavar="N", help="Timings per goal and planner (median kept)."),
+    corpus: Optional[Path] = corpus_option(None, help=CORPUS_HELP),
+    model: Optional[Path] = model_option(help="A classifier file: time only the commands it grounds correctly, and "
+                                              "add its inference time (default: every command, with its gold goal)."),
+    runs: int = runs_option(3, help="Timed runs per goal and planner (median kept)."),
     seed: int = seed_option(0, help="Seed of the BRTDP planners."),
-    workers: int = workers_option(1, help="Goals timed at once (processes, or Ray tasks); each timing is one "
-                                          "thread's CPU time, but workers share the machine's caches."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    out: Path = output_dir_option(Path("out/bench"), "--out", "-o", metavar="DIR", help="Folder for the plot."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every timing and the tests here."),
+    sweep: Sweep = Sweep(),
+    plot: Path = plot_option(Path("out/bench/response_ratios.png"), help="Where to save the plot of the ratios."),
+    json_path: Optional[Path] = json_option(help="Write every timing and the tests here."),
 ) -> None:
     """Command to policy ready to execute: BASE (flat BRTDP), AMDP and NH, on the corpus layout and one doubled.
 
@@ -285,7 +271,6 @@ def bench_response(
     from ..grounding.model_file import ModelFileError, load_classifier
     from ..grounding.response_time import plot_ratios, run_response_benchmark
 
-    check_sweep(backend, address)
     path, examples, labels = _corpus(corpus)
     classifier = None
     if model is not None:
@@ -293,11 +278,10 @@ def bench_response(
             classifier = load_classifier(model, expected_labels=labels.labels)
         except ModelFileError as err:
             _fail(str(err))
-    _threads(1)
+    set_torch_threads(1)
     with backend_errors():
-        report = run_response_benchmark(examples, classifier, repeats=repeats, seed=seed,
-                                        progress=lambda msg: console.print(escape(msg)), workers=workers,
-                                        backend=backend, address=address)
+        report = run_response_benchmark(examples, classifier, repeats=runs, seed=seed,
+                                        progress=lambda msg: console.print(escape(msg)), **sweep.where)
     if report.interrupted:
         console.print(f"[yellow]interrupted[/yellow]: {report.timings} of {report.timings_total} goals timed; "
                       "the commands whose three planners finished are below", soft_wrap=True)
@@ -328,10 +312,10 @@ def bench_response(
         console.print(f"grounding inference per command: median {_fmt_seconds(report.inference['median_s'])}, "
                       f"90th pct {_fmt_seconds(report.inference['p90_s'])}")
     if report.layouts:
-        console.print(f"plot: {plot_ratios(report, out / 'response_ratios.png')}")
+        console.print(f"plot: {plot_ratios(report, plot)}")
     if json_path is not None:
-        write_json(json_path, {**report.to_dict(), "workers": workers, "backend": backend, "address": address},
-                   seeds={"seed": seed}, indent=1)
+        write_json(json_path, {**report.to_dict(), **sweep.envelope(report.interrupted)}, seeds={"seed": seed},
+                   indent=1)
         console.print(f"json: {json_path}")
     if report.interrupted:
         raise typer.Exit(1)

@@ -22,38 +22,38 @@ from rich.table import Table
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..provenance import write_json
 from . import Apps
-from .grounding import CORPUS_HELP, _corpus, _threads
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
-                      workers_option)
+from .grounding import CORPUS_HELP, _corpus
+from .options import (Sweep, backend_errors, corpus_option, epochs_option, folds_option, json_option,
+                      output_file_option, print_interrupted, runs_option, seed_option, set_torch_threads, with_sweep)
 
 
 def register(apps: Apps) -> None:
     apps.evaluate.command("grounding", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan eval grounding --folds 10 --runs 3 --json out/grounding/eval.json[/cyan]\n\n"
-        "  [cyan]groundplan eval grounding --model single-rnn --runs 1 --tables models[/cyan]\n\n"
+        "  [cyan]groundplan eval grounding --arch single-rnn --runs 1 --tables models[/cyan]\n\n"
         "  [cyan]groundplan eval grounding --backend ray --address 10.0.0.5:6379 --workers 30[/cyan]"))(eval_grounding)
 
 
+@with_sweep(2, help="Folds trained at once (processes, or Ray tasks).")
 def eval_grounding(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    folds: int = typer.Option(10, "--folds", "-k", min=2, metavar="K", help="Cross-validation folds."),
-    runs: int = typer.Option(3, "--runs", "-r", min=1, metavar="N", help="Runs with different fold assignments."),
-    model: Optional[List[str]] = typer.Option(None, "--model", "-m", metavar="NAME",
-                                              help="Model to evaluate; repeat for several (default: the four "
-                                                   "published ones and single-rnn+minilm when its package is installed; "
-                                                   "minilm-ft, fine-tuned end to end, only when named). NAME*N: N seeds "
-                                                   "of NAME, probabilities averaged (quote it in the shell); its "
-                                                   "first member gives NAME's row at no cost."),
+    corpus: Optional[Path] = corpus_option(None, help=CORPUS_HELP),
+    folds: int = folds_option(10),
+    runs: int = runs_option(3, help="Runs with different fold assignments."),
+    arch: Optional[List[str]] = typer.Option(None, "--arch", metavar="NAME",
+                                             help="Architecture to evaluate; repeat for several (default: the four "
+                                                  "published ones and single-rnn+minilm when its package is installed; "
+                                                  "minilm-ft, fine-tuned end to end, only when named). NAME*N: N seeds "
+                                                  "of NAME, probabilities averaged (quote it in the shell); its "
+                                                  "first member gives NAME's row at no cost."),
     tables: str = typer.Option("both", "--tables", "-t", metavar="WHICH",
                                help="models (table 1), levels (train on one level: IBM2 and Single-RNN, "
                                     "one run of folds), or both."),
-    epochs: Optional[int] = typer.Option(None, "--epochs", "-e", min=1, metavar="N", help="Training epochs (default 20)."),
+    epochs: Optional[int] = epochs_option(None, help="Training epochs (default 20)."),
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
-    workers: int = workers_option(2, help="Folds trained at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(
-        None, "--json", help="Write the tables here, with every wrong prediction (file:line, text, gold, predicted)."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(
+        help="Write the tables here, with every wrong prediction (file:line, text, gold, predicted)."),
     confusion: Path = output_file_option(Path("out/grounding/confusion.json"), "--confusion", metavar="PATH",
                                    help="Per-class confusion counts of every model."),
     tune: Optional[str] = typer.Option(None, "--tune", metavar="RATES",
@@ -79,15 +79,14 @@ def eval_grounding(
     from ..grounding.evaluation import EvaluationInterrupted, cross_level, cross_validate, label_text, trained_models
     from ..grounding.training import MODEL_NAMES, check_model_name
 
-    check_sweep(backend, address)
     if tables not in ("both", "models", "levels"):
         raise typer.BadParameter(f"{tables!r}: choose models, levels or both", param_hint="'--tables'")
-    names = list(model) if model else [*MODEL_NAMES, *(["single-rnn+minilm"] if SentenceEncoder.available() else [])]
+    names = list(arch) if arch else [*MODEL_NAMES, *(["single-rnn+minilm"] if SentenceEncoder.available() else [])]
     for name in names:
         try:
             check_model_name(name)
         except ValueError as err:
-            raise typer.BadParameter(str(err), param_hint="'--model'") from None
+            raise typer.BadParameter(str(err), param_hint="'--arch'") from None
     path, examples, labels = _corpus(corpus)
     if folds > len(examples):
         _fail(f"--folds {folds}: the corpus {path} has only {len(examples)} commands", code=2)
@@ -96,7 +95,7 @@ def eval_grounding(
         return
     bound = ceiling(examples)
     console.print(f"{len(examples)} commands from {path}, {len(labels)} labels; {folds}-fold CV x {runs} runs, "
-                  f"{workers} workers")
+                  f"{sweep.workers} workers")
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     scores, cv_wall, level_table, stopped = {}, None, None, None
@@ -106,8 +105,8 @@ def eval_grounding(
             with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                           console=console) as progress, backend_errors():
                 task = progress.add_task("folds", total=folds * runs * len(trained_models(names)))
-                scores = cross_validate(examples, labels, names, folds, runs, seed, epochs, workers,
-                                        on_done=lambda job: progress.advance(task), backend=backend, address=address)
+                scores = cross_validate(examples, labels, names, folds, runs, seed, epochs,
+                                        on_done=lambda job: progress.advance(task), **sweep.where)
         except EvaluationInterrupted as stop:
             scores, stopped = stop.partial, stop
         cv_wall = time.perf_counter() - t0
@@ -119,9 +118,8 @@ def eval_grounding(
             with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                           console=console) as progress, backend_errors():
                 task = progress.add_task("per-level", total=len(labels.levels) * (folds + 1) * len(level_names))
-                level_table = cross_level(examples, labels, level_names, folds, seed, epochs, workers,
-                                          on_done=lambda job: progress.advance(task), backend=backend,
-                                          address=address)
+                level_table = cross_level(examples, labels, level_names, folds, seed, epochs,
+                                          on_done=lambda job: progress.advance(task), **sweep.where)
         except EvaluationInterrupted as stop:
             level_table, stopped = stop.partial, stop
         _print_levels(level_table, labels.levels, folds)
@@ -133,11 +131,9 @@ def eval_grounding(
         confusion.write_text(json.dumps(counts, indent=1))
         console.print(f"confusion: {confusion}")
     if stopped is not None:
-        console.print(f"[yellow]interrupted[/yellow]: {stopped.finished} of {stopped.jobs} folds finished "
-                      "(the tables above are over those)")
+        print_interrupted(stopped.finished, stopped.jobs, "folds", " (the tables above are over those)")
     if json_path is not None:
-        data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, "workers": workers,
-                "backend": backend, "address": address, "interrupted": stopped is not None,
+        data = {"corpus": str(path), "folds": folds, "runs": runs, "seed": seed, **sweep.envelope(stopped is not None),
                 "cv_wall_s": cv_wall, "ceiling": bound.to_dict(),
                 "models": {n: {**s.to_dict(), "errors": [r.to_dict() for r in error_table(s.confusion)],
                                "ltl_reading": dict(zip(("right", "commands"), ltl_reading_accuracy(s.confusion))),
@@ -183,7 +179,7 @@ def _tune(rates_text: str, max_epochs: int, examples, labels, folds: int, seed: 
                    bf16=base.bf16 if bf16 is None else bf16)
     console.print(f"choosing minilm-ft settings on fold 1's training part: {len(train)} to train, {len(held)} held out; "
                   f"{base.frozen_layers} lowest layers frozen, {'bfloat16 mixed precision' if base.bf16 else 'float32'}")
-    _threads(2)
+    set_torch_threads(2)
     table = Table(title="held-out accuracy by learning rate and epochs", title_justify="left", box=box.SIMPLE_HEAD)
     for name in ("learning rate", "epochs", "train loss", "level", "reward"):
         table.add_column(name, justify="right")

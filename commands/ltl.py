@@ -23,7 +23,7 @@ from rich.text import Text
 from ..console import console, err_console
 from ..provenance import write_json
 from . import Apps
-from .options import output_file_option, seed_option
+from .options import check_gltl, gltl_option, json_option, runs_option, seed_option
 
 
 def _ms(seconds: float) -> str:
@@ -41,8 +41,7 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
         scenario = labelled_scenario(domain)
     except UnknownLabelledScenario as unknown:
         raise typer.BadParameter(str(unknown), param_hint="'--domain'") from None
-    if gltl_mu is not None and not 0.0 < gltl_mu < 1.0:
-        raise typer.BadParameter(f"MU must be in (0, 1), got {gltl_mu}", param_hint="'--gltl'")
+    check_gltl(gltl_mu)
     try:
         result = plan_ltl(scenario, formula, semantics="exact" if gltl_mu is None else "gltl",
                           mu=gltl_mu if gltl_mu is not None else 0.99, seed=seed)
@@ -76,15 +75,15 @@ def plan_formula(domain: str, formula: str, gltl_mu: float | None, seed: int) ->
         raise typer.Exit(1)
 
 
-def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: int, planner: str = "auto"):
-    """Median planning wall and CPU time over ``repeats`` cold runs (the automaton and progression caches
+def _time_formula(scenario, formula: str, semantics: str, mu: float, runs: int, planner: str = "auto"):
+    """Median planning wall and CPU time over ``runs`` cold runs (the automaton and progression caches
     cleared), and the last run's result."""
     from ..planning.ltl import plan_ltl
     from ..planning.ltl.automaton import translate
     from ..planning.ltl.progression import geometric_progress, progress
 
     times, cpu, result = [], [], None
-    for _ in range(repeats):
+    for _ in range(runs):
         translate.cache_clear()
         geometric_progress.cache_clear()
         progress.cache_clear()
@@ -95,13 +94,13 @@ def _time_formula(scenario, formula: str, semantics: str, mu: float, repeats: in
 
 
 def bench_ltl(
-    repeats: int = typer.Option(5, "--repeats", "-n", min=1, metavar="N", help="Timed runs per formula, exact semantics."),
-    gltl_repeats: int = typer.Option(5, "--gltl-repeats", min=1, metavar="N",
-                                     help="Timed runs per formula under GLTL (the reference path runs once)."),
-    mu: float = typer.Option(0.99, "--mu", metavar="MU", help="GLTL: chance an operator stays active each step."),
+    runs: int = runs_option(5, help="Timed runs per formula, exact semantics (median kept)."),
+    gltl_runs: int = typer.Option(5, "--gltl-runs", min=1, metavar="N",
+                                  help="Timed runs per formula under GLTL (the reference path runs once)."),
+    mu: float = gltl_option(0.99, help="GLTL: chance an operator stays active each step."),
     blocks: int = typer.Option(100, "--blocks", min=1, metavar="N", help="Pick-and-place: blocks revealed per run."),
     seed: int = seed_option(0, help="Seed of the pick-and-place runs."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the tables here."),
+    json_path: Optional[Path] = json_option(help="Also write the tables here."),
 ) -> None:
     """Planning time of temporal formulas, exact LTLf against GLTL, and the "all but red" observation.
 
@@ -115,8 +114,7 @@ def bench_ltl(
     from ..planning.domains.pick_place_experiment import all_but_red_experiment
     from ..planning.domains.labelled_scenarios import labelled_scenario
 
-    if not 0.0 < mu < 1.0:
-        raise typer.BadParameter(f"MU must be in (0, 1), got {mu}", param_hint="'--mu'")
+    check_gltl(mu)
     cleanup = labelled_scenario("cleanup-4room")
     t0 = time.perf_counter()
     cleanup.compiled()
@@ -125,8 +123,8 @@ def bench_ltl(
     with Progress(console=err_console, transient=True) as progress:
         task = progress.add_task("formulas", total=len(EXAMPLE_FORMULAS))
         for pattern, formula in EXAMPLE_FORMULAS:
-            exact_s, exact_cpu, exact = _time_formula(cleanup, formula, "exact", mu, repeats)
-            gltl_s, gltl_cpu, gltl = _time_formula(cleanup, formula, "gltl", mu, gltl_repeats)
+            exact_s, exact_cpu, exact = _time_formula(cleanup, formula, "exact", mu, runs)
+            gltl_s, gltl_cpu, gltl = _time_formula(cleanup, formula, "gltl", mu, gltl_runs)
             reference_s, reference_cpu, reference = _time_formula(cleanup, formula, "gltl", mu, 1, planner="vi")
             rows.append(dict(pattern=pattern, formula=formula, infix=str(exact.formula),
                              exact_ms=exact_s * 1e3, exact_cpu_ms=exact_cpu * 1e3,
@@ -188,7 +186,7 @@ def bench_ltl(
     console.print(f"  {mark} exact pick-and-place policy: {_ms(exact.planning_s)} (target <= 1 s; GLTL {_ms(gltl.planning_s)})")
     if json_path is not None:
         write_json(json_path, {
-            "mu": mu, "repeats": repeats, "gltl_repeats": gltl_repeats, "compile_ms": compile_s * 1e3,
+            "mu": mu, "repeats": runs, "gltl_repeats": gltl_runs, "compile_ms": compile_s * 1e3,
             "cleanup": rows,
             "pick_place": {k: dict(semantics=r.semantics, planning_ms=r.planning_s * 1e3, steps=r.steps,
                                    revealed=r.revealed, binned=r.binned, first_red_binned=r.first_red_binned)
@@ -201,4 +199,4 @@ def register(apps: Apps) -> None:
     apps.bench.command("ltl", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench ltl[/cyan]\n\n"
-        "  [cyan]groundplan bench ltl --repeats 20 --json out/bench/ltl.json[/cyan]"))(bench_ltl)
+        "  [cyan]groundplan bench ltl --runs 20 --gltl 0.9 --json out/bench/ltl.json[/cyan]"))(bench_ltl)

@@ -26,12 +26,14 @@ from ..console import console, fail
 from ..datasets import ICRA2018_CORPUS
 from ..provenance import write_json
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
-                      workers_option)
+from .options import (Sweep, backend_errors, corpus_option, epochs_option, folds_option, json_option, model_option,
+                      out_file_option, plot_option, print_interrupted, seed_option, with_sweep)
 
 DEFAULT_MODEL = Path("out/parser/model.pt")
 DEFAULT_CURVE_PLOT = Path("out/parser/curve.png")
 CORPUS_HELP = "Commands with state pairs, JSON lines (default: the shipped cleanup-icra2018/train.jsonl)."
+CORPUS = corpus_option(None, help=CORPUS_HELP, metavar="FILE")
+EPOCHS = epochs_option(15, help="Perceptron epochs.")
 parser_app = typer.Typer(help="Inspect a trained semantic parser.", no_args_is_help=True)
 
 
@@ -83,9 +85,9 @@ def register(apps: Apps) -> None:
 
 
 def train_parser(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
-    out: Path = output_file_option(DEFAULT_MODEL, "--out", "-o", metavar="MODEL", help="Model file to write."),
-    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
+    corpus: Optional[Path] = CORPUS,
+    out: Path = out_file_option(DEFAULT_MODEL),
+    epochs: int = EPOCHS,
     pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N", help="State pairs per command to learn from."),
     seed: int = seed_option(0, help="Seed of the order commands are visited in."),
 ) -> None:
@@ -115,25 +117,24 @@ def _fold_table(folds: list[dict]) -> Table:
     return table
 
 
+@with_sweep(help="With --folds: folds trained at once (processes, or Ray tasks).")
 def eval_parser(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
-    model: Optional[Path] = typer.Option(None, "--model", "-m", metavar="MODEL", help="Score this model on the corpus."),
-    folds: Optional[int] = typer.Option(None, "--folds", "-k", min=2, metavar="K",
-                                        help="Cross-validate instead: K folds grouped by set of state pairs."),
+    corpus: Optional[Path] = CORPUS,
+    model: Optional[Path] = model_option(help="Score this parser model file on the corpus."),
+    folds: Optional[int] = folds_option(None, help="Cross-validate instead: K folds grouped by set of state pairs."),
     pairs: int = typer.Option(3, "--pairs", min=1, max=3, metavar="N",
                               help="State pairs per command to train on (testing always uses all)."),
-    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs (with --folds)."),
+    epochs: int = epochs_option(15, help="Perceptron epochs (with --folds)."),
     seed: int = seed_option(0, help="Seed of the folds and of training."),
-    workers: int = workers_option(1, help="With --folds: folds trained at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
+    sweep: Sweep = Sweep(),
     curve: Optional[str] = typer.Option(None, "--curve", metavar="SHARES", help=(
         "With --folds: a learning curve, the folds again with each fold's training pair sets cut to each of these "
         "comma-separated shares in (0, 1]; a table, a plot, a log fit and json key 'curve'.")),
-    plot: Optional[Path] = output_file_option(None, "--plot", help=(
+    plot: Optional[Path] = plot_option(None, help=(
         "With --curve: where to save the plot of F1 and recall against training commands "
         f"(default {DEFAULT_CURVE_PLOT}).")),
-    json_path: Optional[Path] = output_file_option(
-        None, "--json", help="Write the scores here, with each command's outcome and top parse ('outcomes')."),
+    json_path: Optional[Path] = json_option(
+        help="Write the scores here, with each command's outcome and top parse ('outcomes')."),
 ) -> None:
     """Precision, recall and F1 (a command is right when its top parse validates on all its pairs).
 
@@ -143,17 +144,16 @@ def eval_parser(
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.evaluation import cross_validate, score
 
-    check_sweep(backend, address)
     shares = None if curve is None else _shares(curve)
     if plot is not None and curve is None:
         fail("--plot needs --curve SHARES (it saves the learning curve)", 2)
     if curve is not None and folds is None:
         fail("--curve needs --folds K: each point of the curve is a K-fold cross-validation", 2)
     if (model is None) == (folds is None):
-        fail("give exactly one of --model MODEL and --folds K", 2)
+        fail("give exactly one of --model FILE and --folds K", 2)
     examples = _examples(corpus)
     if shares is not None:
-        _eval_curve(examples, shares, folds, _settings(epochs, seed), pairs, seed, workers, backend, address,
+        _eval_curve(examples, shares, folds, _settings(epochs, seed), pairs, seed, sweep,
                     plot or DEFAULT_CURVE_PLOT, json_path, str(corpus or ICRA2018_CORPUS))
         return
     start = time.perf_counter()
@@ -164,15 +164,13 @@ def eval_parser(
         try:
             with backend_errors():
                 result = cross_validate(examples, folds, _settings(epochs, seed), pairs, seed,
-                                        progress=lambda msg: console.print(escape(msg)), workers=workers,
-                                        backend=backend, address=address)
+                                        progress=lambda msg: console.print(escape(msg)), **sweep.where)
         except CorpusError as err:
             fail(str(err), 2)
         overall, fold_rows, interrupted = result.overall, result.folds, result.interrupted
         console.print(_fold_table(fold_rows))
         if interrupted:
-            console.print(f"[yellow]interrupted[/yellow]: {len(fold_rows)} of {folds} folds finished "
-                          "(the scores below are over those)")
+            print_interrupted(len(fold_rows), folds, "folds", " (the scores below are over those)")
     wall = time.perf_counter() - start
     s = overall.to_dict()
     reachable = _print_ceiling(examples)
@@ -185,7 +183,7 @@ def eval_parser(
                    "wall_s": wall, "failures": s["failures"], "ceiling": reachable, "pairs": pairs, "epochs": epochs,
                    "commands": s["total"], "parse_median_s": s["parse_median_s"],
                    "corpus": str(corpus or ICRA2018_CORPUS), "model": str(model) if model else None,
-                   "workers": workers, "backend": backend, "interrupted": interrupted, "outcomes": overall.outcomes}
+                   **sweep.envelope(interrupted), "outcomes": overall.outcomes}
         write_json(json_path, payload, seeds={"seed": seed})
         console.print(f"json: {json_path}")
     if interrupted:
@@ -229,8 +227,8 @@ def _curve_table(points) -> Table:
     return table
 
 
-def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int, seed: int, workers: int,
-                backend: str, address: Optional[str], plot: Path, json_path: Optional[Path], corpus: str) -> None:
+def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int, seed: int, sweep: Sweep,
+                plot: Path, json_path: Optional[Path], corpus: str) -> None:
     """``eval parser --curve``: cross-validation at each share, the table, the log fit, the plot and the json."""
     from ..grounding.parser.corpus import CorpusError
     from ..grounding.parser.learning_curve import PUBLISHED_COMMANDS, learning_curve, log_fit, plot_curve
@@ -238,15 +236,13 @@ def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int,
     try:
         with backend_errors():
             result = learning_curve(examples, folds, shares, settings, pairs, seed,
-                                    progress=lambda msg: console.print(escape(msg)), workers=workers,
-                                    backend=backend, address=address)
+                                    progress=lambda msg: console.print(escape(msg)), **sweep.where)
     except CorpusError as err:
         fail(str(err), 2)
     points = result.points
     console.print(_curve_table(points))
     if result.interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {len(points)} of {len(shares)} shares finished all their folds "
-                      "(the rows above)")
+        print_interrupted(len(points), len(shares), "shares", " all their folds (the rows above)")
     fit = log_fit(points)
     if fit is None:
         console.print("no fit: it needs points at two or more training sizes")
@@ -262,27 +258,25 @@ def _eval_curve(examples, shares: list[float], folds: int, settings, pairs: int,
         payload = {"curve": [p.to_dict() for p in points], "curve_fit": fit.to_dict() if fit else None,
                    "shares": shares, "k": folds, "wall_s": result.wall_s, "ceiling": reachable, "pairs": pairs,
                    "epochs": settings.epochs, "commands": len(examples), "corpus": corpus,
-                   "plot": str(plot) if points else None, "workers": workers, "backend": backend,
-                   "interrupted": result.interrupted}
+                   "plot": str(plot) if points else None, **sweep.envelope(result.interrupted)}
         write_json(json_path, payload, seeds={"seed": seed})
         console.print(f"json: {json_path}")
     if result.interrupted:
         raise typer.Exit(1)
 
 
+@with_sweep(help="Learner runs at once (processes, or Ray tasks); each run's time is its own, but runs at once "
+                 "share the machine's cores.")
 def bench_parser(
-    corpus: Optional[Path] = typer.Option(None, "--corpus", "-c", metavar="FILE", help=CORPUS_HELP),
+    corpus: Optional[Path] = CORPUS,
     train_size: int = typer.Option(50, "--train", min=1, metavar="N", help="Training commands."),
     test_size: int = typer.Option(20, "--test", min=1, metavar="N", help="Test commands."),
     horizons: str = typer.Option("1,10,20", "--horizons", metavar="H,H,..", help="Planning horizons of the baseline."),
     cap: float = typer.Option(180.0, "--cap", min=1.0, metavar="S", help="Wall-time cap per learner run, seconds."),
-    epochs: int = typer.Option(15, "--epochs", "-e", min=1, metavar="N", help="Perceptron epochs."),
+    epochs: int = EPOCHS,
     seed: int = seed_option(0, help="Seed of the split and of training."),
-    workers: int = workers_option(1, help=(
-        "Learner runs at once (processes, or Ray tasks); each run's time is its own, but runs at once share "
-        "the machine's cores.")),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the rows here."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(help="Write the rows here."),
 ) -> None:
     """Validation on the forms vs planning-based validation (horizons 1, 10, 20) on one 50/20 split.
 
@@ -292,7 +286,6 @@ def bench_parser(
     """
     from ..grounding.parser.bench import FORMS, run_bench
 
-    check_sweep(backend, address)
     try:
         hs = tuple(int(h) for h in horizons.split(","))
     except ValueError:
@@ -304,8 +297,7 @@ def bench_parser(
         fail(f"--train {train_size} + --test {test_size} exceed the corpus's {len(examples)} commands", 2)
     with backend_errors():
         result = run_bench(examples, train_size, test_size, hs, cap, _settings(epochs, seed), seed,
-                           progress=lambda msg: console.print(escape(msg)), workers=workers, backend=backend,
-                           address=address)
+                           progress=lambda msg: console.print(escape(msg)), **sweep.where)
     rows = result.rows
     forms = next((r for r in rows if r.learner == FORMS), None)
     table = Table(box=box.SIMPLE_HEAD, title=f"learning from {train_size} commands, F1 on {test_size} "
@@ -319,17 +311,17 @@ def bench_parser(
         table.add_row(name, f"{mark}{r.learn_s:.1f} s", ratio, f"{r.precision:.3f}", f"{r.recall:.3f}", f"{r.f1:.3f}")
     console.print(table)
     if result.interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {len(rows)} of {1 + len(hs)} runs finished (the rows above)")
+        print_interrupted(len(rows), 1 + len(hs), "runs", " (the rows above)")
     if json_path is not None:
         write_json(json_path, {"rows": [r.to_dict() for r in rows], "train": train_size, "test": test_size,
-                               "cap_s": cap, "epochs": epochs, "workers": workers, "backend": backend,
-                               "interrupted": result.interrupted}, seeds={"seed": seed})
+                               "cap_s": cap, "epochs": epochs, **sweep.envelope(result.interrupted)},
+                   seeds={"seed": seed})
         console.print(f"json: {json_path}")
     if result.interrupted:
         raise typer.Exit(1)
 
 
-def lexicon(model: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A parser model file.")) -> None:
+def lexicon(model: Path = model_option(..., help="A parser model file.")) -> None:
     """Every learned lexeme with its weight, and the templates' and other features' weights."""
     parser = _load(model)
     table = Table(box=box.SIMPLE_HEAD, title=f"{len(parser.lexicon)} lexemes", title_justify="left")

@@ -20,8 +20,8 @@ from rich.text import Text
 from ..console import console, fail, format_seconds
 from ..planning.benchmark import format_budget
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_dir_option,
-                      output_file_option, seed_option, workers_option)
+from .options import (Sweep, backend_errors, episodes_option, gltl_option, json_option, out_dir_option, plot_option,
+                      print_interrupted, seed_option, with_sweep)
 
 if TYPE_CHECKING:
     from ..planning.benchmark import Record
@@ -43,18 +43,18 @@ def register(apps: Apps) -> None:
     apps.root.command("watch", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan watch[/cyan]\n\n"
-        "  [cyan]groundplan watch --domain taxi --seed 3 --budget 5000 --out out/taxi[/cyan]"))(watch)
+        "  [cyan]groundplan watch --domain taxi --seed 3 --budget 5000 --plot out/taxi.png[/cyan]"))(watch)
     apps.root.command("plan", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan plan --domain taxi[/cyan]\n\n"
-        "  [cyan]groundplan plan -d cleanup-3rm -m brtdp -b 100000 --picture out/plan.png[/cyan]\n\n"
+        "  [cyan]groundplan plan -d cleanup-3rm --method brtdp -b 100000 --plot out/plan.png[/cyan]\n\n"
         "  [cyan]groundplan plan -d cleanup-4room --ltl \"F & B F C\"[/cyan]\n\n"
         "  [cyan]groundplan plan -d cleanup-4room --ltl \"& F B G ! R\" --gltl 0.99[/cyan]"))(plan)
     apps.bench.command("planning", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench planning[/cyan]                      every domain, its defaults\n\n"
-        "  [cyan]groundplan bench planning -d taxi -m amdp -m brtdp -b 100 -b 1000 -b 10000 "
-        "--trials 20 --json out/bench/taxi.json[/cyan]\n\n"
+        "  [cyan]groundplan bench planning -d taxi --method amdp --method brtdp -b 100 -b 1000 -b 10000 "
+        "--episodes 20 --json out/bench/taxi.json[/cyan]\n\n"
         "  [cyan]groundplan bench planning -d taxi --backend ray --workers 2[/cyan]      a private Ray head\n\n"
         "  [cyan]groundplan bench planning --backend ray --address 10.0.0.5:6379 --workers 32[/cyan]"))(bench_planning)
 
@@ -93,11 +93,11 @@ def _parse_budget(text: str) -> int | None:
     return value
 
 
-def _parse_method_trials(text: str) -> tuple[str, int]:
+def _parse_method_episodes(text: str) -> tuple[str, int]:
     method, sep, count = text.partition("=")
     if not sep or not method or not count.strip().isdigit() or int(count) < 1:
         raise typer.BadParameter(f"{text!r} is not METHOD=N with N a positive whole number (e.g. brtdp=10)",
-                                 param_hint="'--trials-of'")
+                                 param_hint="'--episodes-of'")
     return method.strip(), int(count)
 
 
@@ -168,13 +168,13 @@ def watch(
     domain: str = typer.Option("cleanup-3rm", "--domain", "-d", metavar="NAME", help=DOMAIN_HELP),
     seed: int = seed_option(0, help="Seed for the start state and the action noise."),
     budget: Optional[str] = typer.Option(None, "--budget", "-b", help=BUDGET_HELP, metavar="N"),
-    out: Path = output_dir_option(Path("out/watch"), "--out", "-o", metavar="DIR", help="Folder for trajectory.png."),
+    plot: Path = plot_option(Path("out/watch/trajectory.png"), help="Where to save the picture of the trajectory."),
 ) -> None:
     """Watch the AMDP planner solve one episode, subtask by subtask.
 
     Prints every subtask the online AMDP solver pushes (indented by its depth
     in the hierarchy), the primitive actions taken under it, the result, and
-    saves a picture of the trajectory to OUT/trajectory.png.
+    saves a picture of the trajectory to PLOT.
     """
     limit = _parse_budget(budget) if budget is not None else None
     scen = _load(domain)
@@ -188,22 +188,22 @@ def watch(
         console.print("(this scenario's amdp actor exposes no task stack)")
     console.print()
     _print_result(result, limit)
-    _draw(scen, result.trajectory, out / "trajectory.png")
+    _draw(scen, result.trajectory, plot)
     if not result.success:
         raise typer.Exit(1)
 
 
 def plan(
     domain: str = typer.Option(..., "--domain", "-d", metavar="NAME", help=DOMAIN_HELP),
-    method: str = typer.Option("amdp", "--method", "-m", metavar="METHOD", help="Planner: amdp, or a flat one (brtdp, vi, ...)."),
+    method: str = typer.Option("amdp", "--method", metavar="METHOD", help="Planner: amdp, or a flat one (brtdp, vi, ...)."),
     budget: Optional[str] = typer.Option(None, "--budget", "-b", help=BUDGET_HELP, metavar="N"),
     seed: int = seed_option(0, help="Seed for the start state and the action noise."),
-    picture: Optional[Path] = typer.Option(None, "--picture", "-p", metavar="PATH", help="Save a picture of the trajectory here."),
+    plot: Optional[Path] = plot_option(None, help="Save a picture of the trajectory here."),
     ltl: Optional[str] = typer.Option(None, "--ltl", metavar="FORMULA",
                                       help="Plan this LTL formula (prefix 'F & B F C' or infix 'F(B & F C)') "
                                            "instead of the scenario's goal: exact finite-trace semantics."),
-    gltl: Optional[float] = typer.Option(None, "--gltl", metavar="MU",
-                                         help="With --ltl: geometric LTL, each operator staying active with chance MU."),
+    gltl: Optional[float] = gltl_option(None, help="With --ltl: geometric LTL, each operator staying active with "
+                                                   "chance MU."),
 ) -> None:
     """Describe a scenario, plan one episode in it and print the action trace."""
     if ltl is not None or gltl is not None:
@@ -225,57 +225,54 @@ def plan(
         chunk = result.actions[i:i + per_line]
         console.print(Text(f"  {i:>4}  " + " ".join(map(str, chunk))))
     _print_result(result, limit)
-    if picture is not None:
-        _draw(scen, result.trajectory, picture)
+    if plot is not None:
+        _draw(scen, result.trajectory, plot)
     if not result.success:
         raise typer.Exit(1)
 
 
 # --------------------------------------------------------------------------- bench planning
 
+@with_sweep(2, help="Episodes run at once (processes, or Ray tasks).")
 def bench_planning(
     domain: Optional[List[str]] = typer.Option(None, "--domain", "-d", metavar="NAME",
                                                help=DOMAIN_HELP + " Repeat for several (default: all)."),
-    method: Optional[List[str]] = typer.Option(None, "--method", "-m", metavar="METHOD",
+    method: Optional[List[str]] = typer.Option(None, "--method", metavar="METHOD",
                                                help="Method to compare; repeat for several (default: each "
                                                     "scenario's benchmark methods)."),
     budget: Optional[List[str]] = typer.Option(None, "--budget", "-b", metavar="N",
                                                help="Backup budget; repeat for several (default: each "
                                                     "scenario's budgets)."),
-    trials: int = typer.Option(100, "--trials", "-n", min=1, metavar="N", help="Seeded episodes per method and budget."),
-    trials_of: Optional[List[str]] = typer.Option(None, "--trials-of", metavar="METHOD=N",
-                                                  help="Episodes per budget for one method, e.g. brtdp=10 "
-                                                       "(default: --trials, capped where a scenario caps a slow "
-                                                       "flat baseline); repeat for several."),
-    workers: int = workers_option(2, help="Episodes run at once (processes, or Ray tasks)."),
-    backend: str = backend_option(),
-    address: Optional[str] = address_option(),
-    seed: int = seed_option(0, help="Trial i uses seed SEED + i, for every method and budget."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every record and the summary here."),
-    plots: Path = typer.Option(Path("out/bench"), "--plots", metavar="DIR", help="Folder for the completion and steps curves."),
+    episodes: int = episodes_option(100, help="Seeded episodes per method and budget."),
+    episodes_of: Optional[List[str]] = typer.Option(None, "--episodes-of", metavar="METHOD=N",
+                                                    help="Episodes per budget for one method, e.g. brtdp=10 "
+                                                         "(default: --episodes, capped where a scenario caps a slow "
+                                                         "flat baseline); repeat for several."),
+    sweep: Sweep = Sweep(),
+    seed: int = seed_option(0, help="Episode i uses seed SEED + i, for every method and budget."),
+    json_path: Optional[Path] = json_option(help="Also write every record and the summary here."),
+    out: Path = out_dir_option(Path("out/bench"), help="Folder for the completion and steps curves."),
     show_progress: bool = typer.Option(True, "--progress/--no-progress", metavar="", help="Show a progress bar."),
 ) -> None:
     """Completion rate, steps, backups and wall time against the backup budget (ICAPS 2017).
 
-    Every method runs TRIALS episodes at each budget from the same start
+    Every method runs EPISODES episodes at each budget from the same start
     states. Prints a table, the smallest budget reaching 99% completion per
     method with its median wall time, and each flat method's wall time over
-    AMDP's at the same completion; saves the curves to PLOTS.
+    AMDP's at the same completion; saves the curves to OUT.
     """
     from ..planning.benchmark import BenchmarkInterrupted, UnknownMethod, run_planning_benchmark
     from ..planning.benchmark_summary import summarise, write_json
     from ..planning.domains import SCENARIOS, UnknownDomain
 
-    check_sweep(backend, address)
     domains = list(domain) if domain else list(SCENARIOS)
     budgets = [_parse_budget(b) for b in budget] if budget else None
-    method_trials = dict(_parse_method_trials(text) for text in trials_of or ())
-    where = {"workers": workers, "backend": backend, "address": address}
+    method_trials = dict(_parse_method_episodes(text) for text in episodes_of or ())
     try:
         with backend_errors():
             records = run_planning_benchmark(domains, methods=list(method) if method else None, budgets=budgets,
-                                             trials=trials, seed=seed, workers=workers, progress=show_progress,
-                                             method_trials=method_trials, backend=backend, address=address)
+                                             trials=episodes, seed=seed, progress=show_progress,
+                                             method_trials=method_trials, **sweep.where)
     except UnknownDomain as unknown:
         raise typer.BadParameter(str(unknown), param_hint="'--domain'") from None
     except UnknownMethod as unknown:
@@ -283,11 +280,10 @@ def bench_planning(
     except ImportError as missing:
         fail(f"a domain could not be loaded: {missing}")
     except BenchmarkInterrupted as stop:
-        console.print(f"[yellow]interrupted[/yellow]: {len(stop.records)} of {stop.cells} cells (domain, method, "
-                      "budget) finished")
+        print_interrupted(len(stop.records), stop.cells, "cells (domain, method, budget)")
         if json_path is not None:
-            write_json(json_path, stop.records, None, trials=trials, method_trials=method_trials, seed=seed,
-                       domains=domains, interrupted=True, **where)
+            write_json(json_path, stop.records, None, trials=episodes, method_trials=method_trials, seed=seed,
+                       domains=domains, **sweep.envelope(True))
             console.print(f"json (the finished cells): {json_path}")
         raise typer.Exit(1) from None
     summary = summarise(records)
@@ -296,11 +292,11 @@ def bench_planning(
 
     from ..planning.benchmark_plots import plot_records
 
-    paths = plot_records(records, plots)
+    paths = plot_records(records, out)
     console.print(f"plots: {', '.join(map(str, paths))}", soft_wrap=True)
     if json_path is not None:
-        write_json(json_path, records, summary, trials=trials, method_trials=method_trials, seed=seed,
-                   domains=domains, interrupted=False, **where)
+        write_json(json_path, records, summary, trials=episodes, method_trials=method_trials, seed=seed,
+                   domains=domains, **sweep.envelope(False))
         console.print(f"json: {json_path}")
 
 

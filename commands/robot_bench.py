@@ -17,9 +17,9 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
-                      workers_option)
-from .demo import SCENARIO_HELP, load_scenario_or_exit
+from .demo import load_scenario_or_exit
+from .options import (Sweep, episodes_option, epochs_option, json_option, print_interrupted, scenario_option,
+                      seed_option, with_sweep)
 
 
 def _summarise(label: str, reports: list, seeds: list[int]) -> dict:
@@ -95,15 +95,15 @@ def paced_rate_test(scenario, seconds: float, perturb: bool) -> dict:
             "replans_after_perturbation": sum(1 for t, _ in memory.history if moved and t > moved[0])}
 
 
+@with_sweep(help="Episodes run at once (processes, or Ray tasks).")
 def bench_turtlebot(
-    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded episodes per condition."),
+    episodes: int = episodes_option(20),
     perturb: str = typer.Option("both", "--perturb", metavar="off|on|both", help="Which conditions to run."),
-    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0,
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, metavar="S",
                                        help="Sim seconds of the paced rate test, with the perturbation (0: skip)."),
-    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the tables as JSON."),
+    scenario_name: Optional[str] = scenario_option(),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(help="Also write the tables as JSON."),
 ) -> None:
     """Success rate, sim time, real-time factor and planner tick times over seeded episodes; a paced rate test.
 
@@ -118,11 +118,8 @@ def bench_turtlebot(
     same rows); Ctrl-C writes the episodes that finished to --json, marked
     interrupted (exit 1).
     """
-    from ..sweep import collect_sweep
-
     if perturb not in ("off", "on", "both"):
         fail(f"--perturb must be off, on or both, not {perturb!r}", 2)
-    check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
     base = _scenario(scenario_name)
     conditions = {"off": [False], "on": [True], "both": [False, True]}[perturb]
@@ -139,8 +136,7 @@ def bench_turtlebot(
                 + ("" if report.success else f" ({report.reason})"))
             progress.advance(tasks[with_perturbation])
 
-        with backend_errors():
-            done, interrupted = collect_sweep(turtlebot_episode, jobs, workers, backend, address, finished)
+        done, interrupted = sweep.collect(turtlebot_episode, jobs, finished)
     rows = []
     for with_perturbation in conditions:
         mine = sorted(k for k in done if jobs[k][1] == with_perturbation)
@@ -158,10 +154,9 @@ def bench_turtlebot(
                       f"{row['tick_ms_median']:.2f}", f"{row['tick_ms_p99']:.2f}", f"{row['plan_waits_median']:.0f}",
                       ", ".join(map(str, row["failed_seeds"])) or "-")
     console.print(table)
-    result = {"scenario": base.name, "conditions": rows, "workers": workers, "backend": backend, "address": address,
-              "interrupted": interrupted}
+    result = {"scenario": base.name, "conditions": rows, **sweep.envelope(interrupted)}
     if interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished (no rate test)")
+        print_interrupted(len(done), len(jobs), "episodes", " (no rate test)")
         _write_json(json_path, result, origin)
         raise typer.Exit(1)
     if rate_seconds > 0:
@@ -195,41 +190,39 @@ def _percent(share: Optional[float]) -> str:
     return "-" if share is None else f"{100 * share:.0f}%"
 
 
+@with_sweep(help="Commands' episodes run at once (processes, or Ray tasks).")
 def bench_commands(
-    count: int = typer.Option(20, "--count", "-n", min=1, help="Commands drawn from the corpus."),
+    episodes: int = episodes_option(20, help="Commands drawn from the corpus, each run as one episode."),
     seed: int = seed_option(0, help="Seed of the draw, the training and the episodes."),
-    epochs: int = typer.Option(20, "--epochs", min=1, help="Training epochs of the Single-RNN classifier."),
-    scenario_name: Optional[str] = typer.Option(None, "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    workers: int = workers_option(1, help="Commands' episodes run at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
+    epochs: int = epochs_option(20, help="Training epochs of the Single-RNN classifier."),
+    scenario_name: Optional[str] = scenario_option(),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(),
 ) -> None:
     """Real corpus commands end to end in Drake: grounding accuracy and execution success, apart and together.
 
-    Draws COUNT L1/L2 commands of the shipped RSS 2017 corpus whose gold goal
+    Draws EPISODES L1/L2 commands of the shipped RSS 2017 corpus whose gold goal
     the scenario can realise, trains the Single-RNN classifier on the rest of
     the corpus, grounds each drawn command and runs its goal in the station.
     The episodes run --workers at a time (--backend, --address; any order,
     the same rows); Ctrl-C writes the commands that finished to --json,
     marked interrupted (exit 1).
     """
-    from ..sweep import collect_sweep
     from ..bench.real_commands import ground_commands, summarise
 
-    check_sweep(backend, address)
     origin = provenance({"seed": seed})
     scenario = _scenario(scenario_name)
     with Progress(console=console, transient=True) as progress:
         training = progress.add_task("training on the rest of the corpus", total=None)
         try:
-            commands = ground_commands(scenario, count, seed, epochs)
+            commands = ground_commands(scenario, episodes, seed, epochs)
         except ValueError as err:
             fail(str(err), 2)
         except KeyboardInterrupt:
             commands, done, interrupted = [], {}, True
         else:
             progress.update(training, visible=False)
-            running = progress.add_task("running commands", total=count)
+            running = progress.add_task("running commands", total=episodes)
 
             def ran(_index: int, run) -> None:
                 verdict = "success" if run.succeeded else "FAILURE"
@@ -237,9 +230,7 @@ def bench_commands(
                                        f"{run.text!r} -> {run.predicted}" + ("" if run.succeeded else f" ({run.reason})"))
                 progress.advance(running)
 
-            with backend_errors():
-                done, interrupted = collect_sweep(command_episode, [(scenario_name, c) for c in commands], workers,
-                                                  backend, address, ran)
+            done, interrupted = sweep.collect(command_episode, [(scenario_name, c) for c in commands], ran)
     summary = summarise([done[k] for k in sorted(done)])
     table = Table(title=f"bench commands: {summary['commands']} real RSS 2017 commands in {scenario.name}, seed {seed}",
                   caption="grounding: the predicted goal binds to the gold goal's propositions; execution: the "
@@ -253,22 +244,20 @@ def bench_commands(
                   str(summary["unsure"]))
     console.print(table)
     if interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {count} commands finished"
-                      + ("" if commands else " (stopped while training)"))
-    _write_json(json_path, {"scenario": scenario.name, **summary, "workers": workers, "backend": backend,
-                            "address": address, "interrupted": interrupted}, origin)
+        print_interrupted(len(done), episodes, "commands", "" if commands else " (stopped while training)")
+    _write_json(json_path, {"scenario": scenario.name, **summary, **sweep.envelope(interrupted)}, origin)
     if interrupted:
         raise typer.Exit(1)
 
 
+@with_sweep(help="Episodes run at once (processes, or Ray tasks).")
 def bench_formulas(
     formulas: List[str] = typer.Option(["& F B G ! R", "F & C F B"], "--ltl", metavar="FORMULA",
                                        help="A formula over the world's room letters; repeat for several."),
-    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded starts per formula."),
-    scenario_name: str = typer.Option("cleanup-4room", "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
-    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write every episode as JSON."),
+    episodes: int = episodes_option(20, help="Seeded starts per formula."),
+    scenario_name: str = scenario_option("cleanup-4room"),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(help="Also write every episode as JSON."),
 ) -> None:
     """LTL tasks in continuous space: success, satisfaction on the true trajectory, keep-out violations.
 
@@ -280,9 +269,7 @@ def bench_formulas(
     finished to --json, marked interrupted (exit 1).
     """
     from ..planning.task_spec import TaskSpecError, parse_formula_spec
-    from ..sweep import collect_sweep
 
-    check_sweep(backend, address)
     origin = provenance({"episodes": list(range(episodes))})
     scenario = _scenario(scenario_name)
     labels = scenario.world_data.labels
@@ -294,9 +281,8 @@ def bench_formulas(
     jobs = [(scenario_name, spec, seed, red) for spec in specs for seed in range(episodes)]
     with Progress(console=console, transient=True) as progress:
         tasks = [progress.add_task(str(spec), total=episodes) for spec in specs]
-        with backend_errors():
-            done, interrupted = collect_sweep(formula_episode, jobs, workers, backend, address,
-                                              lambda index, _rows: progress.advance(tasks[index // episodes]))
+        done, interrupted = sweep.collect(formula_episode, jobs,
+                                          lambda index, _rows: progress.advance(tasks[index // episodes]))
     rows = [row for index in sorted(done) for row in done[index]]
     table = Table(title=f"bench formulas: {scenario.name}, {episodes} seeded starts per formula", box=box.SIMPLE_HEAVY,
                   caption="satisfied: the true trajectory's room trace satisfies the formula; violations: episodes "
@@ -318,10 +304,10 @@ def bench_formulas(
                       str(entry["episodes_with_violations"]), f"{entry['sim_s_median']:.1f}",
                       f"{entry['wall_s_median']:.2f}")
     console.print(table)
-    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows, "workers": workers,
-                            "backend": backend, "address": address, "interrupted": interrupted}, origin)
+    _write_json(json_path, {"scenario": scenario.name, "summary": summary, "episodes": rows,
+                            **sweep.envelope(interrupted)}, origin)
     if interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished")
+        print_interrupted(len(done), len(jobs), "episodes")
     if interrupted or any(e["successes"] < e["episodes"] or e["satisfied"] < e["episodes"] for e in summary):
         raise typer.Exit(1)
 
@@ -334,7 +320,7 @@ def register(apps: Apps) -> None:
     apps.bench.command("commands", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench commands[/cyan]\n\n"
-        "  [cyan]groundplan bench commands --count 40 --seed 1 --workers 2 --json out/bench/commands.json[/cyan]"))(bench_commands)
+        "  [cyan]groundplan bench commands --episodes 40 --seed 1 --workers 2 --json out/bench/commands.json[/cyan]"))(bench_commands)
     apps.bench.command("formulas", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench formulas[/cyan]\n\n"

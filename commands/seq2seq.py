@@ -19,7 +19,8 @@ from rich.markup import escape
 
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from . import Apps
-from .options import output_dir_option, output_file_option, seed_option
+from .options import (batch_size_option, corpus_option, epochs_option, glove_option, out_dir_option, out_file_option,
+                      patience_option, seed_option, set_torch_threads, threads_option, validation_option)
 
 ATTENTION_HELP = "Decoder attention: none, bahdanau, or agnostic (the dissertation's encoder-agnostic attention)."
 CORPUS_HELP = "Parallel corpus: a directory (X.en/X.ml or X_src.txt/X_tar.txt) or one pair's prefix; labels are prefix formulas."
@@ -33,15 +34,9 @@ def register(apps: Apps) -> None:
         train_seq2seq)
     apps.root.command("ltl-corpus", epilog=(
         "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan ltl-corpus --domain pick-place --count 1000 --out data/ltl/pick-place[/cyan]\n\n"
+        "  [cyan]groundplan ltl-corpus --domain pick-place --size 1000 --out data/ltl/pick-place[/cyan]\n\n"
         "  [cyan]groundplan ltl-corpus --expand data/ltl/cleanup --colour red=R --colour blue=B "
         "--out data/ltl/cleanup-expanded[/cyan]"))(ltl_corpus)
-
-
-def _threads(threads: int) -> None:
-    import torch
-
-    torch.set_num_threads(threads)
 
 
 def _check_attention(attention: str) -> None:
@@ -118,29 +113,26 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
     return {}
 
 
-CEILING = typer.Option(100, "--epochs", "-e", min=1, metavar="N",
-                       help="Most training epochs (with --patience 0: exactly this many).")
-PATIENCE = typer.Option(5, "--patience", min=0, metavar="N",
-                        help="Stop once N epochs in a row bring no gain on the held-out validation split of the "
-                             "training data (0: train all --epochs).")
-VALIDATION = typer.Option(0.1, "--validation", min=0.01, max=0.5, metavar="SHARE",
-                          help="Share of the training pairs held out for early stopping.")
+CEILING = epochs_option(100, help="Most training epochs (with --patience 0: exactly this many).")
+PATIENCE = patience_option()
+VALIDATION = validation_option()
 ENCODER_OPTION = typer.Option("none", "--encoder", metavar="KIND",
                               help="Source encoder input: none (learned embeddings), glove:FILE (frozen GloVe-format "
                                    "vectors), minilm (frozen all-MiniLM-L6-v2 word vectors) or minilm-ft (MiniLM's "
                                    "token states, fine-tuned with the translator).")
-BATCH = typer.Option(32, "--batch-size", min=1, metavar="N", help="Commands per batch.")
-THREADS = typer.Option(1, "--threads", min=1, metavar="N", help="torch CPU threads.")
-GLOVE = typer.Option(None, "--glove", metavar="FILE", help="Same as --encoder glove:FILE.")
+BATCH = batch_size_option()
+THREADS = threads_option()
+GLOVE = glove_option(help="Same as --encoder glove:FILE.")
+CORPUS = corpus_option(..., help=CORPUS_HELP)
 PROPOSITIONS = typer.Option(None, "--propositions", "-p", metavar="A,B",
                             help="Proposition names that win over operator letters (X, U, F, G: rooms in some "
                                  "corpora); also read from NAME.props beside NAME.ml, one a line.")
 
 
 def train_seq2seq(
-    corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
+    corpus: Path = CORPUS,
     attention: str = typer.Option("agnostic", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
-    out: Path = output_file_option(Path("out/seq2seq/model.pt"), "--out", "-o", metavar="FILE", help="Model file to write."),
+    out: Path = out_file_option(Path("out/seq2seq/model.pt")),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
@@ -154,7 +146,7 @@ def train_seq2seq(
     _check_attention(attention)
     commands, formulas, declared = _load_corpus(corpus, propositions)
     options = _encoder_options(encoder, glove, seed)
-    _threads(threads)
+    set_torch_threads(threads)
     stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
     console.print(f"training seq2seq ({attention} attention) on {len(commands)} commands, "
                   f"{len(set(formulas))} distinct formulas; {stopping}")
@@ -175,7 +167,7 @@ def train_seq2seq(
 
 
 def ltl_corpus(
-    out: Path = output_dir_option(..., "--out", "-o", metavar="DIR", help="Folder for NAME.en / NAME.ml."),
+    out: Path = out_dir_option(..., help="Folder for NAME.en / NAME.ml."),
     domain: Optional[str] = typer.Option(None, "--domain", "-d", metavar="NAME",
                                          help="Generate a synthetic corpus: cleanup-4room or pick-place."),
     expand: Optional[Path] = typer.Option(None, "--expand", metavar="DIR", help="Colour-expand this corpus instead."),
@@ -185,7 +177,7 @@ def ltl_corpus(
     colour: Optional[List[str]] = typer.Option(None, "--colour", metavar="WORD=PROP[,PROP]",
                                                help="With --expand: a colour word and its propositions; repeat per "
                                                     "colour (default: the --domain's colours)."),
-    count: int = typer.Option(3000, "--count", "-n", min=1, metavar="N", help="Commands to generate."),
+    size: int = typer.Option(3000, "--size", min=1, metavar="N", help="Commands to generate."),
     seed: int = seed_option(0, help="Seed of the generator."),
     expanded: bool = typer.Option(False, "--expanded/--original", help="Also colour-expand the generated corpus."),
     per_pair: Optional[int] = typer.Option(None, "--per-pair", min=1, metavar="K",
@@ -217,7 +209,7 @@ def ltl_corpus(
                                      param_hint="'--colour'")
         pairs = list(zip(*_load_corpus(expand)[:2]))
     else:
-        pairs = [(p.command, p.formula) for p in GENERATORS[domain](count, seed=seed)]
+        pairs = [(p.command, p.formula) for p in GENERATORS[domain](size, seed=seed)]
     if expand is not None or expanded:
         try:
             pairs = expand_colours(pairs, colours, per_pair, seed)

@@ -23,11 +23,10 @@ from rich.table import Table
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..provenance import write_json
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option, seed_option,
-                      workers_option)
-from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS_HELP, ENCODER_OPTION, GLOVE, PATIENCE,
-                      PROPOSITIONS, THREADS, VALIDATION, _check_attention, _encoder_options, _load_corpus, _threads,
-                      _training)
+from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
+                      runs_option, seed_option, set_torch_threads, with_sweep)
+from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, PATIENCE, PROPOSITIONS, THREADS,
+                      VALIDATION, _check_attention, _encoder_options, _load_corpus, _training)
 
 
 def register(apps: Apps) -> None:
@@ -37,23 +36,23 @@ def register(apps: Apps) -> None:
         "--json out/seq2seq/cleanup.json[/cyan]"))(eval_seq2seq)
     apps.evaluate.command("seq2seq-unseen", epilog=(
         "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan eval seq2seq-unseen --corpus data/ltl/cleanup -a none -a agnostic --trials 10[/cyan]"))(
+        "  [cyan]groundplan eval seq2seq-unseen --corpus data/ltl/cleanup -a none -a agnostic --runs 10[/cyan]"))(
         eval_seq2seq_unseen)
 
 
+@with_sweep(help="Folds trained at once (processes, or Ray tasks).")
 def eval_seq2seq(
-    corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
-    folds: int = typer.Option(5, "--folds", "-k", min=2, metavar="K", help="Cross-validation folds."),
-    runs: int = typer.Option(3, "--runs", "-r", min=1, metavar="N", help="Runs with different fold assignments."),
+    corpus: Path = CORPUS,
+    folds: int = folds_option(5),
+    runs: int = runs_option(3, help="Runs with different fold assignments."),
     attention: str = typer.Option("none", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
-    decoding: str = typer.Option("constrained", "--decoding", "-d", metavar="HOW",
+    decoding: str = typer.Option("constrained", "--decoding", metavar="HOW",
                                  help="Decoding --json reports first: constrained or greedy (both are measured)."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
-    model: Optional[Path] = typer.Option(None, "--model", metavar="FILE",
-                                         help="Score this trained translator on the whole corpus instead of "
+    model: Optional[Path] = model_option(help="Score this trained translator on the whole corpus instead of "
                                               "cross-validating (zero-shot: a corpus it never saw)."),
     members: int = typer.Option(1, "--members", min=1, metavar="N",
                                 help="Translators per fold, seeds voting on the formula (an ensemble)."),
@@ -63,9 +62,8 @@ def eval_seq2seq(
                                              help="Instead of cross-validating, train once on fold 1's training "
                                                   "part less SHARE of it and score that held-out share (to "
                                                   "choose settings without any test fold)."),
-    workers: int = workers_option(1, help="Folds trained at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write accuracies and the error report here."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(help="Write accuracies and the error report here."),
 ) -> None:
     """Cross-validated exact-match accuracy (mean ± std over folds x runs), equivalence-aware accuracy, the
     corpus's ceiling, invalid outputs and an error report; with --model, one trained translator's accuracy
@@ -81,7 +79,6 @@ def eval_seq2seq(
     from ..grounding.seq2seq.evaluation import validate as validate_once
 
     _check_attention(attention)
-    check_sweep(backend, address)
     if validate is not None and not 0.0 < validate < 1.0:
         raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")
     if decoding not in DECODINGS:
@@ -93,7 +90,7 @@ def eval_seq2seq(
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
     options = _encoder_options(encoder, glove, seed)
-    _threads(threads)
+    set_torch_threads(threads)
     stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
     total, ambiguous, lost = unreachable(commands, formulas)
     ceiling = 1.0 - lost / total
@@ -124,14 +121,14 @@ def eval_seq2seq(
         try:
             with backend_errors():
                 result = cross_validate(commands, formulas, folds, runs, attention, training, seed, on_fold=progress,
-                                        members=members, expand=expand, declared=declared, workers=workers,
-                                        backend=backend, address=address, threads=threads, **options)
+                                        members=members, expand=expand, declared=declared, threads=threads,
+                                        **sweep.where, **options)
         except CrossValidationInterrupted as stop:
             result, stopped = stop.partial, stop
-            console.print(f"[yellow]interrupted[/yellow]: {len(result.folds)} of {stop.jobs} folds finished")
+            print_interrupted(len(result.folds), stop.jobs, "folds")
             if not result.folds:
                 if json_path is not None:
-                    write_json(json_path, {"corpus": str(corpus), "folds": folds, "runs": runs, "interrupted": True,
+                    write_json(json_path, {"corpus": str(corpus), "folds": folds, "runs": runs, **sweep.envelope(True),
                                            "folds_finished": 0, "folds_total": stop.jobs}, seeds={"seed": seed})
                 raise typer.Exit(1) from None
     wall = time.perf_counter() - start
@@ -170,7 +167,7 @@ def eval_seq2seq(
                 "errors": {d: r.to_dict() for d, r in reports.items()},
                 "predictions": [{"run": f.run, "fold": f.fold, "line": i + 1, "prediction": p}
                                 for f in result.folds for i, p in zip(f.test_indices, f.predictions[decoding])],
-                "workers": workers, "backend": backend, "address": address, "interrupted": stopped is not None}
+                **sweep.envelope(stopped is not None)}
         if stopped is not None:
             data.update(folds_finished=len(result.folds), folds_total=stopped.jobs)
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
@@ -192,7 +189,7 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
         translator = load_translator(path)
     except ModelFileError as err:
         _fail(str(err), code=2)
-    _threads(1)
+    set_torch_threads(1)
     unknown = sorted({t for f in formulas for t in f.split()} - set(translator.target_vocabulary.tokens))
     if unknown:
         console.print(f"[yellow]warning[/yellow]: the model never saw {', '.join(unknown)}: those commands "
@@ -249,25 +246,25 @@ def _print_errors(report, decoding: str) -> None:
         console.print(table)
 
 
+@with_sweep(help="Runs trained at once (processes, or Ray tasks).")
 def eval_seq2seq_unseen(
-    corpus: Path = typer.Option(..., "--corpus", "-c", metavar="DIR", help=CORPUS_HELP),
+    corpus: Path = CORPUS,
     attention: Optional[List[str]] = typer.Option(None, "--attention", "-a", metavar="KIND",
                                                   help=ATTENTION_HELP + " Repeat for several (default: all three)."),
     fractions: str = typer.Option("0.2,0.4,0.6,0.8", "--fractions", metavar="LIST",
                                   help="Comma-separated fractions of the distinct formulas kept for training."),
-    trials: int = typer.Option(10, "--trials", "-n", min=1, metavar="N", help="Random splits per fraction."),
+    runs: int = runs_option(10, help="Random splits per fraction, each trained and scored once."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
     seed: int = seed_option(0, help="Seed of the splits and the training."),
     threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
-    workers: int = workers_option(1, help="Trials trained at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    plot: Path = output_file_option(Path("out/seq2seq/unseen.png"), "--plot", help="Where to save the plot."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every trial's accuracy here."),
+    sweep: Sweep = Sweep(),
+    plot: Path = plot_option(Path("out/seq2seq/unseen.png")),
+    json_path: Optional[Path] = json_option(help="Write every run's accuracy here."),
 ) -> None:
     """Accuracy on formulas never seen in training, against the fraction of formulas trained on (95% CI), and
-    the epochs early stopping kept (on a held-out share of each trial's training pairs, as eval seq2seq).
+    the epochs early stopping kept (on a held-out share of each run's training pairs, as eval seq2seq).
 
-    Ctrl-C stops the trials in flight; those that finished are reported and written to --json, marked
+    Ctrl-C stops the runs in flight; those that finished are reported and written to --json, marked
     interrupted (exit 1)."""
     import numpy as np
 
@@ -277,7 +274,6 @@ def eval_seq2seq_unseen(
     kinds = list(dict.fromkeys(attention)) if attention else list(ATTENTIONS)
     for kind in kinds:
         _check_attention(kind)
-    check_sweep(backend, address)
     try:
         values = [float(f) for f in fractions.split(",") if f.strip()]
     except ValueError:
@@ -288,25 +284,23 @@ def eval_seq2seq_unseen(
     commands, formulas, declared = _load_corpus(corpus, propositions)
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
-    _threads(threads)
+    set_torch_threads(threads)
     stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{', '.join(kinds)} attention, {trials} trials a fraction, {stopping}", soft_wrap=True)
+                  f"{', '.join(kinds)} attention, {runs} runs a fraction, {stopping}", soft_wrap=True)
 
     def progress(kind: str, fraction: float, trial: int, result) -> None:
-        console.print(f"  {kind} fraction {fraction:g} trial {trial + 1}: "
+        console.print(f"  {kind} fraction {fraction:g} run {trial + 1}: "
                       f"{100 * result.accuracy(formulas, 'constrained'):.1f}% (epoch {result.epochs_used} kept)")
 
     with backend_errors():
         experiment = unseen_formula_experiment(
-            commands, formulas, values, trials, kinds, _training(epochs, batch_size, seed, patience, validation),
-            seed, on_trial=progress, workers=workers, backend=backend, address=address, threads=threads,
-            declared=declared)
+            commands, formulas, values, runs, kinds, _training(epochs, batch_size, seed, patience, validation),
+            seed, on_trial=progress, threads=threads, declared=declared, **sweep.where)
     curves = experiment.curves
     if experiment.interrupted:
-        console.print(f"[yellow]interrupted[/yellow]: {experiment.trials_finished} of {experiment.trials_total} "
-                      "trials finished")
-    table = Table(title=f"exact match on unseen formulas ({trials} trials, mean ± 95% CI; epochs kept, median)",
+        print_interrupted(experiment.trials_finished, experiment.trials_total, "runs")
+    table = Table(title=f"exact match on unseen formulas ({runs} runs, mean ± 95% CI; epochs kept, median)",
                   title_justify="left", box=box.SIMPLE_HEAD)
     table.add_column("fraction seen", justify="right")
     for kind in kinds:
@@ -318,7 +312,7 @@ def eval_seq2seq_unseen(
             point = next((p for p in curves[kind] if p.fraction == fraction), None)
             cells += (["-", "-"] if point is None else
                       [f"{100 * point.mean:.1f}% ± {100 * point.ci95:.1f}"
-                       + ("" if len(point.accuracies) == trials else f" (n={len(point.accuracies)})"),
+                       + ("" if len(point.accuracies) == runs else f" (n={len(point.accuracies)})"),
                        f"{float(np.median(point.epochs_used)):g}"])
         table.add_row(f"{fraction:g}", *cells)
     console.print(table)
@@ -326,10 +320,10 @@ def eval_seq2seq_unseen(
     if drawn:
         console.print(f"plot: {plot_unseen(drawn, plot)}")
     if json_path is not None:
-        data = {"corpus": str(corpus), "trials": trials, "fractions": values, "epochs": epochs, "patience": patience,
+        data = {"corpus": str(corpus), "trials": runs, "fractions": values, "epochs": epochs, "patience": patience,
                 "validation": validation, "batch_size": batch_size, "seed": seed,
                 "curves": {k: [p.to_dict() for p in v] for k, v in curves.items()},
-                "workers": workers, "backend": backend, "address": address, "interrupted": experiment.interrupted,
+                **sweep.envelope(experiment.interrupted),
                 "trials_finished": experiment.trials_finished, "trials_total": experiment.trials_total}
         write_json(json_path, data, seeds={"seed": seed}, indent=1)
         console.print(f"json: {json_path}")

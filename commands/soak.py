@@ -15,8 +15,8 @@ from rich.table import Table
 from ..console import console, err_console, fail
 from ..provenance import write_json
 from . import Apps
-from .demo import SCENARIO_HELP, load_scenario_or_exit
-from .options import output_dir_option, output_file_option, seed_option
+from .demo import load_scenario_or_exit
+from .options import json_option, plot_option, scenario_option, seed_option
 
 GROWTH_TARGET_MB = 50.0
 
@@ -27,10 +27,10 @@ def bench_soak(
                                          help="A new random goal every M minutes of sim time."),
     push_chance: float = typer.Option(0.5, "--push-chance", min=0.0, max=1.0, metavar="P",
                                       help="Chance that a goal's block is lifted out of the prongs mid-push."),
-    scenario_name: str = typer.Option("cleanup-3room", "--scenario", metavar="NAME|FILE", help=SCENARIO_HELP),
+    scenario_name: str = scenario_option("cleanup-3room"),
     seed: int = seed_option(0, help="Seed of the goals, the pushes and the sensors' noise."),
-    out: Path = output_dir_option(Path("out/bench"), "--out", "-o", help="Folder for soak-memory.png."),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write every goal and memory sample here."),
+    plot: Path = plot_option(Path("out/bench/soak-memory.png"), help="Where to save the plot of resident memory."),
+    json_path: Optional[Path] = json_option(help="Write every goal and memory sample here."),
 ) -> None:
     """Drive one station for SIM_HOURS of sim time with a random goal every few minutes and random pushes.
 
@@ -65,9 +65,9 @@ def bench_soak(
             _write(json_path, report, resident_mb(), interrupted=True, seed=seed)
             raise typer.Exit(1) from None
     _print(done)
-    out.mkdir(parents=True, exist_ok=True)
-    _plot(done, out / "soak-memory.png")
-    console.print(f"plot: {out / 'soak-memory.png'}")
+    plot.parent.mkdir(parents=True, exist_ok=True)
+    _plot(done, plot)
+    console.print(f"plot: {plot}")
     _write(json_path, done, None, interrupted=False, seed=seed)
 
 

@@ -11,7 +11,7 @@ from rich import box
 from rich.table import Table
 
 from ..console import console
-from .options import backend_errors
+from .options import Sweep
 from .symbols import corridor_scenarios, progress_bar, start_of
 
 
@@ -51,12 +51,10 @@ def localiser_errors(station, context) -> list[float]:
 
 
 def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, robot: str = "turtlebot",
-                     workers: int = 1, backend: str = "local", address: Optional[str] = None) -> dict:
+                     sweep: Sweep = Sweep()) -> dict:
     """Every (command, behaviour) in every scenario: on the map, and in Drake for the first ``drake`` pairs
-    (``workers`` at a time, on ``backend``: :func:`groundplan.sweep.run_sweep`). Ctrl-C during the Drake runs
-    raises :class:`MapsInterrupted` with the result over those that finished."""
-    from ..sweep import collect_sweep
-
+    (on ``sweep``: :func:`groundplan.sweep.run_sweep`). Ctrl-C during the Drake runs raises
+    :class:`MapsInterrupted` with the result over those that finished."""
     from ..robots import robot_module
     from ..symbols.evaluation import map_success, success_table, unseen_phrasing_accuracy
     from ..symbols.evaluation import MapRun
@@ -88,9 +86,7 @@ def evaluate_on_maps(model, pairs, scenarios, drake: Optional[int], seed: int, r
         with progress_bar("Drake station runs", limit) as advance:
             for _ in range(limit - len(jobs)):
                 advance()
-            with backend_errors():
-                done, interrupted = collect_sweep(symbol_drake_job, jobs, workers, backend, address,
-                                                  lambda _index, _result: advance())
+            done, interrupted = sweep.collect(symbol_drake_job, jobs, lambda _index, _result: advance())
         for index, (end, report, scan_errors) in sorted(done.items()):
             k, run = where[index], runs[where[index]]
             errors += scan_errors

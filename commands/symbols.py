@@ -25,7 +25,8 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
-from .options import output_dir_option, output_file_option, seed_option
+from .options import (epochs_option, glove_option, json_option, out_dir_option, out_file_option, output_file_option,
+                      robot_option, seed_option)
 
 TRAINING_WORLDS = ",".join(f"corridor-train-{i}" for i in range(1, 6))
 UNSEEN_WORLDS = ",".join(f"corridor-unseen-{i}" for i in range(1, 4))
@@ -119,12 +120,13 @@ def load_demos_or_exit(folder: Path, profile=None):
 
 
 def record_demos(
-    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The demonstrating robot (turtlebot, movo)."),
+    robot: str = robot_option("turtlebot", help="The demonstrating robot (turtlebot, movo)."),
     worlds: str = typer.Option(TRAINING_WORLDS, "--worlds", metavar="W1,W2", help="Corridor scenarios to record in."),
-    per_behaviour: int = typer.Option(6, "--per-behaviour", "-n", min=1, metavar="N", help="Demonstrations per behaviour."),
-    count: Optional[int] = typer.Option(None, "--count", min=1, metavar="N",
-                                        help="Total demonstrations instead (round-robin over behaviours: 26 is the published set)."),
-    out: Optional[Path] = output_dir_option(None, "--out", "-o", metavar="DIR", help="Folder to write the demonstrations to."),
+    per_behaviour: int = typer.Option(6, "--per-behaviour", min=1, metavar="N", help="Demonstrations per behaviour."),
+    size: Optional[int] = typer.Option(None, "--size", min=1, metavar="N",
+                                       help="Total demonstrations instead (round-robin over behaviours: 26 is the "
+                                            "published set)."),
+    out: Optional[Path] = out_dir_option(None, help="Folder to write the demonstrations to."),
     check: Optional[Path] = typer.Option(None, "--check", metavar="DIR",
                                          help="Only validate a folder of demonstrations (yours or recorded) and summarise it."),
     commands_out: Optional[Path] = output_file_option(None, "--commands-out", metavar="FILE",
@@ -158,9 +160,9 @@ def record_demos(
     if out.exists() and any(out.glob("*.npz")):
         fail(f"--out {out} already holds demonstrations; choose an empty folder", 2)
     scenarios = corridor_scenarios(worlds, robot)
-    total = count if count is not None else per_behaviour * len(profile.behaviours)
+    total = size if size is not None else per_behaviour * len(profile.behaviours)
     with progress_bar(f"recording the {robot}'s demonstrations", total) as advance:
-        record_set(scenarios, per_behaviour, out, seed, count, progress=advance, robot=robot)
+        record_set(scenarios, per_behaviour, out, seed, size, progress=advance, robot=robot)
     console.print(f"wrote {total} demonstrations to {out} ({', '.join(s.name for s in scenarios)})")
     if commands_out is not None:
         write_commands(commands_out, commands_per_behaviour, seed, profile.behaviours)
@@ -226,19 +228,19 @@ def read_commands(path: Path) -> list[tuple[str, str]]:
 
 
 def train_symbols(
-    demos: Path = typer.Option(..., "--demos", "-d", metavar="DIR", help="Folder of demonstrations (record-demos)."),
-    out: Path = output_file_option(..., "--out", "-o", metavar="MODEL", help="Model file to write."),
-    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME",
-                              help="Whose demonstrations (turtlebot, movo): its scanner, features and defaults."),
+    demos: Path = typer.Option(..., "--demos", metavar="DIR", help="Folder of demonstrations (record-demos)."),
+    out: Path = out_file_option(...),
+    robot: str = robot_option("turtlebot", help="Whose demonstrations (turtlebot, movo): its scanner, features and "
+                                                "defaults."),
     kernel: str = typer.Option("rbf", "--kernel", metavar="KIND", help="One-class SVM kernel: rbf, or sigmoid (published)."),
     eps: Optional[float] = typer.Option(None, "--eps", min=0.0, metavar="E",
                                         help="DBSCAN eps on the end scans' features (turtlebot: 4, metres, 270-D; movo: 200, cm, forward 90 degrees; published 88)."),
     min_skill_s: Optional[float] = typer.Option(None, "--min-skill-s", min=0.0, metavar="S",
                                                 help="Minimum skill length (turtlebot 1.0, movo 0.5)."),
-    epochs: int = typer.Option(40, "--epochs", min=1, metavar="N", help="Translator training epochs."),
-    glove: Optional[Path] = typer.Option(None, "--glove", metavar="FILE", help="Frozen GloVe vectors for the translator."),
+    epochs: int = epochs_option(40, help="Translator training epochs."),
+    glove: Optional[Path] = glove_option(help="Frozen GloVe vectors for the translator."),
     seed: int = seed_option(0),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the report as JSON."),
+    json_path: Optional[Path] = json_option(help="Write the report as JSON."),
 ) -> None:
     """Learn skills, symbols and the translator from demonstrations (unsupervised; labels only score)."""
     import torch

@@ -24,24 +24,24 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
-from .options import (address_option, backend_option, check_sweep, output_dir_option,
-                      output_file_option, seed_option, workers_option)
+from .options import (Sweep, folds_option, json_option, model_option, out_dir_option, robot_option, runs_option,
+                      seed_option, with_sweep)
 from .symbol_maps import MapsInterrupted, evaluate_on_maps
 from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
                       progress_bar, record_set, robot_or_exit, start_of, symbol_robots, write_commands, read_commands)
 
 
+@with_sweep(help="Drake runs at once (processes, or Ray tasks).")
 def eval_symbols(
-    model_path: Path = typer.Option(..., "--model", "-m", metavar="MODEL", help="A symbols model file (train symbols)."),
-    commands: Path = typer.Option(..., "--commands", "-c", metavar="FILE", help="Lines command<TAB>behaviour."),
+    model_path: Path = model_option(..., help="A symbols model file (train symbols)."),
+    commands: Path = typer.Option(..., "--commands", metavar="FILE", help="Lines command<TAB>behaviour."),
     worlds: str = typer.Option(UNSEEN_WORLDS, "--worlds", metavar="W1,W2,W3", help="Corridor scenarios to run in."),
-    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME", help="The robot the model was trained on (turtlebot, movo)."),
+    robot: str = robot_option("turtlebot", help="The robot the model was trained on (turtlebot, movo)."),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
     seed: int = seed_option(0),
-    workers: int = workers_option(1, help="Drake runs at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(),
 ) -> None:
     """Each command in each world from its start; success when the behaviour's ground truth holds at the end.
 
@@ -58,7 +58,6 @@ def eval_symbols(
     from ..symbols.model import load_symbol_model
 
     torch.set_num_threads(1)
-    check_sweep(backend, address)
     try:
         model = load_symbol_model(model_path)
     except ModelFileError as err:
@@ -72,10 +71,10 @@ def eval_symbols(
     pairs = read_commands(commands)
     scenarios = corridor_scenarios(worlds, robot)
     try:
-        result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot, workers, backend, address)
+        result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot, sweep)
     except MapsInterrupted as stop:
         result = stop.result
-    result.setdefault("interrupted", False)
+    result.update(sweep.envelope(result.get("interrupted", False)))
     if json_path is not None:
         write_json(json_path, result, {"seed": seed})
         console.print(f"wrote {json_path}")
@@ -120,22 +119,22 @@ MAX_SET = 5000
 """The most demonstrations bench symbols records for one set (the published sets are 26 and 150)."""
 
 
+@with_sweep(help="Drake runs at once (processes, or Ray tasks).")
 def bench_symbols(
-    out: Path = output_dir_option(DEFAULT_OUT, "--out", "-o", metavar="DIR", help="Folder for demos, models, plots."),
-    robot: str = typer.Option("turtlebot", "--robot", metavar="NAME",
-                              help="turtlebot, or movo (its own behaviours, 75 demonstrations, ICP localisation, a 45 Hz paced test)."),
+    out: Path = out_dir_option(DEFAULT_OUT, help="Folder for demos, models, plots."),
+    robot: str = robot_option("turtlebot", help="turtlebot, or movo (its own behaviours, 75 demonstrations, ICP "
+                                                "localisation, a 45 Hz paced test)."),
     sizes: Optional[str] = typer.Option(None, "--sizes", metavar="N1,N2",
                                         help="Demonstration set sizes (turtlebot: 26,150; movo: 75)."),
-    folds: int = typer.Option(5, "--folds", min=2, metavar="K"),
-    runs: int = typer.Option(5, "--runs", min=1, metavar="R"),
+    folds: int = folds_option(5, help="Cross-validation folds of the translator."),
+    runs: int = runs_option(5, help="Runs of the translator's cross-validation, with different fold assignments."),
     drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
                                         help="Drake station runs for the largest set (default all 90; 0: map only)."),
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, metavar="S",
                                        help="Sim seconds of the paced rate test (movo; 0: skip)."),
     seed: int = seed_option(0),
-    workers: int = workers_option(1, help="Drake runs at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Write the results as JSON."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(),
 ) -> None:
     """Segmentation F1, ARI and symbol count, translation accuracy, unseen-map success and stage times, with plots.
 
@@ -160,7 +159,6 @@ def bench_symbols(
     from ..symbols.segmentation import ruptures_f1
 
     profile = robot_or_exit(robot)
-    check_sweep(backend, address)
     default_sizes = ",".join(str(n) for n in sorted({profile.demonstrations, profile.default_demonstrations}))
     try:
         counts = [int(n) for n in (default_sizes if sizes is None else sizes).split(",")]
@@ -207,7 +205,7 @@ def bench_symbols(
                           f"{profile.published.get('translation', '-')})")
             largest = n == max(counts)
             entry["unseen_maps"] = evaluate_on_maps(model, pairs, unseen, drake if largest else 0, seed, robot,
-                                                    workers, backend, address)
+                                                    sweep)
             plot_segments(demos[3], report.segmentation.of_demo(3), out / f"segments{n}.png")
             for scenario in unseen:
                 poses, fires = symbol_regions(model, scenario.world_data.corridor_map)
@@ -220,7 +218,7 @@ def bench_symbols(
         console.print(f"[yellow]interrupted[/yellow] in the set of {n} demonstrations; {len(results)} of "
                       f"{len(counts)} sets kept")
         if json_path is not None:
-            write_json(json_path, {"robot": robot, "sizes": results, "interrupted": True}, {"seed": seed})
+            write_json(json_path, {"robot": robot, "sizes": results, **sweep.envelope(True)}, {"seed": seed})
             console.print(f"wrote {json_path}")
         raise typer.Exit(1) from None
     kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed, profile)
@@ -234,7 +232,7 @@ def bench_symbols(
                       f"{u['drake_success_rate']:.1%}" if "drake_success_rate" in u else "-", f"{e['pipeline_s']:.0f}")
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
-    payload = {"robot": robot, "sizes": results, "kernels": kernels, "interrupted": False}
+    payload = {"robot": robot, "sizes": results, "kernels": kernels, **sweep.envelope(False)}
     if rate_seconds > 0:
         payload["rate_test"] = symbol_rate_test(unseen[0], model, pairs, rate_seconds, seed)
     if json_path is not None:

@@ -213,8 +213,8 @@ def run_planning_benchmark(
     chosen = {m for _, m, _ in cells}
     for m in method_trials:
         if m not in chosen:
-            raise UnknownMethod(f"trials given for method {m!r}, which this benchmark does not run; "
-                                f"it runs: {', '.join(sorted(chosen))}", option="--trials-of")
+            raise UnknownMethod(f"episodes given for method {m!r}, which this benchmark does not run; "
+                                f"it runs: {', '.join(sorted(chosen))}", option="--episodes-of")
     count = {(spec, m, b): method_trials.get(m, min(trials, scenarios[spec].method_trials.get(m, trials)))
              for spec, m, b in cells}
     jobs = [(spec, m, b, seed + i) for spec, m, b in cells for i in range(count[(spec, m, b)])]

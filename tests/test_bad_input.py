@@ -50,7 +50,7 @@ def test_bad_seeds_are_usage_errors(args, seed):
 
 @pytest.mark.parametrize("args", [["bench", "planning", "-d", GRID, "-n", "2"], ["bench", "ltl"],
                                   ["bench", "turtlebot"], ["bench", "commands"], ["bench", "formulas"],
-                                  ["bench", "baxter"], ["bench", "soak"],
+                                  ["bench", "table"], ["bench", "soak"],
                                   ["eval", "grounding"], ["train", "grounding", "--out"]])
 def test_output_paths_are_checked_before_work_starts(tmp_path, args):
     flag = [] if args[-1] == "--out" else ["--json"]
@@ -64,7 +64,7 @@ def test_output_paths_are_checked_before_work_starts(tmp_path, args):
 
 @pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc, a file system nobody can write")
 @pytest.mark.parametrize("args", [["bench", "formulas", "--json"], ["eval", "parser", "--folds", "2", "--curve", "1",
-                                                                   "--plot"], ["watch", "-d", GRID, "--out"]])
+                                                                   "--plot"], ["watch", "-d", GRID, "--plot"]])
 def test_an_output_path_on_a_read_only_file_system_is_refused_even_for_root(args):
     # os.access says root may write anywhere; the check makes a temporary file to be sure.
     result = invoke(*args, "/proc/groundplan-test/out.json")
@@ -74,7 +74,7 @@ def test_an_output_path_on_a_read_only_file_system_is_refused_even_for_root(args
 def test_an_output_folder_that_is_a_file_is_refused(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")
-    result = invoke("watch", "-d", GRID, "--out", str(blocker))
+    result = invoke("bench", "planning", "-d", GRID, "--out", str(blocker))
     assert result.exit_code == 2 and "is a file, not a folder" in result.output
 
 
@@ -84,7 +84,7 @@ def test_plan_and_watch_exit_1_when_the_goal_is_not_reached(tmp_path):
     assert invoke("plan", "-d", GRID).exit_code == 0
     failed = invoke("plan", "-d", GRID, "--budget", "1")
     assert failed.exit_code == 1 and "failed" in failed.output
-    assert invoke("watch", "-d", GRID, "--budget", "1", "--out", str(tmp_path)).exit_code == 1
+    assert invoke("watch", "-d", GRID, "--budget", "1", "--plot", str(tmp_path / "t.png")).exit_code == 1
 
 
 @pytest.mark.parametrize("extra", [[], ["--gltl", "0.99"]])
@@ -220,7 +220,7 @@ def test_empty_corpus_and_too_many_folds_are_clear_errors(tmp_path):
     small.mkdir()
     (small / "L0.en").write_text("go north\ngo south\n")
     (small / "L0.ml").write_text("goNorth\ngoSouth\n")
-    result = invoke("eval", "grounding", "--corpus", str(small), "--folds", "5", "-m", "ibm2")
+    result = invoke("eval", "grounding", "--corpus", str(small), "--folds", "5", "--arch", "ibm2")
     assert result.exit_code == 2 and "only 2 commands" in result.output, result.output
 
 
@@ -241,7 +241,7 @@ def test_ctrl_c_ends_bench_planning_keeping_the_finished_cells(tmp_path):
 
     out = tmp_path / "partial.json"
     process = subprocess.Popen([sys.executable, "-m", "groundplan.cli", "bench", "planning", "-d", GRID, "-w", "1",
-                                "-n", "3000", "--json", str(out), "--no-progress", "--plots", str(tmp_path)],
+                                "-n", "3000", "--json", str(out), "--no-progress", "--out", str(tmp_path)],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
                                # a shell's background job inherits SIGINT ignored (POSIX); Ctrl-C is what is tested
                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
@@ -271,7 +271,7 @@ def parser_files(tmp_path_factory):
     grounding.mkdir()
     (grounding / "L0.en").write_text("go north\ngo to the blue room\ngo south\ngo to the red room\n")
     (grounding / "L0.ml").write_text("goNorth\nagentInRoom agent0 room1\ngoSouth\nagentInRoom agent0 room2\n")
-    assert invoke("train", "grounding", "-m", "ibm2", "--corpus", str(grounding), "--epochs", "1",
+    assert invoke("train", "grounding", "--arch", "ibm2", "--corpus", str(grounding), "--epochs", "1",
                   "--out", str(folder / "classifier.pt")).exit_code == 0
     (folder / "garbage.pt").write_bytes(bytes(range(256)) * 16)
     (folder / "empty.pt").write_bytes(b"")
@@ -421,14 +421,18 @@ def test_train_symbols_on_too_few_demonstrations_fails_cleanly(tmp_path):
     (["bench", "symbols", "--sizes", ""], "comma-separated whole numbers"),
     (["bench", "symbols", "--sizes", "3"], "at least --folds 5"),
     (["bench", "symbols", "--sizes", "100000000"], "at most 5000"),
-    (["bench", "baxter", "--conditions", ""], "name at least one"),
-    (["bench", "baxter", "--rate-seconds", "1e12"], "--rate-seconds"),
-    (["bench", "baxter", "--tag-placements", "100000000"], "--tag-placements"),
+    (["bench", "table", "--conditions", ""], "name at least one"),
+    (["bench", "table", "--rate-seconds", "1e12"], "--rate-seconds"),
+    (["bench", "table", "--tag-placements", "100000000"], "--tag-placements"),
+    (["bench", "table", "--gltl", "1.5"], "MU must be in (0, 1)"),
+    (["bench", "table", "--robot", "movo"], "its scenario corridor-unseen-1 has no table"),
+    (["bench", "table", "--robot", "r2d2"], "no robot 'r2d2'"),
     (["bench", "soak", "--scenario", "baxter-table"], "bench soak gives goals among a Cleanup World"),
     (["bench", "soak", "--scenario", "corridor-unseen-1"], "bench soak gives goals among a Cleanup World"),
 ])
 def test_benchmarks_refuse_inputs_that_cannot_run_or_never_end(tmp_path, args, words):
-    result = invoke(*args, *(["--out", str(tmp_path)] if args[1] in ("symbols", "soak") else []))
+    where = {"symbols": ["--out", str(tmp_path)], "soak": ["--plot", str(tmp_path / "memory.png")]}
+    result = invoke(*args, *where.get(args[1], []))
     assert result.exit_code == 2 and words in result.output, result.output
 
 

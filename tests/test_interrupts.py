@@ -55,7 +55,7 @@ def test_ctrl_c_ends_eval_grounding_keeping_the_folds_that_finished(tmp_path):
             lines = (CORPUS / f"{level}.{ext}").read_text().splitlines()[:60]
             (small / f"{level}.{ext}").write_text("\n".join(lines) + "\n")
     out = tmp_path / "partial.json"
-    code, stdout, stderr = interrupt(["eval", "grounding", "--corpus", str(small), "-m", "ibm2", "--folds", "5",
+    code, stdout, stderr = interrupt(["eval", "grounding", "--corpus", str(small), "--arch", "ibm2", "--folds", "5",
                                       "--runs", "400", "-w", "1", "--tables", "models", "--json", str(out),
                                       "--confusion", str(tmp_path / "confusion.json")],
                                      "commands from", tmp_path, after_s=3.0)
@@ -93,7 +93,7 @@ def test_ctrl_c_ends_bench_parser_keeping_the_runs_that_finished(tmp_path):
 @pytest.mark.slow
 def test_ctrl_c_ends_bench_commands_keeping_the_commands_that_finished(tmp_path):
     out = tmp_path / "partial.json"
-    code, stdout, stderr = interrupt(["bench", "commands", "--count", "3", "--epochs", "8", "-w", "1",
+    code, stdout, stderr = interrupt(["bench", "commands", "--episodes", "3", "--epochs", "8", "-w", "1",
                                       "--json", str(out)], "grounding,", tmp_path, after_s=0.5, timeout_s=600.0)
     assert code == 1, stderr
     assert "interrupted" in stdout and "Traceback" not in stderr, stderr
@@ -101,7 +101,7 @@ def test_ctrl_c_ends_bench_commands_keeping_the_commands_that_finished(tmp_path)
     assert data["interrupted"] is True and 1 <= data["commands"] == len(data["runs"]) < 3
 
 
-def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_trials_that_finished(tmp_path):
+def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_runs_that_finished(tmp_path):
     from groundplan.grounding.ltl_corpus_gen import write_corpus
 
     pairs = [(f"go to the {a} room then the {b} room", f"F & {pa} F {pb}")
@@ -109,8 +109,8 @@ def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_trials_that_finished(tmp_pa
     write_corpus(pairs, tmp_path / "corpus", "pairs")
     out = tmp_path / "partial.json"
     code, stdout, stderr = interrupt(["eval", "seq2seq-unseen", "--corpus", str(tmp_path / "corpus"), "-a", "none",
-                                      "--trials", "400", "--epochs", "3", "--plot", str(tmp_path / "unseen.png"),
-                                      "-w", "1", "--json", str(out)], "trial 1:", tmp_path, after_s=0.5)
+                                      "--runs", "400", "--epochs", "3", "--plot", str(tmp_path / "unseen.png"),
+                                      "-w", "1", "--json", str(out)], "run 1:", tmp_path, after_s=0.5)
     assert code == 1, stderr
     assert "interrupted" in stdout and "Traceback" not in stderr, stderr
     data = json.loads(out.read_text())
@@ -121,7 +121,7 @@ def test_ctrl_c_ends_eval_seq2seq_unseen_keeping_the_trials_that_finished(tmp_pa
 
 def test_ctrl_c_ends_bench_response_keeping_the_commands_whose_planners_finished(tmp_path):
     out = tmp_path / "partial.json"
-    code, stdout, stderr = interrupt(["bench", "response", "--repeats", "1", "-w", "2", "--out", str(tmp_path),
+    code, stdout, stderr = interrupt(["bench", "response", "--runs", "1", "-w", "2", "--plot", str(tmp_path / "ratios.png"),
                                       "--json", str(out)], "corpus: ", tmp_path, after_s=1.0)
     assert code == 1, stderr
     assert "interrupted" in stdout and "Traceback" not in stderr, stderr

@@ -59,8 +59,8 @@ def test_write_json_refuses_to_overwrite_a_provenance_key(tmp_path):
 def test_bench_planning_json_records_its_provenance(tmp_path):
     out = tmp_path / "bench.json"
     result = CliRunner().invoke(app, ["bench", "planning", "--domain", GRID, "--method", "vi", "--budget", "100000",
-                                      "--trials", "1", "--workers", "1", "--seed", "5", "--no-progress",
-                                      "--json", str(out), "--plots", str(tmp_path / "plots")])
+                                      "--episodes", "1", "--workers", "1", "--seed", "5", "--no-progress",
+                                      "--json", str(out), "--out", str(tmp_path / "plots")])
     assert result.exit_code == 0, result.output
     record = json.loads(out.read_text())["provenance"]
     assert set(record) == KEYS

@@ -56,9 +56,9 @@ def test_an_address_needs_the_ray_backend():
 
 def _bench(tmp_path, backend: str) -> list[dict]:
     out = tmp_path / f"{backend}.json"
-    result = runner.invoke(app, ["bench", "planning", "-d", "taxi", "-m", "amdp", "-m", "brtdp", "-b", "300",
+    result = runner.invoke(app, ["bench", "planning", "-d", "taxi", "--method", "amdp", "--method", "brtdp", "-b", "300",
                                  "-b", "3000", "-n", "4", "--workers", "2", "--backend", backend, "--json", str(out),
-                                 "--plots", str(tmp_path), "--no-progress"], env=ENV)
+                                 "--out", str(tmp_path), "--no-progress"], env=ENV)
     assert result.exit_code == 0, result.output
     data = json.loads(out.read_text())
     assert data["meta"]["backend"] == backend and data["meta"]["interrupted"] is False
@@ -76,7 +76,7 @@ def _eval_grounding(tmp_path, backend: str) -> dict:
         for name in ("L0.en", "L0.ml", "L1.en", "L1.ml", "L2.en", "L2.ml"):
             (corpus / name).write_text("\n".join((shipped / name).read_text().splitlines()[:40]) + "\n")
     out = tmp_path / f"grounding-{backend}.json"
-    result = runner.invoke(app, ["eval", "grounding", "--corpus", str(corpus), "-m", "ibm2", "--folds", "3", "--runs",
+    result = runner.invoke(app, ["eval", "grounding", "--corpus", str(corpus), "--arch", "ibm2", "--folds", "3", "--runs",
                                  "2", "--workers", "2", "--backend", backend, "--json", str(out),
                                  "--confusion", str(tmp_path / f"confusion-{backend}.json")], env=ENV)
     assert result.exit_code == 0, result.output
@@ -154,8 +154,8 @@ def test_a_cluster_started_by_the_user_is_joined_by_address(tmp_path):
                             start_new_session=True,
                             env={**os.environ, "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0", "RAY_AUTH_MODE": "token"})
     try:
-        args = ["bench", "planning", "-d", "taxi", "-m", "amdp", "-b", "300", "-b", "3000", "-n", "4", "--workers", "2",
-                "--plots", str(tmp_path), "--no-progress"]
+        args = ["bench", "planning", "-d", "taxi", "--method", "amdp", "-b", "300", "-b", "3000", "-n", "4", "--workers", "2",
+                "--out", str(tmp_path), "--no-progress"]
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             with socket.socket() as client:
@@ -185,8 +185,8 @@ def test_a_head_that_would_listen_on_the_network_is_refused(tmp_path, external_a
     """Where Ray is told the node's address is the network's (as it would take by itself), the private head's
     servers listen beyond loopback: the sweep stops it and exits 2, naming them."""
     pytest.importorskip("ray")
-    done = _groundplan("bench", "planning", "-d", "taxi", "-m", "amdp", "-b", "300", "-n", "2", "--backend", "ray",
-                       "--plots", str(tmp_path), "--no-progress", env={"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "1"})
+    done = _groundplan("bench", "planning", "-d", "taxi", "--method", "amdp", "-b", "300", "-n", "2", "--backend", "ray",
+                       "--out", str(tmp_path), "--no-progress", env={"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "1"})
     assert done.returncode == 2, done.stderr
     assert "would listen beyond this machine" in done.stderr and "gcs_server" in done.stderr
 

@@ -60,7 +60,7 @@ def _bench_commands(monkeypatch, tmp_path, sweep, *args):
     monkeypatch.setattr(command_bench, "ground_commands", lambda scenario, count, seed, epochs: _unexecuted(texts))
     monkeypatch.setattr(sweep_module, "collect_sweep", sweep)
     out = tmp_path / "commands.json"
-    result = CliRunner().invoke(app, ["bench", "commands", "--count", "4", *args, "--json", str(out)],
+    result = CliRunner().invoke(app, ["bench", "commands", "--episodes", "4", *args, "--json", str(out)],
                                 env={"COLUMNS": "200", "NO_COLOR": "1"})
     assert "Traceback" not in result.output
     return result, texts, json.loads(out.read_text())
@@ -95,7 +95,7 @@ def test_one_and_two_workers_give_the_same_rows(tmp_path):
     outputs = []
     for workers in ("1", "2"):
         out = tmp_path / f"commands{workers}.json"
-        result = CliRunner().invoke(app, ["bench", "commands", "--count", "3", "--epochs", "8", "--workers", workers,
+        result = CliRunner().invoke(app, ["bench", "commands", "--episodes", "3", "--epochs", "8", "--workers", workers,
                                           "--json", str(out)], env={"COLUMNS": "200", "NO_COLOR": "1"})
         assert result.exit_code == 0, result.output
         data = json.loads(out.read_text())

@@ -24,7 +24,7 @@ def test_help():
 
 def test_train_then_ground_then_plan(tmp_path, tiny_cleanup_corpus):
     model = tmp_path / "m.pt"
-    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "single-rnn", "--epochs", "30",
+    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--arch", "single-rnn", "--epochs", "30",
                     "--out", str(model))
     assert result.exit_code == 0, result.output
     assert "30/30" in result.output and model.is_file()
@@ -42,7 +42,7 @@ def test_train_then_ground_then_plan(tmp_path, tiny_cleanup_corpus):
 def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
     out = tmp_path / "eval.json"
     confusion = tmp_path / "confusion.json"
-    result = invoke("eval", "grounding", "--corpus", str(tiny_cleanup_corpus), "--folds", "3", "--runs", "1", "-m", "ibm2",
+    result = invoke("eval", "grounding", "--corpus", str(tiny_cleanup_corpus), "--folds", "3", "--runs", "1", "--arch", "ibm2",
                     "--workers", "1", "--json", str(out), "--confusion", str(confusion))
     assert result.exit_code == 0, result.output
     assert "IBM Model 2" in result.output and "train on one level" in result.output
@@ -68,14 +68,14 @@ def test_eval_writes_tables_and_confusion(tmp_path, tiny_cleanup_corpus):
 def test_clear_errors(tmp_path, tiny_cleanup_corpus):
     result = invoke("eval", "grounding", "--corpus", str(tmp_path / "nowhere"))
     assert result.exit_code == 2 and "neither a corpus directory" in result.output
-    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "gpt")
+    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--arch", "gpt")
     assert result.exit_code == 2 and "unknown model 'gpt'" in result.output
     result = invoke("ground", "--model", str(tmp_path / "missing.pt"), "hello")
     assert result.exit_code == 2 and "does not exist" in result.output
     (tmp_path / "bad.txt").write_text("chair 1 2\nroom 1\n")
     result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--glove", str(tmp_path / "bad.txt"))
     assert result.exit_code == 2 and "bad.txt:2: word 'room' has 1 components" in result.output
-    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "-m", "ibm2", "--glove", str(tmp_path / "bad.txt"))
+    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--arch", "ibm2", "--glove", str(tmp_path / "bad.txt"))
     assert result.exit_code == 2 and "has none" in result.output
     (tiny_cleanup_corpus / "L1.ml").write_text("agentInRegion agent0 room0\n")
     result = invoke("eval", "grounding", "--corpus", str(tiny_cleanup_corpus))
@@ -84,7 +84,7 @@ def test_clear_errors(tmp_path, tiny_cleanup_corpus):
 
 def test_an_ensemble_trains_grounds_and_is_refused_when_malformed(tmp_path, tiny_cleanup_corpus):
     model = tmp_path / "ensemble.pt"
-    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", "single-rnn*2", "--epochs", "30",
+    result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--arch", "single-rnn*2", "--epochs", "30",
                     "--out", str(model))
     assert result.exit_code == 0, result.output
     assert "Single-RNN, 2 seeds" in result.output and "60/60" in result.output
@@ -92,5 +92,5 @@ def test_an_ensemble_trains_grounds_and_is_refused_when_malformed(tmp_path, tiny
     assert result.exit_code == 0, result.output
     assert "goNorth" in result.output and "goal reached" in result.output
     for bad in ("single-rnn*1", "ibm2*2", "single-rnn*x"):
-        result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--model", bad, "--out", str(model))
-        assert result.exit_code == 2 and "--model" in result.output, result.output
+        result = invoke("train", "grounding", "--corpus", str(tiny_cleanup_corpus), "--arch", bad, "--out", str(model))
+        assert result.exit_code == 2 and "--arch" in result.output, result.output

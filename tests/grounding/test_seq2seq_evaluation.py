@@ -129,7 +129,7 @@ def invoke(*args: str):
 
 def test_cli_corpus_train_eval_and_ground_with_plan(tmp_path: Path):
     data = tmp_path / "corpus"
-    result = invoke("ltl-corpus", "--domain", "cleanup-4room", "--count", "60", "--out", str(data))
+    result = invoke("ltl-corpus", "--domain", "cleanup-4room", "--size", "60", "--out", str(data))
     assert result.exit_code == 0, result.output
     report = tmp_path / "eval.json"
     result = invoke("eval", "seq2seq", "--corpus", str(data), "--folds", "2", "--runs", "1", "--attention",
@@ -153,7 +153,7 @@ def test_cli_unseen_keeps_a_fixed_epoch_count_and_reports_the_epochs_used(tmp_pa
     write_corpus(list(zip(commands, formulas)), tmp_path / "corpus", "pairs")
     report = tmp_path / "unseen.json"
     result = invoke("eval", "seq2seq-unseen", "--corpus", str(tmp_path / "corpus"), "-a", "none", "--fractions",
-                    "0.5", "--trials", "2", "--patience", "0", "--epochs", "2", "--plot", str(tmp_path / "u.png"),
+                    "0.5", "--runs", "2", "--patience", "0", "--epochs", "2", "--plot", str(tmp_path / "u.png"),
                     "--json", str(report))
     assert result.exit_code == 0, result.output
     assert "epochs" in result.output and "2 epochs" in result.output

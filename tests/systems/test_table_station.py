@@ -1,5 +1,5 @@
 """Baxter's table on the one station: the driver, the table-top projection, the standing formula planner,
-the skills, and `bench baxter --quick` end to end."""
+the skills, and `bench table --quick` end to end."""
 
 import json
 
@@ -189,22 +189,25 @@ def test_skills_scan_requests_an_image_per_view_and_pick_place_fails_on_an_unsee
     assert check.step(_obs(world, closed, {}))[1] is SkillStatus.GRASP_EMPTY
 
 
-def test_bench_baxter_quick_runs_an_episode_the_tag_test_and_the_paced_test(tmp_path):
-    out = tmp_path / "baxter.json"
-    result = CliRunner().invoke(app, ["bench", "baxter", "--quick", "--json", str(out)])
+def test_bench_table_quick_runs_an_episode_the_tag_test_and_the_paced_test(tmp_path):
+    out = tmp_path / "table.json"
+    result = CliRunner().invoke(app, ["bench", "table", "--robot", "baxter", "--quick", "--json", str(out)])
     assert result.exit_code == 0, result.output
     data = json.loads(out.read_text())
     (condition,) = data["conditions"]
     assert condition["condition"] == "all_but_red" and condition["episodes"] == 1
     assert condition["red_binned"] == 0 and condition["finished"] == 1
     assert condition["grasp_attempts"] >= 1 and condition["grasp_success_rate"] > 0
+    assert condition["episode_wall_s_median"] > 0 and condition["realtime_factor_median"] > 0
+    assert {"nonred_binned_rate", "all_binned_rate"} <= set(condition)
+    assert "position_error_mm_median" in data["tags"] and "deadline_misses" in data["rate_test"]
     assert data["tags"]["id_accuracy"] >= 0.9
     assert data["rate_test"]["commands"] >= 45  # 5 s of 10 Hz commands
     assert "provenance" in data
 
 
-def test_bench_baxter_refuses_an_unknown_condition():
-    result = CliRunner().invoke(app, ["bench", "baxter", "--conditions", "some"])
+def test_bench_table_refuses_an_unknown_condition():
+    result = CliRunner().invoke(app, ["bench", "table", "--conditions", "some"])
     assert result.exit_code == 2 and "unknown" in result.output
 
 

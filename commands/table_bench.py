@@ -1,4 +1,9 @@
-"""``groundplan bench baxter``: standing instructions at Baxter's table, tag detection, a paced 10 Hz test."""
+"""``groundplan bench table``: standing instructions at a robot's table, tag detection, a paced 10 Hz test.
+
+``--robot NAME`` picks the robot (Baxter by default) and so its table
+scenario, the one ``groundplan demo --robot NAME`` runs (its robot module's
+demo defaults, :class:`groundplan.robots.base.DemoDefaults`).
+"""
 
 from __future__ import annotations
 
@@ -15,8 +20,9 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import provenance
 from . import Apps
-from .options import (address_option, backend_errors, backend_option, check_sweep, output_file_option,
-                      workers_option)
+from .demo import load_scenario_or_exit, robot_module_or_exit
+from .options import (Sweep, check_gltl, episodes_option, gltl_option, json_option, print_interrupted, robot_option,
+                      with_sweep)
 from .robot_bench import _write_json
 
 CONDITIONS = ("all", "all_but_red", "gltl_all_but_red")
@@ -55,29 +61,39 @@ def summarise(condition: str, episodes: list) -> dict:
         "first_red_binned_after": [e.first_red_binned_after for e in episodes],
         "sim_s_median": float(np.median([e.sim_s for e in episodes])),
         "realtime_factor_median": float(np.median([e.realtime_factor for e in episodes])),
+        "episode_wall_s_median": float(np.median([e.wall_s for e in episodes])),
     }
 
 
 @functools.lru_cache(maxsize=None)
-def _table_scenario():
-    """Baxter's table scenario, loaded once per process (the bench's own and each sweep worker's)."""
-    from ..robots import load_scenario
+def _table_scenario(name: str):
+    """The table scenario ``name`` names, loaded once per process (the bench's own and each sweep worker's: a
+    scenario holds Drake objects that do not pickle, so jobs carry its name)."""
+    return load_scenario_or_exit(name)
 
-    return load_scenario("baxter-table")
+
+def robot_table_scenario(robot: str) -> str:
+    """The name of ``robot``'s table scenario (its demo scenario); an unknown robot, or one whose scenario has no
+    table, exits 2."""
+    name = robot_module_or_exit(robot).demo.scenario
+    if _table_scenario(name).world_data.kind != "table":
+        fail(f"--robot {robot}: its scenario {name} has no table", 2)
+    return name
 
 
-def table_episode(job: tuple[str, float, int, int]):
-    """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) at Baxter's table."""
+def table_episode(job: tuple[str, str, float, int, int]):
+    """A sweep's unit of work: episode ``seed`` of ``condition`` (``blocks`` put down) in the table scenario
+    named."""
     from ..systems.station import build_station
     from ..bench.table_episode import run_table_episode
 
-    condition, mu, seed, blocks = job
-    return run_table_episode(build_station(_table_scenario(), seed=seed), condition_spec(condition, mu), seed=seed,
-                             blocks=blocks, max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
+    scenario, condition, mu, seed, blocks = job
+    return run_table_episode(build_station(_table_scenario(scenario), seed=seed), condition_spec(condition, mu),
+                             seed=seed, blocks=blocks, max_sim_s=SIM_S_PER_BLOCK * blocks + 30.0)
 
 
 def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
-    """The Baxter station paced at real-time rate 1.0 for ``seconds`` under "all but red", blocks put down
+    """The table's station paced at real-time rate 1.0 for ``seconds`` under "all but red", blocks put down
     by the scripted person, every 10 Hz arm command timed."""
     from ..bench.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
@@ -108,23 +124,27 @@ def _warm_up(station, context) -> None:
         station.scene_graph.GetMyContextFromRoot(context)))
 
 
-def bench_baxter(
-    episodes: int = typer.Option(20, "--episodes", "-n", min=1, help="Seeded episodes per condition."),
-    blocks: int = typer.Option(8, "--blocks", min=1, max=16, help="Blocks the person puts down per episode."),
+@with_sweep(help="Episodes run at once (processes, or Ray tasks).")
+def bench_table(
+    robot: str = robot_option("baxter", help="The robot at the table; its table scenario is the one `groundplan "
+                                             "demo --robot NAME` runs."),
+    episodes: int = episodes_option(20),
+    blocks: int = typer.Option(8, "--blocks", min=1, max=16, metavar="N",
+                               help="Blocks the person puts down per episode."),
     conditions: str = typer.Option(",".join(CONDITIONS), "--conditions", metavar="LIST",
                                    help=f"Comma-separated, of {', '.join(CONDITIONS)}."),
-    mu: float = typer.Option(0.99, "--gltl-mu", help="GLTL's expiry parameter for gltl_all_but_red."),
-    placements: int = typer.Option(100, "--tag-placements", min=0, max=100_000,
+    mu: float = gltl_option(0.99, help="GLTL's chance that an operator stays active each step, for "
+                                       "gltl_all_but_red."),
+    placements: int = typer.Option(100, "--tag-placements", min=0, max=100_000, metavar="N",
                                    help="Seeded scenes for the tag test (0: skip)."),
-    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, max=86_400.0,
+    rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, max=86_400.0, metavar="S",
                                        help="Paced 10 Hz test length (0: skip)."),
     quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
                                                        "scenes, a 5 s paced test."),
-    workers: int = workers_option(1, help="Episodes run at once (processes, or Ray tasks)."),
-    backend: str = backend_option(), address: Optional[str] = address_option(),
-    json_path: Optional[Path] = output_file_option(None, "--json", help="Also write the results as JSON."),
+    sweep: Sweep = Sweep(),
+    json_path: Optional[Path] = json_option(),
 ) -> None:
-    """Baxter bins blocks a person puts down, under "all blocks", "all but red" and GLTL "all but red".
+    """The robot bins blocks a person puts down, under "all blocks", "all but red" and GLTL "all but red".
 
     Each episode (seed i) draws BLOCKS of the 16 tagged blocks and puts them
     down one at a time at random spots and times; it ends when the last one
@@ -134,7 +154,6 @@ def bench_baxter(
     a time (--backend, --address); Ctrl-C writes the episodes that finished
     to --json, marked interrupted (exit 1).
     """
-    from ..sweep import collect_sweep
     from ..bench.tag_detection import measure_detection_accuracy
 
     chosen = [c.strip() for c in conditions.split(",") if c.strip()]
@@ -143,40 +162,37 @@ def bench_baxter(
         fail(f"--conditions: {', '.join(unknown)} unknown (choose from {', '.join(CONDITIONS)})", 2)
     if not chosen:
         fail(f"--conditions {conditions!r}: name at least one of {', '.join(CONDITIONS)}", 2)
-    if not 0.0 < mu < 1.0:
-        fail(f"--gltl-mu must lie in (0, 1), got {mu}", 2)
-    check_sweep(backend, address)
+    check_gltl(mu)
+    name = robot_table_scenario(robot)
     if quick:
         episodes, blocks, chosen, placements, rate_seconds = 1, 2, ["all_but_red"], 10, 5.0
     origin = provenance({"episodes": list(range(episodes))})
-    scenario = _table_scenario()
-    result = {"scenario": scenario.name, "blocks_per_episode": blocks, "workers": workers, "backend": backend,
-              "address": address, "interrupted": False}
-    jobs = [(condition, mu, seed, blocks) for condition in chosen for seed in range(episodes)]
+    scenario = _table_scenario(name)
+    result = {"scenario": scenario.name, "robot": robot, "blocks_per_episode": blocks, **sweep.envelope(False)}
+    jobs = [(name, condition, mu, seed, blocks) for condition in chosen for seed in range(episodes)]
     with Progress(console=console, transient=True) as progress:
         tasks = {condition: progress.add_task(condition, total=episodes) for condition in chosen}
 
         def finished(index: int, episode) -> None:
-            condition, _, seed, _ = jobs[index]
+            _, condition, _, seed, _ = jobs[index]
             binned = {c: episode.binned(c) for c in ("red", "green", "blue", "yellow")}
             progress.console.print(
                 f"  {condition} seed {seed:>2}: {'finished' if episode.finished else 'TIME OUT'} in "
-                f"{episode.sim_s:5.1f} s sim (RTF {episode.realtime_factor:.2f}); binned {binned} of "
+                f"{episode.sim_s:5.1f} s sim, {episode.wall_s:5.1f} s wall (RTF {episode.realtime_factor:.2f}); "
+                f"binned {binned} of "
                 f"{ {c: episode.count(c) for c in binned} }")
             progress.advance(tasks[condition])
 
-        with backend_errors():
-            done, result["interrupted"] = collect_sweep(table_episode, jobs, workers, backend, address, finished)
+        done, result["interrupted"] = sweep.collect(table_episode, jobs, finished)
         rows = []
         for condition in chosen:
-            mine = sorted(k for k in done if jobs[k][0] == condition)
+            mine = sorted(k for k in done if jobs[k][1] == condition)
             if mine:
-                rows.append({**summarise(condition, [done[k] for k in mine]), "seeds": [jobs[k][2] for k in mine]})
+                rows.append({**summarise(condition, [done[k] for k in mine]), "seeds": [jobs[k][3] for k in mine]})
         if result["interrupted"]:
-            _print_conditions(rows, blocks)
+            _print_conditions(rows, scenario.robot, blocks)
             result["conditions"] = rows
-            console.print(f"[yellow]interrupted[/yellow]: {len(done)} of {len(jobs)} episodes finished (no tag "
-                          "or paced test)")
+            print_interrupted(len(done), len(jobs), "episodes", " (no tag or paced test)")
             _write_json(json_path, result, origin)
             raise typer.Exit(1)
         if placements:
@@ -187,7 +203,7 @@ def bench_baxter(
             result["tags"] = {"id_accuracy": fused.id_accuracy, "position_error_mm_median": fused.position_error_mm[0],
                               "yaw_error_deg_median": fused.yaw_error_deg[0], "tags_alone": accuracy.tags.as_json(),
                               "detail": accuracy.as_json()}
-    _print_conditions(rows, blocks)
+    _print_conditions(rows, scenario.robot, blocks)
     result["conditions"] = rows
     if "tags" in result:
         t = result["tags"]
@@ -206,12 +222,13 @@ def bench_baxter(
     _write_json(json_path, result, origin)
 
 
-def _print_conditions(rows: list[dict], blocks: int) -> None:
-    table = Table(title=f"bench baxter: {blocks} blocks put down per episode", box=box.SIMPLE_HEAVY,
+def _print_conditions(rows: list[dict], robot: str, blocks: int) -> None:
+    table = Table(title=f"bench table: the {robot}, {blocks} blocks put down per episode", box=box.SIMPLE_HEAVY,
                   caption="from the blocks' true poses; grasps: lifts that reached their place / grasp attempts; "
-                          "first red binned after: blocks revealed by then (- : never)")
+                          "first red binned after: blocks revealed by then (- : never); sim s, wall s (an "
+                          "episode's) and RTF are medians")
     for column in ("condition", "finished", "red binned", "non-red binned", "all binned", "grasps",
-                   "first red binned after", "sim s", "RTF"):
+                   "first red binned after", "sim s", "wall s", "RTF"):
         table.add_column(column, justify="left" if column == "condition" else "right")
 
     def pct(value):
@@ -223,9 +240,13 @@ def _print_conditions(rows: list[dict], blocks: int) -> None:
                       f"{row['red_binned']}/{row['red_revealed']}", pct(row["nonred_binned_rate"]),
                       pct(row["all_binned_rate"]), pct(row["grasp_success_rate"]),
                       ", ".join(map(str, firsts)) or "-", f"{row['sim_s_median']:.0f}",
-                      f"{row['realtime_factor_median']:.2f}")
+                      f"{row['episode_wall_s_median']:.0f}", f"{row['realtime_factor_median']:.2f}")
     console.print(table)
 
 
 def register(apps: Apps) -> None:
-    apps.bench.command("baxter")(bench_baxter)
+    apps.bench.command("table", epilog=(
+        "[bold]Examples[/bold]\n\n"
+        "  [cyan]groundplan bench table --quick[/cyan]\n\n"
+        "  [cyan]groundplan bench table --robot baxter --episodes 20 --workers 2 --json out/bench/table.json[/cyan]"))(
+        bench_table)
