@@ -6,7 +6,7 @@ of the AMDP hierarchy and their grounded reward functions, and optionally
 2017). :func:`load_multilevel_corpus` reads the lines
 (:mod:`.corpus`), checks each label against its level
 (:mod:`.reward_functions`) and lifts it in the corpus's world
-(:mod:`.lifting`), giving the typed examples every classifier trains on and
+(:mod:`groundplan.planning.domains.cleanup_binding`), giving the typed examples every classifier trains on and
 the label space they predict over.
 """
 
@@ -54,7 +54,7 @@ def load_multilevel_corpus(path: str | Path, world: OOState | None = None) -> Mu
 
     A label that is not a reward function of its level raises
     :class:`~.reward_functions.LabelError`, one the world cannot lift a
-    :class:`~.lifting.BindingError`; both name file and line.
+    :class:`~groundplan.planning.domains.cleanup_binding.BindingError`; both name file and line.
     """
     world = corpus_world() if world is None else world
     listed = load_label_space(path)

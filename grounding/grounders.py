@@ -33,7 +33,7 @@ from typing import Callable, Mapping, Protocol, Sequence
 
 from ..planning.oomdp import OOState
 from . import model_file
-from .grounder import ground_command
+from .classifier_grounding import ground_command
 from .model_file import Classifier, ModelFileError, check_labels, classifier_from_payload, read_model_file
 from .parser import grounder as parser_grounder
 from .parser import model_file as parser_model_file

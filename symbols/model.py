@@ -23,7 +23,7 @@ from ..grounding.result import DEFAULT_THRESHOLD, Grounding
 from ..planning.motion.raycast import ScanModel
 from ..planning.task_spec import SymbolSequenceSpec
 from .classifiers import Symbol, SymbolConfig
-from .segmentation import Skill
+from .segmentation import LearnedSkill
 from .translator import SymbolTranslator
 
 KIND = "symbols"
@@ -42,7 +42,7 @@ class SymbolGrounding(Grounding):
 
 @dataclass
 class SymbolModel:
-    skills: list[Skill]
+    skills: list[LearnedSkill]
     symbols: list[Symbol]
     config: SymbolConfig
     scanner: ScanModel
@@ -101,7 +101,7 @@ class SymbolModel:
             raise ModelFileError(f"{path} holds a {payload.get('kind')!r} model, not a {KIND} model")
         try:
             hp = payload["hyperparameters"]
-            skills = [Skill(int(s["id"]), int(s["count"]), tuple(float(v) for v in s["mean_action"]),
+            skills = [LearnedSkill(int(s["id"]), int(s["count"]), tuple(float(v) for v in s["mean_action"]),
                             float(s["mean_duration_s"]), float(s["max_duration_s"])) for s in payload["skills"]]
             symbols = [Symbol(str(s["id"]), int(s["skill"]), str(s["kernel"]), float(s["gamma"]), float(s["coef0"]),
                               s["mean"].numpy(), s["support_vectors"].numpy(), s["dual_coef"].numpy(),

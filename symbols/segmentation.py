@@ -7,7 +7,7 @@ duplicates of one mode are merged. Runs shorter than the minimum skill
 length (1 s on the Turtlebot, 0.5 s on the Movo) are absorbed by their neighbours; the HMM states left
 in use are the skills, numbered by how much of the data they explain. Each
 :class:`Segment` keeps its time span, its skill and the mean twist over it;
-a skill's nominal motion (:class:`Skill`) is its mean twist, used by the
+a skill's nominal motion (:class:`LearnedSkill`) is its mean twist, used by the
 symbol planner to roll the skill out on a map.
 """
 
@@ -35,7 +35,7 @@ class Segment:
 
 
 @dataclass(frozen=True)
-class Skill:
+class LearnedSkill:
     """A learned skill: its id, how many segments it has, its mean twist (v m/s, omega rad/s), its mean and
     longest duration."""
 
@@ -49,7 +49,7 @@ class Skill:
 @dataclass
 class Segmentation:
     segments: list[Segment]
-    skills: list[Skill]
+    skills: list[LearnedSkill]
     fit: ArHmmFit
 
     def of_demo(self, demo: int) -> list[Segment]:
@@ -103,7 +103,7 @@ def segment_demos(demos: Sequence[Demonstration], config: StickyHmmConfig = Stic
         mine = [s for s in segments if s.skill == skill]
         actions = np.concatenate([demos[s.demo].actions[s.start:s.end] for s in mine])
         durations = [s.t_end - s.t_start for s in mine]
-        skills.append(Skill(skill, len(mine), tuple(float(v) for v in actions.mean(axis=0)),
+        skills.append(LearnedSkill(skill, len(mine), tuple(float(v) for v in actions.mean(axis=0)),
                             float(np.mean(durations)), float(np.max(durations))))
     return Segmentation(segments, skills, fit)
 

@@ -7,7 +7,7 @@ import torch
 
 from groundplan.grounding.classifiers import Hyperparameters
 from groundplan.grounding.dataset import load_multilevel_corpus
-from groundplan.grounding.grounder import ground_command
+from groundplan.grounding.classifier_grounding import ground_command
 from groundplan.grounding.ibm2 import IBM2Grounder
 from groundplan.grounding.model_file import FORMAT_VERSION, ModelFileError, load_classifier, save_classifier
 from groundplan.grounding.training import train_classifier

@@ -1,11 +1,11 @@
-"""The grounding module: a command to a level and a goal, the goal bound to the objects of a world.
+"""The classifier's grounding: a command to a level and a goal, the goal bound to the objects of a world.
 
 Dissertation 4.3 (Arumugam et al., RSS 2017): the classifier picks a level
 of the AMDP hierarchy and a lifted reward function; binding it to the
 current OO-MDP state gives the grounded goal the planner at that level
 solves. The result's task spec is the *lifted* :class:`GoalSpec` at the
 predicted level, so it transfers to whatever world the planner is in (the
-planner binds it there with :func:`.lifting.bind_goal`). Any text gets an
+planner binds it there with :func:`groundplan.planning.domains.cleanup_binding.bind_goal`). Any text gets an
 answer: unknown words, empty or garbage commands come back with their
 probability and an ``unsure`` flag rather than an error, and a goal that fits
 no object or several is reported, not guessed.
