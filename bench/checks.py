@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ..planning.domains.cleanup_binding import bind_goal
 from ..planning.task_spec import GoalSpec
 from ..systems.station import AGENT
 from ..worlds.table import ASIDE_AREA, BIN_AREA
@@ -65,11 +64,11 @@ class GoalReached(SuccessCheck):
 
     @staticmethod
     def _goal_regions(episode: Episode) -> list[tuple[str, str]]:
-        """(entity, region) pairs of a goal spec (none for steps and formulas)."""
+        """(entity, region) pairs of a goal spec, as bound when it was given (none for steps and formulas)."""
         spec = episode.spec
         if not isinstance(spec, GoalSpec) or spec.step is not None:
             return []
-        return [tuple(p.arguments) for p in bind_goal(spec, episode.station.world.state_template(AGENT))]
+        return [tuple(p.arguments) for p in spec.propositions]
 
 
 class RobotInRegion(SuccessCheck):

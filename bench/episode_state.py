@@ -15,7 +15,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from ..planning.task_spec import TaskSpec
+from ..planning.domains.cleanup_binding import BindingError, bound
+from ..planning.task_spec import GoalSpec, TaskSpec
 from ..robots.skills import Skill
 from ..robots.turtlebot import body_pose_2d
 from ..systems.station import AGENT, Station
@@ -87,8 +88,22 @@ class Episode:
         """(x, y, yaw) in W of the robot (``AGENT``) or a Cleanup block, from the plant."""
         return body_pose_2d(self.station.plant.EvalBodyPoseInWorld(self._plant_context, self._bodies[entity]))
 
+    def symbolic_state(self):
+        """The symbolic state the robot sees now (its projection's), or the world's at the start before the first
+        projection."""
+        projected = self.station.projection.GetOutputPort("projected").Eval(
+            self.station.projection.GetMyContextFromRoot(self.context))
+        return projected.state if projected.state is not None else self.station.world.state_template(AGENT)
+
     def give_task(self, spec: TaskSpec | None) -> None:
-        """Give the robot ``spec`` now (preempting nothing: end the running task first)."""
+        """Give the robot ``spec`` now (preempting nothing: end the running task first); a goal not bound where it
+        was given is bound here, once, in the state the robot sees (the planner and the checks read it). One
+        that cannot be bound goes to the planner as it is, which refuses it with the reason, ending the task."""
+        if isinstance(spec, GoalSpec):
+            try:
+                spec = bound(spec, self.symbolic_state())
+            except BindingError:
+                pass
         self.station.set_task(self.context, spec)
         self.spec, self.given_at = spec, self.now
         for check in self._checks:

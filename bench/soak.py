@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from ..planning.domains.cleanup_binding import bind_goal
+from ..planning.domains.cleanup_binding import bound
 from ..planning.task_spec import parse_goal
 from ..systems.station import build_station
 from ..worlds.scenario import Scenario
@@ -87,7 +87,6 @@ class GoalSchedule(EpisodePerturbation):
                  on_goal: Callable[[SoakGoal, float], None] | None):
         self.scenario, self.sim_s, self.every_s, self.push_chance = scenario, sim_s, every_s, push_chance
         self.rng, self.lift, self.report, self.on_goal = rng, lift, report, on_goal
-        self.template = scenario.world_data.state_template()
         self.next_at: float | None = None
         self.finished = False
         self.goals: list[str] = []
@@ -108,8 +107,7 @@ class GoalSchedule(EpisodePerturbation):
             self._close(episode)
         if self.sim_s - now > 0.5 / episode.station.robot.control_rate_hz:
             goal = random_goal(self.scenario, self.rng)
-            spec = parse_goal(goal)
-            bind_goal(spec, self.template)
+            spec = bound(parse_goal(goal), episode.symbolic_state())
             self.lift.armed = bool(self.rng.random() < self.push_chance)
             self.goals.append(goal)
             self.acted_at.append(now)

@@ -63,7 +63,7 @@ def load_scenario_or_exit(name: Optional[str], robot: Optional[str] = None) -> "
 def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Optional[str],
                     model: Optional[Path]) -> list["TaskSpec"]:
     """Each command's task spec from the chosen grounder, printed; unsure or unbindable: exit 1."""
-    from ..planning.domains.cleanup_binding import BindingError, bind_goal
+    from ..planning.domains.cleanup_binding import BindingError, bound
     from ..grounding.parser.grounder import NoParseError
     from ..planning.task_spec import GoalSpec
     from .grounding import cli_grounder, print_grounding
@@ -94,12 +94,13 @@ def ground_commands(scenario: "Scenario", commands: List[str], grounder_kind: Op
         if grounding.unsure:
             fail(f"the {grounder.kind} grounder is unsure of {text!r} ({grounding.unsure_reason}); "
                  "the robot does not move. Say it another way.", 1)
-        if isinstance(grounding.spec, GoalSpec) and grounding.spec.step is None:
+        spec = grounding.spec
+        if isinstance(spec, GoalSpec):
             try:
-                bind_goal(grounding.spec, world_state)
+                spec = bound(spec, world_state)
             except BindingError as err:
                 fail(f"{text!r}: {err}; the robot does not move", 1)
-        specs.append(grounding.spec)
+        specs.append(spec)
     return specs
 
 
@@ -122,11 +123,9 @@ def task_specs(scenario: "Scenario", goal: Optional[str], ltl: Optional[str], gl
     check_gltl(gltl)
     try:
         if goal:
-            from ..planning.domains.cleanup_binding import bind_goal
+            from ..planning.domains.cleanup_binding import bound
 
-            spec = parse_goal(goal)
-            bind_goal(spec, scenario.world_data.state_template())
-            return [spec]
+            return [bound(parse_goal(goal), scenario.world_data.state_template())]
         if ltl:
             propositions = scenario.world_data.formula_propositions()
             return [parse_formula_spec(ltl, propositions, "gltl" if gltl else "exact", gltl or 0.99)]

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Collection, Mapping, Union
 
 from .logical_form import Term, parse_term, to_text
+from .oomdp import GroundedProposition
 from .ltl.formula import Formula, to_prefix
 
 AGENT_IN_ROOM, BLOCK_IN_ROOM = "agentInRoom", "blockInRoom"
@@ -100,11 +101,16 @@ class GoalSpec:
     """Goal propositions at an AMDP level; arguments are object ids or lifted descriptions (bound later).
 
     ``level`` is the hierarchy level the goal was grounded at (0 grid, 1
-    regions, 2 rooms), or None when the planner may choose.
+    regions, 2 rooms), or None when the planner may choose. ``propositions``
+    is the goal bound to the objects of a state, once, where the spec is
+    given (:func:`groundplan.planning.domains.cleanup_binding.bound`): the
+    planner and the success checks read it instead of binding again; None
+    until then. A spec bound to other objects is another task.
     """
 
     goal: RewardFunction
     level: int | None = None
+    propositions: tuple[GroundedProposition, ...] | None = None
     kind = "goal"
 
     def __str__(self) -> str:
@@ -139,17 +145,28 @@ class FormulaSpec:
         return to_prefix(self.formula)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SymbolSequenceSpec:
     """Learned symbols to reach one after another (dissertation ch. 7).
 
     ``model`` is the learned symbol model the ids belong to (its classifiers
-    and skills, :class:`groundplan.symbols.model.SymbolModel`); it does not
-    take part in comparisons."""
+    and skills, :class:`groundplan.symbols.model.SymbolModel`). Two specs are
+    the same task when they name the same symbols *of the same model*: the
+    same ids in another model are other regions, so a new model preempts the
+    running task. A model is never copied (its ``__deepcopy__`` shares it, as
+    Drake's Context clones do), so the model's identity is compared, not its
+    weights."""
 
     symbols: tuple[str, ...]
-    model: object = field(default=None, compare=False, repr=False)
+    model: object = field(default=None, repr=False)
     kind = "symbols"
+
+    def __eq__(self, other) -> bool:
+        return (isinstance(other, SymbolSequenceSpec) and self.symbols == other.symbols
+                and self.model is other.model)
+
+    def __hash__(self) -> int:
+        return hash((self.symbols, id(self.model)))
 
     def __str__(self) -> str:
         return " -> ".join(self.symbols)
@@ -168,6 +185,8 @@ class LogicalGoalSpec:
 
 
 TaskSpec = Union[GoalSpec, FormulaSpec, SymbolSequenceSpec, LogicalGoalSpec]
+TASK_SPEC_TYPES = (GoalSpec, FormulaSpec, SymbolSequenceSpec, LogicalGoalSpec)
+"""Every kind of task spec, for checking a value at an edge (a Drake port, a file)."""
 
 
 def parse_goal(text: str, level: int | None = None,

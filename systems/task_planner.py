@@ -32,10 +32,14 @@ from ..planning.amdp import Invocation
 from ..planning.deferred import PendingPlan, plan_worker
 from ..planning.oomdp import OOState
 from ..planning.spec_planners.base import ActiveTask, SpecPlanner
-from ..planning.task_spec import TaskSpec
+from ..planning.task_spec import TASK_SPEC_TYPES, TaskSpec
 from .log import Log
 from .state_projection import ProjectedState
 
+
+NO_TASK: TaskSpec | None = None
+"""The ``task`` port's value when no task is given: the port holds a :data:`~groundplan.planning.task_spec.TaskSpec`
+or None."""
 
 def _advance(planner: SpecPlanner, spec: TaskSpec, task: ActiveTask | None, state: OOState):
     """The plan worker's job: start the task if needed and advance it to ``state``."""
@@ -85,7 +89,8 @@ class TaskPlannerSystem(LeafSystem):
         self._planners = dict(planners)
         self._latency = latency_s
         self.state_port = self.DeclareAbstractInputPort("state", AbstractValue.Make(ProjectedState({}, {}, None)))
-        self.task_port = self.DeclareAbstractInputPort("task", AbstractValue.Make(None))
+        # A Python value: Drake types the port as Value[object], so the spec's type is checked on each change
+        self.task_port = self.DeclareAbstractInputPort("task", AbstractValue.Make(NO_TASK))
         self._blocking = self.DeclareNumericParameter(BasicVector([1.0]))
         self._index = self.DeclareAbstractState(AbstractValue.Make(PlannerMemory()))
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, offset_s, self._tick)
@@ -116,7 +121,9 @@ class TaskPlannerSystem(LeafSystem):
         if spec != memory.spec:
             memory.spec, memory.task, memory.leaf, memory.error = spec, None, None, None
             memory.pending, memory.state_planned = None, None
-            if spec is not None and spec.kind not in self._planners:
+            if spec is not None and not isinstance(spec, TASK_SPEC_TYPES):
+                memory.error = f"the task port holds a {type(spec).__name__}, not a task spec"
+            elif spec is not None and spec.kind not in self._planners:
                 memory.error = (f"this station plans {', '.join(self._planners) or 'no'} task specs, "
                                 f"not a {spec.kind} ({spec})")
         if spec is None or memory.error or projected.state is None or memory.done:

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from pydrake.multibody.plant import MultibodyPlantConfig
 
-from ..planning.domains.cleanup_binding import BindingError, bind_goal
+from ..planning.domains.cleanup_binding import BindingError, bound
 from ..planning.domains.corridor import ALL_BEHAVIOURS, Box, GoalRegion
 from ..planning.task_spec import GoalSpec, TaskSpec, TaskSpecError, parse_formula_spec, parse_goal
 from .files import SCENARIOS, immutable, positive, read_yaml, resolve_embedded
@@ -125,10 +125,12 @@ class Scenario:
     def __post_init__(self) -> None:
         self.world_data: World | None = None
         self.source = ""
+        self.bound_task: TaskSpec | None = None
 
-    def task_spec(self) -> TaskSpec:
-        """The scenario's task as a typed spec (parsed here, at the edge)."""
-        return task_spec_of(self.task, self.world_data, f"{self.source}: task")
+    def task_spec(self) -> TaskSpec | None:
+        """The scenario's task as a typed spec: parsed at the edge and a goal bound to the world's objects, once,
+        when the scenario was checked (:func:`validate`)."""
+        return self.bound_task
 
     def replace(self, **changes) -> "Scenario":
         """A copy with some fields changed (``start=Start(...)``, ``world_data=...``), validated again."""
@@ -204,6 +206,7 @@ def validate(scenario: Scenario) -> None:
     spec = task_spec_of(scenario.task, scenario.world_data, f"{where}: task")
     if isinstance(spec, GoalSpec):
         try:
-            bind_goal(spec, scenario.world_data.state_template())
+            spec = bound(spec, scenario.world_data.state_template())
         except BindingError as err:
             raise ScenarioError(f"{where}: task: {err}") from None
+    scenario.bound_task = spec

@@ -19,6 +19,8 @@ description, and atoms about the agent may name it or not.
 
 from __future__ import annotations
 
+import dataclasses
+
 from typing import Sequence
 
 from .cleanup import (AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, PROPOSITIONAL_FUNCTIONS, RIGHT, ROOM,
@@ -165,9 +167,12 @@ def bind_goal(spec: GoalSpec, state: OOState) -> tuple[GroundedProposition, ...]
     ``agentInRegion X`` and ``blockInRegion b X`` (the corpus's L1/L2 form)
     become ``...InRoom`` or ``...InDoor`` by the class of the object X names.
     A step goal (``goNorth``, :attr:`GoalSpec.step`) binds to no proposition:
-    ``()``, the planner moves one cell. Errors are :class:`BindingError`
+    ``()``, the planner moves one cell. A spec already bound (:func:`bound`)
+    gives its propositions back, resolving nothing again. Errors are :class:`BindingError`
     subclasses naming the atom, the token, the class and the candidates.
     """
+    if spec.propositions is not None:
+        return spec.propositions
     if spec.step is not None:
         return ()
     props = []
@@ -177,3 +182,9 @@ def bind_goal(spec: GoalSpec, state: OOState) -> tuple[GroundedProposition, ...]
         objects = _bind_atom(atom, state)
         props.append(_BY_CLASSES[tuple(o.cls for o in objects)](*(o.name for o in objects)))
     return tuple(props)
+
+
+def bound(spec: GoalSpec, state: OOState) -> GoalSpec:
+    """``spec`` with its goal bound to the objects of ``state`` (:attr:`GoalSpec.propositions`): the one binding
+    of a goal, made where it is given; raises :class:`BindingError` there, before anything runs."""
+    return spec if spec.propositions is not None else dataclasses.replace(spec, propositions=bind_goal(spec, state))

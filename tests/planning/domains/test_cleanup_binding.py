@@ -6,7 +6,8 @@ from __future__ import annotations
 import pytest
 
 from groundplan.grounding.dataset import corpus_world
-from groundplan.planning.domains.cleanup_binding import AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal, lift
+from groundplan.planning.domains.cleanup_binding import (AmbiguousBinding, BindingError, ImpossibleBinding, bind, bind_goal,
+                                                        bound, lift)
 from groundplan.planning.domains.cleanup import AGENT, PROPOSITIONAL_FUNCTIONS, ROOM
 from groundplan.planning.oomdp import GroundedProposition, ObjectInstance, OOState
 from groundplan.planning.task_spec import Atom, GoalSpec, RewardFunction, parse_reward_function
@@ -117,3 +118,14 @@ def test_the_goal_parser_knows_every_function_the_binder_does():
     from groundplan.planning.task_spec import CLEANUP_GOAL_ARITY
 
     assert {name: len(classes) for name, classes in SIGNATURES.items()} == CLEANUP_GOAL_ARITY
+
+
+def test_a_goal_is_bound_once_where_it_is_given():
+    world = corpus_world()
+    spec = bound(GoalSpec(parse_reward_function("blockInRoom block0 roomIsBlue", grounded=False), 1), world)
+    assert [(p.function.name, p.arguments) for p in spec.propositions] == [("blockInRoom", ("block0", "room2"))]
+    assert bind_goal(spec, OOState([])) == spec.propositions  # bound: nothing is resolved again
+    assert bound(spec, OOState([])) is spec
+    assert spec != GoalSpec(spec.goal, spec.level)  # a bound spec is the task on those objects
+    with pytest.raises(BindingError):
+        bound(GoalSpec(parse_reward_function("blockInRoom block0 roomIsPurple", grounded=False)), world)
