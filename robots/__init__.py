@@ -1,9 +1,16 @@
-"""Robots (one module each): models built into a MultibodyPlant, their drivers, sensors and skills."""
+"""Robots (one module each): models built into a MultibodyPlant, their drivers, sensors and skills.
+
+:data:`ROBOTS` is the registry: a robot's name and the module and class that
+define it, one line a robot. A module is imported when its robot is first
+asked for, so naming the robots (``--help``, an unknown ``--robot``) loads
+no robot's model code.
+"""
 
 from __future__ import annotations
 
+import importlib
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING
 
 from ..worlds.scenario import Scenario, read_scenario
 from ..worlds.schema import ScenarioError
@@ -11,34 +18,20 @@ from ..worlds.schema import ScenarioError
 if TYPE_CHECKING:
     from .base import RobotModule
 
-
-def _turtlebot() -> "RobotModule":
-    from .turtlebot_module import TurtlebotModule
-
-    return TurtlebotModule()
-
-
-def _baxter() -> "RobotModule":
-    from .baxter_module import BaxterModule
-
-    return BaxterModule()
-
-
-def _movo() -> "RobotModule":
-    from .movo_module import MovoModule
-
-    return MovoModule()
-
-
-ROBOTS: dict[str, Callable[[], "RobotModule"]] = {"turtlebot": _turtlebot, "baxter": _baxter, "movo": _movo}
+ROBOTS: dict[str, str] = {
+    "turtlebot": "turtlebot_module.TurtlebotModule",
+    "baxter": "baxter_module.BaxterModule",
+    "movo": "movo_module.MovoModule",
+}
+"""Robot name -> ``module.Class`` of its robot module in this package."""
 
 
 def robot_module(name: str) -> "RobotModule":
     """The robot module called ``name``; an unknown name raises KeyError listing the known ones."""
-    try:
-        return ROBOTS[name]()
-    except KeyError:
-        raise KeyError(f"no robot {name!r} (known: {', '.join(ROBOTS)})") from None
+    if name not in ROBOTS:
+        raise KeyError(f"no robot {name!r} (known: {', '.join(ROBOTS)})")
+    module, _, cls = ROBOTS[name].rpartition(".")
+    return getattr(importlib.import_module(f"{__name__}.{module}"), cls)()
 
 
 def check_robot(scenario: Scenario) -> Scenario:

@@ -126,6 +126,9 @@ class RobotModule(ABC):
     tag: TagMount
     hand: str | None = None
     """The body of the robot's working hand (a scripted person keeps clear of it), or None."""
+    gripper_closed_m: float | None = None
+    """The finger opening (m) below which the robot's gripper has closed, on a block or on nothing (None: it has
+    no gripper); the table's projection reads it to know a grasp was tried."""
     footprint: Footprint | None = None
     """A mobile base's outline for planning (None: the base is welded)."""
     demo: DemoDefaults

@@ -33,16 +33,15 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import CollisionFilterDeclaration
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.multibody.tree import JointActuatorIndex, ModelInstanceIndex, PdControllerGains
+from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 
+from .arm_model import ArmModel
 from .description_cache import PACKAGE, convert_description, source_description
 
 DESCRIPTION = Path("robots") / "baxter_description"
@@ -119,14 +118,7 @@ def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
     return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * K @ K
 
 
-@dataclass(frozen=True)
-class BaxterModel:
-    instance: ModelInstanceIndex
-    arm_joints: tuple
-    finger_joints: tuple
-
-
-def add_baxter(plant: MultibodyPlant, X_WBase: RigidTransform, name: str = "baxter") -> BaxterModel:
+def add_baxter(plant: MultibodyPlant, X_WBase: RigidTransform, name: str = "baxter") -> ArmModel:
     """Parse Baxter into ``plant`` (before Finalize), weld its base at ``X_WBase``, actuate and servo it."""
     parser = Parser(plant)
     parser.package_map().Add(PACKAGE, str(baxter_urdf().parents[3]))
@@ -144,18 +136,4 @@ def add_baxter(plant: MultibodyPlant, X_WBase: RigidTransform, name: str = "baxt
         if actuator.model_instance() == instance and actuator.joint().name() in FINGER_JOINTS:
             actuator.set_controller_gains(FINGER_GAINS)
     plant.set_gravity_enabled(instance, False)
-    return BaxterModel(instance, arm, fingers)
-
-
-def filter_self_collisions(plant: MultibodyPlant, scene_graph, model: BaxterModel) -> None:
-    """Exclude contact among Baxter's own bodies (after Finalize). The URDF's collision shapes of links
-    that are not neighbours overlap at every pose (the shoulder cylinders and the torso mesh, the finger
-    boxes); the arm's paths are checked against its body by the planner's collision checker instead."""
-    bodies = [plant.get_body(index) for index in plant.GetBodyIndices(model.instance)]
-    geometries = plant.CollectRegisteredGeometries(bodies)
-    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeWithin(geometries))
-
-
-def actuated_joint_order(plant: MultibodyPlant, model: BaxterModel) -> list[str]:
-    """The joints of ``model``'s actuators in actuator order (the layout of its desired-state port)."""
-    return [plant.get_joint_actuator(i).joint().name() for i in plant.GetJointActuatorIndices(model.instance)]
+    return ArmModel(instance, arm, fingers)

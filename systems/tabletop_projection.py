@@ -42,9 +42,6 @@ from ..worlds.table import ASIDE_AREA, BIN_AREA, TABLE, TabletopWorld
 
 MATCH_RADIUS = 0.03
 """A block seen without its tag within this distance (m) of a known block is that block."""
-GRIPPER_CLOSED = 0.019
-"""A finger nearer than this to closed (m) means the gripper has closed (open is 0.0208; holding a 4 cm block,
-0.0165-0.017; on nothing, 0)."""
 UNREAD_AS = "red"
 """The colour the domain state gives a block whose colour the camera could not read (no tag, no clear
 pixels): red, so that "all but red" never bins a block it cannot read."""
@@ -75,12 +72,15 @@ class ProjectionMemory:
 class TabletopProjection(LeafSystem):
     """Ports in: ``detections`` (the last scan's block observations), ``scan_count`` (1-vector),
     ``scan_camera`` (X_WC of the last scan, or None), ``joints`` (the arm's joints then the fingers');
-    out: ``projected``. Updated at ``rate_hz`` from ``offset_s``."""
+    out: ``projected``. Updated at ``rate_hz`` from ``offset_s``; ``gripper_closed``: the robot's finger opening
+    (m) below which the gripper has closed (the robot's :attr:`~groundplan.robots.base.RobotModule.gripper_closed_m`)."""
 
     def __init__(self, world: TabletopWorld, agent: str, arm_joints: int, rate_hz: float, offset_s: float = 0.0,
-                 rescan_s: float = 3.0, view_half_extent: tuple[float, float] = (0.15, 0.22)):
+                 rescan_s: float = 3.0, view_half_extent: tuple[float, float] = (0.15, 0.22),
+                 *, gripper_closed: float):
         super().__init__()
         self._world, self._agent, self._arm = world, agent, arm_joints
+        self._closed = gripper_closed
         self._rescan, self._view = rescan_s, view_half_extent
         self._detections = self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
         self._scans = self.DeclareVectorInputPort("scan_count", 1)
@@ -102,7 +102,7 @@ class TabletopProjection(LeafSystem):
         now = context.get_time()
         joints = np.array(self._joints.Eval(context))
         fingers = joints[self._arm:]
-        if np.max(np.abs(fingers)) < GRIPPER_CLOSED:
+        if np.max(np.abs(fingers)) < self._closed:
             memory.closed_since_scan = True
         scans = int(self._scans.Eval(context)[0])
         if scans != memory.scans:

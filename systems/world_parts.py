@@ -161,7 +161,8 @@ class TableParts:
     def add_perception(self, builder, plant, scene_graph, robot: RobotModule, model: RobotModel,
                        sensors: Mapping, seed: int):
         projection = builder.AddNamedSystem("projection", TabletopProjection(
-            self.world, AGENT, 7, self.PROJECTION_RATE_HZ, SENSOR_PHASE_S + 0.02))
+            self.world, AGENT, 7, self.PROJECTION_RATE_HZ, SENSOR_PHASE_S + 0.02,
+            gripper_closed=robot.gripper_closed_m))
         for port in ("detections", "scan_count", "scan_camera", "joints"):
             builder.Connect(sensors[port], projection.GetInputPort(port))
         self.detector = sensors["detections"].get_system()

@@ -7,9 +7,9 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from groundplan.robots.baxter_arm import HOME, ArmPlanner, BlockObstacle, straight, top_down
-from groundplan.robots.baxter_model import (ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, actuated_joint_order,
-                                            add_baxter, filter_self_collisions)
+from groundplan.robots.table_arm import HOME, ArmPlanner, BlockObstacle, straight, top_down
+from groundplan.robots.arm_model import actuated_joint_order, filter_self_collisions
+from groundplan.robots.baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN, HAND_FRAME, add_baxter
 from groundplan.worlds.table_scene import add_tabletop, add_world_blocks, block_pose, place_block
 from groundplan.worlds.kinds import load_world
 

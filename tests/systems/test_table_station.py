@@ -13,10 +13,10 @@ from groundplan.cli import app
 from groundplan.planning.domains import pick_place
 from groundplan.planning.domains.pick_place import PickPlaceState
 from groundplan.planning.task_spec import parse_formula_spec
-from groundplan.robots.baxter_arm import HOME
-from groundplan.robots.baxter_module import BaxterDriver
+from groundplan.robots.table_arm import HOME
+from groundplan.robots.baxter_module import BaxterDriver, BaxterModule
 from groundplan.robots.baxter_model import ARM_JOINTS, FINGER_JOINTS, FINGER_OPEN
-from groundplan.robots.baxter_skills import COMMAND_SIZE, Phase, PhasedSkill, pick_place_skill, skill_factories
+from groundplan.robots.table_skills import COMMAND_SIZE, Phase, PhasedSkill, pick_place_skill, skill_factories
 from groundplan.robots.skills import Observation, SkillEventKind, SkillStatus
 from groundplan.bench.perturbations import EpisodePerturbation
 from groundplan.bench.table_episode import run_table_episode
@@ -65,7 +65,8 @@ class Projection:
     """The projection on its own, its inputs fixed by hand."""
 
     def __init__(self, world):
-        self.system = TabletopProjection(world, "agent0", 7, rate_hz=10.0, rescan_s=3.0)
+        self.system = TabletopProjection(world, "agent0", 7, rate_hz=10.0, rescan_s=3.0,
+                                         gripper_closed=BaxterModule().gripper_closed_m)
         self.simulator = Simulator(self.system)
         self.context = self.simulator.get_mutable_context()
         self.world = world
@@ -167,8 +168,8 @@ def _obs(world, joints, objects, t=0.0):
 
 
 def test_skills_scan_requests_an_image_per_view_and_pick_place_fails_on_an_unseen_block_or_an_empty_grip(world):
-    from groundplan.robots.baxter_arm import arm_planner_for
-    from groundplan.robots.baxter_module import table_geometry
+    from groundplan.robots.table_arm import arm_planner_for
+    from groundplan.robots.table_arm_module import table_geometry
 
     geometry = table_geometry(world, arm_planner_for(world))
     skills = skill_factories(world, geometry)
@@ -212,9 +213,9 @@ def test_bench_table_refuses_an_unknown_condition():
 
 
 def test_a_block_is_released_over_the_emptiest_part_of_the_bin(world):
-    from groundplan.robots.baxter_arm import arm_planner_for
-    from groundplan.robots.baxter_module import table_geometry
-    from groundplan.robots.baxter_skills import arm_poses, free_spots
+    from groundplan.robots.table_arm import arm_planner_for
+    from groundplan.robots.table_arm_module import table_geometry
+    from groundplan.robots.table_skills import arm_poses, free_spots
 
     geometry = table_geometry(world, arm_planner_for(world))
     xmin, ymin, xmax, ymax = geometry.bin_bounds

@@ -1,9 +1,10 @@
-"""Baxter's skills: the pick-and-place domain's ``scan``, ``bin``, ``aside`` and ``wait`` on the real arm.
+"""The table skills: the pick-and-place domain's ``scan``, ``bin``, ``aside`` and ``wait`` on a real arm.
 
-Each skill steps at the arm's 10 Hz and returns Baxter's command
+Each skill steps at its arm's control rate (:class:`~.table_arm.TableArm`:
+Baxter's 10 Hz by default) and returns the arm's command
 (:data:`COMMAND_SIZE`: a valid flag, the 7 arm joint targets, the finger
 opening, a scan request; see :class:`groundplan.robots.baxter_module.BaxterDriver`).
-Motion goes through the arm planner (:mod:`.baxter_arm`) inside
+Motion goes through the arm planner (:mod:`.table_arm`) inside
 :func:`groundplan.planning.deferred.deferred_call` (in the planner process),
 so a plan never holds up a control tick; a skill follows the timed path one
 control period ahead.
@@ -30,12 +31,11 @@ import numpy as np
 from ..planning.amdp import Invocation
 from ..planning.deferred import deferred_call
 from ..planning.motion.joint_space import JointPathFailure, JointTrajectory, time_joint_path
-from .baxter_arm import ARM_LIMITS, BlockObstacle, arm_planner_for, plan_arm_path, straight, top_down
-from .baxter_model import FINGER_OPEN, PAD_GAP_CLOSED
+from .table_arm import BAXTER, BlockObstacle, TableArm, arm_planner_for, plan_arm_path, straight, top_down
 from .skills import Observation, Skill, SkillStatus
 
 COMMAND_SIZE = 10
-PERIOD_S = 0.1
+PERIOD_S = BAXTER.period_s
 SETTLE_S = 0.4
 GRIP_S = 0.6
 WAIT_S = 1.0
@@ -68,16 +68,16 @@ def obstacles(obs: Observation, block_size: float, z: float, skip: str | None = 
 
 
 class Follow:
-    """Following one timed joint path from ``t0``, one control period ahead."""
+    """Following one timed joint path from ``t0``, one control period (``period_s``) ahead."""
 
-    def __init__(self, trajectory: JointTrajectory, t0: float, finger: float):
-        self.trajectory, self.t0, self.finger = trajectory, t0, finger
+    def __init__(self, trajectory: JointTrajectory, t0: float, finger: float, period_s: float):
+        self.trajectory, self.t0, self.finger, self.period_s = trajectory, t0, finger, period_s
 
     def done(self, now: float) -> bool:
         return now - self.t0 >= self.trajectory.duration + SETTLE_S
 
     def command(self, now: float) -> tuple[float, ...]:
-        return command(self.trajectory.sample(now - self.t0 + PERIOD_S), self.finger)
+        return command(self.trajectory.sample(now - self.t0 + self.period_s), self.finger)
 
 
 class GraspMissed(JointPathFailure):
@@ -89,11 +89,11 @@ class Phase:
     """One step of a skill, as data (a skill is copied with the Context every tick, so no closures):
     ``kind`` ``move`` (plan to pose ``key`` and follow), ``straight`` (a straight joint move to ``key``),
     ``hold`` (``seconds`` still, with a scan request when ``scan``), ``poses`` (solve the skill's arm poses)
-    or ``check`` (the grasp holds a block)."""
+    or ``check`` (the grasp holds a block); ``finger`` is the opening (m from closed), None: the arm's open."""
 
     kind: str
     key: str = ""
-    finger: float = FINGER_OPEN
+    finger: float | None = None
     holding: bool = False
     seconds: float = 0.0
     scan: bool = False
@@ -104,8 +104,8 @@ class PhasedSkill(Skill):
 
     def __init__(self, world, geometry: TableGeometry, seed: int, phases: Sequence[Phase],
                  poses: dict[str, np.ndarray] | None = None, block: str | None = None, to_bin: bool = True,
-                 name: str = "skill"):
-        self.name, self.world, self.geometry, self.seed = name, world, geometry, seed
+                 name: str = "skill", arm: TableArm = BAXTER):
+        self.name, self.world, self.geometry, self.seed, self.arm = name, world, geometry, seed, arm
         self.phases, self.poses = tuple(phases), dict(poses or {})
         self.block, self.to_bin = block, to_bin
         self.grasps = block is not None
@@ -138,37 +138,39 @@ class PhasedSkill(Skill):
 
     def _start(self, phase: Phase, obs: Observation) -> None:
         q = np.asarray(obs.joints[:7])
-        g = self.geometry
+        g, arm = self.geometry, self.arm
+        finger = arm.finger_open if phase.finger is None else phase.finger
         if phase.kind == "move":
             blocks = obstacles(obs, g.block_size, g.table_z, self.block if phase.holding else None)
             vertices = deferred_call(plan_arm_path, self.world, q, self.poses[phase.key], blocks, phase.holding,
-                                     self.seed + self._index)
-            self._follow = Follow(time_joint_path(vertices, ARM_LIMITS), obs.time, phase.finger)
+                                     self.seed + self._index, arm)
+            self._follow = Follow(time_joint_path(vertices, arm.limits), obs.time, finger, arm.period_s)
         elif phase.kind == "straight":
-            self._follow = Follow(straight(q, self.poses[phase.key]), obs.time, phase.finger)
+            self._follow = Follow(straight(q, self.poses[phase.key], arm.limits), obs.time, finger, arm.period_s)
         elif phase.kind == "hold":
-            self._hold = command(q, phase.finger, 1.0 + round(obs.time * 1000) if phase.scan else 0.0)
+            self._hold = command(q, finger, 1.0 + round(obs.time * 1000) if phase.scan else 0.0)
             self._until = obs.time + phase.seconds
         elif phase.kind == "poses":
             if self.block not in obs.objects:
                 raise JointPathFailure(f"{self.block} has not been seen")
-            self.poses = deferred_call(arm_poses, self.world, g, obs, self.block, self.to_bin)
+            self.poses = deferred_call(arm_poses, self.world, g, obs, self.block, self.to_bin, arm)
         elif phase.kind == "check" and float(np.max(np.abs(obs.joints[7:]))) < MISSED_GRASP:
             raise GraspMissed(f"the fingers closed on nothing: the grasp of {self.block} missed")
 
 
-def scan_skill(world, geometry: TableGeometry, seed: int) -> PhasedSkill:
-    """``scan()``: each scan view in turn, a settled arm, one scan request per view."""
+def scan_skill(world, geometry: TableGeometry, seed: int, arm: TableArm = BAXTER) -> PhasedSkill:
+    """``scan()``: each scan view in turn, a settled arm, one scan request per view (held a tenth of a second,
+    then two more, whatever the arm's rate)."""
     phases, poses = [], {}
     for k, view in enumerate(geometry.scan_views):
         poses[f"view{k}"] = view
         phases += [Phase("move", f"view{k}"), Phase("hold", seconds=PERIOD_S, scan=True),
                    Phase("hold", seconds=2 * PERIOD_S)]
-    return PhasedSkill(world, geometry, seed, phases, poses, name="scan")
+    return PhasedSkill(world, geometry, seed, phases, poses, name="scan", arm=arm)
 
 
 def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
-                     to_bin: bool) -> PhasedSkill:
+                     to_bin: bool, arm: TableArm = BAXTER) -> PhasedSkill:
     """``bin(block)`` / ``aside(block)``: grasp the block from above, carry it, release it."""
     phases = [Phase("poses"), Phase("move", "pre-grasp"), Phase("straight", "grasp"),
               Phase("hold", finger=0.0, seconds=GRIP_S), Phase("straight", "pre-grasp", finger=0.0), Phase("check")]
@@ -177,36 +179,39 @@ def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
     else:
         phases += [Phase("move", "above", finger=0.0, holding=True), Phase("straight", "set-down", finger=0.0),
                    Phase("hold", seconds=GRIP_S), Phase("straight", "above")]
-    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name="bin" if to_bin else "aside")
+    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name="bin" if to_bin else "aside",
+                       arm=arm)
 
 
-def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: bool) -> dict[str, np.ndarray]:
+def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: bool,
+              arm: TableArm = BAXTER) -> dict[str, np.ndarray]:
     """The arm configurations of one pick-and-place, by IK against the other blocks: pre-grasp, grasp,
     and release over the bin or above and at a free spot of the aside area (for the planner process)."""
-    planner = arm_planner_for(world)
+    planner = arm_planner_for(world, arm)
     x, y, yaw = obs.objects[block]
     top = g.table_z + g.block_size / 2
     seed_q = np.asarray(obs.joints[:7])
     others = obstacles(obs, g.block_size, g.table_z, skip=block)
-    grasp_yaw = planner.grasp_yaw(yaw, seed_q)
-    held = (g.block_size - PAD_GAP_CLOSED) / 2
+    least_turn = planner.grasp_yaw(yaw, seed_q)
+    held = (g.block_size - arm.pad_gap_closed) / 2
     poses: dict[str, np.ndarray] = {}
 
-    def solve(key: str, p: Sequence[float], near: np.ndarray, finger: float, yaw: float = grasp_yaw) -> np.ndarray | None:
+    def solve(key: str, p: Sequence[float], near: np.ndarray, finger: float, yaw: float) -> np.ndarray | None:
         q = planner.solve_ik(np.asarray(p, float), top_down(yaw), near, others, finger)
         if q is not None:
             poses[key] = q
         return q
 
-    def reached(key: str, p: Sequence[float]) -> str:
-        return f"no collision-free arm pose reaches the {key} pose ({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f})"
-
-    pre = solve("pre-grasp", (x, y, top + PRE_GRASP), seed_q, FINGER_OPEN)
-    if pre is None or solve("grasp", (x, y, top + 0.005), pre, FINGER_OPEN) is None:
-        raise JointPathFailure(reached("pre-grasp" if pre is None else "grasp", (x, y, top)))
+    # the grasp turning the wrist least first, then the other quarter turns (a hand can meet the bin's wall)
+    for grasp_yaw in (least_turn + turn * math.pi / 2 for turn in range(4)):
+        pre = solve("pre-grasp", (x, y, top + PRE_GRASP), seed_q, arm.finger_open, grasp_yaw)
+        if pre is not None and solve("grasp", (x, y, top + 0.005), pre, arm.finger_open, grasp_yaw) is not None:
+            break
+    else:
+        raise JointPathFailure(f"no collision-free arm pose reaches the grasp pose ({x:.3f}, {y:.3f}, {top:.3f})")
     if to_bin:  # over the emptiest part of the bin: dropped onto a pile, a block can tumble out
         for sx, sy in free_spots(g.bin_bounds, obs, block, g.block_size):
-            if solve("release", (sx, sy, g.table_z + CARRY_HEIGHT), pre, held) is not None:
+            if solve("release", (sx, sy, g.table_z + CARRY_HEIGHT), pre, held, grasp_yaw) is not None:
                 return poses
         raise JointPathFailure("no spot over the bin is reachable")
     for sx, sy in free_spots(g.aside_bounds, obs, block, 1.2 * g.block_size):  # the freest reachable spot,
@@ -231,14 +236,14 @@ def free_spots(bounds: tuple[float, float, float, float], obs: Observation, bloc
     return sorted(spots, key=lambda s: -min(math.dist(s, t) for t in taken))
 
 
-def skill_factories(world, geometry: TableGeometry):
-    """The leaf node name -> skill factory table of Baxter at this table."""
+def skill_factories(world, geometry: TableGeometry, arm: TableArm = BAXTER):
+    """The leaf node name -> skill factory table of ``arm`` (default Baxter) at this table."""
     def pick_place(to_bin: bool):
         def factory(leaf: Invocation, obs: Observation, seed: int) -> Skill:
-            return pick_place_skill(world, geometry, seed, leaf.args[0] if leaf.args else "", to_bin)
+            return pick_place_skill(world, geometry, seed, leaf.args[0] if leaf.args else "", to_bin, arm)
         return factory
 
-    return {"scan": lambda leaf, obs, seed: scan_skill(world, geometry, seed),
+    return {"scan": lambda leaf, obs, seed: scan_skill(world, geometry, seed, arm),
             "bin": pick_place(True), "aside": pick_place(False),
             "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)],
-                                                        name="wait")}
+                                                        name="wait", arm=arm)}
