@@ -22,6 +22,7 @@ ROBOTS: dict[str, str] = {
     "turtlebot": "turtlebot_module.TurtlebotModule",
     "baxter": "baxter_module.BaxterModule",
     "movo": "movo_module.MovoModule",
+    "panda": "panda_module.PandaModule",
 }
 """Robot name -> ``module.Class`` of its robot module in this package."""
 
