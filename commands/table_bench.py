@@ -1,4 +1,4 @@
-"""``groundplan bench table``: standing instructions at a robot's table, tag detection, a paced 10 Hz test.
+"""``groundplan bench table``: standing instructions at a robot's table, tag detection, a paced test of its arm loop.
 
 ``--robot NAME`` picks the robot (Baxter by default) and so its table
 scenario, the one ``groundplan demo --robot NAME`` runs (its robot module's
@@ -94,7 +94,7 @@ def table_episode(job: tuple[str, str, float, int, int]):
 
 def paced_table_test(scenario, seconds: float, seed: int = 0) -> dict:
     """The table's station paced at real-time rate 1.0 for ``seconds`` under "all but red", blocks put down
-    by the scripted person, every 10 Hz arm command timed."""
+    by the scripted person, every arm command timed at the robot's control rate."""
     from ..bench.rate_harness import run_paced, with_command_logger
     from ..systems.station import build_station
     from ..bench.perturbations import Person
@@ -138,7 +138,7 @@ def bench_table(
     placements: int = typer.Option(100, "--tag-placements", min=0, max=100_000, metavar="N",
                                    help="Seeded scenes for the tag test (0: skip)."),
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, max=86_400.0, metavar="S",
-                                       help="Paced 10 Hz test length (0: skip)."),
+                                       help="Paced test length at the robot's control rate (0: skip)."),
     quick: bool = typer.Option(False, "--quick", help="Smoke mode: one 2-block all-but-red episode, 10 tag "
                                                        "scenes, a 5 s paced test."),
     sweep: Sweep = Sweep(),
@@ -150,9 +150,9 @@ def bench_table(
     down one at a time at random spots and times; it ends when the last one
     is off the table. Counts come from the blocks' true poses. The tag test
     scans seeded scenes from the scan pose; the paced test runs the station
-    at wall-clock rate with 10 Hz arm commands. Episodes run --workers at
-    a time (--backend, --address); Ctrl-C writes the episodes that finished
-    to --json, marked interrupted (exit 1).
+    at wall-clock rate, the arm commanded at the robot's rate. Episodes run
+    --workers at a time (--backend, --address); Ctrl-C writes the episodes
+    that finished to --json, marked interrupted (exit 1).
     """
     from ..bench.tag_detection import measure_detection_accuracy
 
