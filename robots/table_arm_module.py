@@ -27,11 +27,12 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.systems.primitives import MatrixGain
 
-from .base import RobotModel, RobotModule, WristCameraMount
-from .table_arm import ArmPlanner, TableArm, arm_planner_for, top_down
+from ..planning.domains.pick_place import SCAN
 from .arm_model import filter_self_collisions
-from .table_skills import COMMAND_SIZE, TableGeometry, skill_factories
+from .base import RobotModel, RobotModule, WristCameraMount
 from .skills import SkillTable
+from .table_arm import ArmPlanner, TableArm, arm_planner_for, top_down
+from .table_skills import COMMAND_SIZE, TableGeometry, skill_factories
 
 SCAN_HEIGHT = 0.40
 """The camera's height above the blocks' tops during a scan (m)."""
@@ -184,7 +185,7 @@ class TableArmModule(RobotModule):
 
     def recovery_skill(self, scenario):
         """After repeated failures, look again: a scan refreshes where every block is."""
-        return self.skill_table(scenario)["scan"]
+        return self.skill_table(scenario)[SCAN]
 
     def skill_table(self, scenario) -> SkillTable:
         return skill_factories(scenario.world_data, self._table(scenario.world_data), self.arm)

@@ -30,6 +30,7 @@ import numpy as np
 
 from ..planning.amdp import Invocation
 from ..planning.deferred import deferred_call
+from ..planning.domains.pick_place import ASIDE, BIN, SCAN, WAIT
 from ..planning.motion.joint_space import JointPathFailure, JointTrajectory, time_joint_path
 from .table_arm import BAXTER, BlockObstacle, TableArm, arm_planner_for, plan_arm_path, straight, top_down
 from .skills import Observation, Skill, SkillStatus
@@ -166,7 +167,7 @@ def scan_skill(world, geometry: TableGeometry, seed: int, arm: TableArm = BAXTER
         poses[f"view{k}"] = view
         phases += [Phase("move", f"view{k}"), Phase("hold", seconds=PERIOD_S, scan=True),
                    Phase("hold", seconds=2 * PERIOD_S)]
-    return PhasedSkill(world, geometry, seed, phases, poses, name="scan", arm=arm)
+    return PhasedSkill(world, geometry, seed, phases, poses, name=SCAN, arm=arm)
 
 
 def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
@@ -179,7 +180,7 @@ def pick_place_skill(world, geometry: TableGeometry, seed: int, block: str,
     else:
         phases += [Phase("move", "above", finger=0.0, holding=True), Phase("straight", "set-down", finger=0.0),
                    Phase("hold", seconds=GRIP_S), Phase("straight", "above")]
-    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name="bin" if to_bin else "aside",
+    return PhasedSkill(world, geometry, seed, phases, block=block, to_bin=to_bin, name=BIN if to_bin else ASIDE,
                        arm=arm)
 
 
@@ -243,7 +244,7 @@ def skill_factories(world, geometry: TableGeometry, arm: TableArm = BAXTER):
             return pick_place_skill(world, geometry, seed, leaf.args[0] if leaf.args else "", to_bin, arm)
         return factory
 
-    return {"scan": lambda leaf, obs, seed: scan_skill(world, geometry, seed, arm),
-            "bin": pick_place(True), "aside": pick_place(False),
-            "wait": lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)],
-                                                        name="wait", arm=arm)}
+    return {SCAN: lambda leaf, obs, seed: scan_skill(world, geometry, seed, arm),
+            BIN: pick_place(True), ASIDE: pick_place(False),
+            WAIT: lambda leaf, obs, seed: PhasedSkill(world, geometry, seed, [Phase("hold", seconds=WAIT_S)],
+                                                        name=WAIT, arm=arm)}
