@@ -76,10 +76,26 @@ def _load_corpus(corpus: Path, propositions: Optional[str] = None):
     return [e.text for e in examples], [e.label for e in examples], declared
 
 
-def _training(epochs: int, batch_size: int, seed: int, patience: int = 0, validation: float = 0.1):
+def _training(epochs: int, batch_size: int, seed: int, patience: int = 0, validation: float = 0.1,
+              min_epochs: int = 0, patience_growth: float = 0.0, lr_decay: float = 1.0):
     from ..grounding.seq2seq.training import TrainingConfig
 
-    return TrainingConfig(epochs=epochs, batch_size=batch_size, seed=seed, patience=patience, validation=validation)
+    return TrainingConfig(epochs=epochs, batch_size=batch_size, seed=seed, patience=patience, validation=validation,
+                          min_epochs=min_epochs, patience_growth=patience_growth, lr_decay=lr_decay)
+
+
+def stopping_text(training) -> str:
+    """The stopping rule of ``training`` in words, for the verbs' first line."""
+    if not training.patience:
+        return f"{training.epochs} epochs"
+    rule = [f"patience {training.patience}"]
+    if training.patience_growth:
+        rule.append(f"growing to {training.patience_growth:g} x the best epoch")
+    if training.min_epochs:
+        rule.append(f"at least {training.min_epochs} epochs")
+    if training.lr_decay < 1.0:
+        rule.append(f"learning rate x {training.lr_decay:g} on a plateau")
+    return f"early stopping ({', '.join(rule)}, at most {training.epochs} epochs)"
 
 
 ENCODERS = ("none", "glove:FILE", "minilm", "minilm-ft")
@@ -116,6 +132,11 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
 CEILING = epochs_option(100, help="Most training epochs (with --patience 0: exactly this many).")
 PATIENCE = patience_option()
 VALIDATION = validation_option()
+MIN_EPOCHS = typer.Option(0, "--min-epochs", min=0, metavar="N", help="Never stop early before epoch N.")
+PATIENCE_GROWTH = typer.Option(0.0, "--patience-growth", min=0.0, metavar="G",
+                               help="Patience grows to G x the best epoch so far when that is more than --patience.")
+LR_DECAY = typer.Option(1.0, "--lr-decay", min=0.01, max=1.0, metavar="F",
+                        help="Multiply the learning rates by F after each half patience without gain (1: never).")
 ENCODER_OPTION = typer.Option("none", "--encoder", metavar="KIND",
                               help="Source encoder input: none (learned embeddings), glove:FILE (frozen GloVe-format "
                                    "vectors), minilm (frozen all-MiniLM-L6-v2 word vectors) or minilm-ft (MiniLM's "
@@ -134,6 +155,7 @@ def train_seq2seq(
     attention: str = typer.Option("agnostic", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
     out: Path = out_file_option(Path("out/seq2seq/model.pt")),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
+    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
@@ -147,7 +169,8 @@ def train_seq2seq(
     commands, formulas, declared = _load_corpus(corpus, propositions)
     options = _encoder_options(encoder, glove, seed)
     set_torch_threads(threads)
-    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
+    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    stopping = stopping_text(training)
     console.print(f"training seq2seq ({attention} attention) on {len(commands)} commands, "
                   f"{len(set(formulas))} distinct formulas; {stopping}")
     start, cpu_start = time.perf_counter(), time.process_time()
@@ -155,7 +178,7 @@ def train_seq2seq(
                   TimeElapsedColumn(), console=console) as progress:
         task = progress.add_task("train", total=epochs, loss="—")
         translator = LtlTranslator.fit(commands, formulas, attention=attention,
-                                       training=_training(epochs, batch_size, seed, patience, validation),
+                                       training=training,
                                        declared=declared, on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
                                        **options)
         progress.update(task, completed=epochs)

@@ -26,7 +26,8 @@ from . import Apps
 from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
                       runs_option, seed_option, set_torch_threads, with_sweep)
 from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, PATIENCE, PROPOSITIONS, THREADS,
-                      VALIDATION, _check_attention, _encoder_options, _load_corpus, _training)
+                      LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION, _check_attention, _encoder_options, _load_corpus,
+                      _training, stopping_text)
 
 
 def register(apps: Apps) -> None:
@@ -49,6 +50,7 @@ def eval_seq2seq(
     decoding: str = typer.Option("constrained", "--decoding", metavar="HOW",
                                  help="Decoding --json reports first: constrained or greedy (both are measured)."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
+    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
@@ -58,6 +60,9 @@ def eval_seq2seq(
                                 help="Translators per fold, seeds voting on the formula (an ensemble)."),
     expand: int = typer.Option(1, "--expand", min=1, metavar="K",
                                help="Train on up to K colour variants of each training pair (1: none)."),
+    subsample: Optional[int] = typer.Option(None, "--subsample", min=2, metavar="N",
+                                            help="Cross-validate on N commands of the corpus drawn from --seed "
+                                                 "(a small corpus cut from a larger one)."),
     validate: Optional[float] = typer.Option(None, "--validate", metavar="SHARE",
                                              help="Instead of cross-validating, train once on fold 1's training "
                                                   "part less SHARE of it and score that held-out share (to "
@@ -87,11 +92,20 @@ def eval_seq2seq(
     if model is not None:
         _eval_model(model, corpus, commands, formulas, decoding, json_path)
         return
+    lines = list(range(len(commands)))
+    if subsample is not None:
+        if subsample > len(commands):
+            raise typer.BadParameter(f"{subsample} commands asked for, but {corpus} has {len(commands)}",
+                                     param_hint="'--subsample'")
+        rows = np.sort(np.random.default_rng([seed, subsample]).choice(len(commands), subsample, replace=False))
+        commands, formulas, lines = [commands[i] for i in rows], [formulas[i] for i in rows], [int(i) for i in rows]
+        console.print(f"a seeded subsample of {subsample} commands (seed {seed})")
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
     options = _encoder_options(encoder, glove, seed)
     set_torch_threads(threads)
-    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
+    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    stopping = stopping_text(training)
     total, ambiguous, lost = unreachable(commands, formulas)
     ceiling = 1.0 - lost / total
     what = (f"{validate:g} of fold 1's training part held out" if validate is not None
@@ -111,7 +125,6 @@ def eval_seq2seq(
                       f"(epoch {fold.epochs_used} kept; trained in {_fmt_seconds(fold.train_seconds)}, "
                       f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
-    training = _training(epochs, batch_size, seed, patience, validation)
     stopped = None
     if validate is not None:
         result = validate_once(commands, formulas, folds, validate, attention, training, seed, members, expand,
@@ -165,7 +178,8 @@ def eval_seq2seq(
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()},
-                "predictions": [{"run": f.run, "fold": f.fold, "line": i + 1, "prediction": p}
+                "subsample": subsample, "training": training.to_dict(),
+                "predictions": [{"run": f.run, "fold": f.fold, "line": lines[i] + 1, "prediction": p}
                                 for f in result.folds for i, p in zip(f.test_indices, f.predictions[decoding])],
                 **sweep.envelope(stopped is not None)}
         if stopped is not None:
@@ -255,6 +269,7 @@ def eval_seq2seq_unseen(
                                   help="Comma-separated fractions of the distinct formulas kept for training."),
     runs: int = runs_option(10, help="Random splits per fraction, each trained and scored once."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
+    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Seed of the splits and the training."),
     threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
     sweep: Sweep = Sweep(),
@@ -285,7 +300,8 @@ def eval_seq2seq_unseen(
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
     set_torch_threads(threads)
-    stopping = f"early stopping (patience {patience}, at most {epochs} epochs)" if patience else f"{epochs} epochs"
+    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    stopping = stopping_text(training)
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
                   f"{', '.join(kinds)} attention, {runs} runs a fraction, {stopping}", soft_wrap=True)
 
@@ -295,7 +311,7 @@ def eval_seq2seq_unseen(
 
     with backend_errors():
         experiment = unseen_formula_experiment(
-            commands, formulas, values, runs, kinds, _training(epochs, batch_size, seed, patience, validation),
+            commands, formulas, values, runs, kinds, training,
             seed, on_trial=progress, threads=threads, declared=declared, **sweep.where)
     curves = experiment.curves
     if experiment.interrupted:

@@ -57,6 +57,10 @@ class ExecutorMemory:
     ``failed_tries`` counts the current leaf's failed skills in a row (its
     recovery runs do not count), ``gave_up`` is set once they exceed the
     executor's ``retries``; ``events`` is every :class:`SkillEvent` so far.
+    ``tries_by_leaf`` keeps the failed tries and recoveries of the task's other
+    leaves while the planner is on another one: a recovery that backs the robot
+    out of a region makes the planner send it back there first, and coming back
+    to the failing leaf must not start its count again (it would retry forever).
     """
 
     leaf: Invocation | None = None
@@ -65,6 +69,7 @@ class ExecutorMemory:
     starts: int = 0
     failed_tries: int = 0
     recoveries: int = 0
+    tries_by_leaf: dict = field(default_factory=dict)
     retry_at: float = 0.0
     finished: bool = False
     gave_up: bool = False
@@ -88,7 +93,7 @@ class SkillExecutor(LeafSystem):
 
     def __init__(self, skills: SkillTable, robot: str, command_size: int, rate_hz: float,
                  region_of: Callable[[float, float], str | None], recovery: SkillFactory | None = None,
-                 latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0, retries: int = 3):
+                 latency_s: float = 0.1, seed: int = 0, retry_delay_s: float = 1.0, retries: int = 9):
         super().__init__()
         self._skills: Mapping = dict(skills)
         self._robot, self._region_of, self._recovery = robot, region_of, recovery
@@ -120,7 +125,7 @@ class SkillExecutor(LeafSystem):
         """A new task: the leaf given up on (if any) and the failed tries are forgotten."""
         state = self.GetMyMutableContextFromRoot(root_context).get_mutable_abstract_state(self._memory)
         memory = copy.copy(state.get_value())
-        memory.gave_up, memory.failed_tries, memory.recoveries = False, 0, 0
+        memory.gave_up, memory.failed_tries, memory.recoveries, memory.tries_by_leaf = False, 0, 0, {}
         state.set_value(memory)
 
     def _calc_path(self, context, output) -> None:
@@ -180,8 +185,13 @@ class SkillExecutor(LeafSystem):
         if leaf is not None and obs is not None:
             regions = {n: self._region_of(p[0], p[1]) for n, p in obs.objects.items()}
             if leaf != memory.leaf and not (memory.skill is not None and regions == memory.block_regions):
+                kept = {k: v for k, v in memory.tries_by_leaf.items() if k != leaf}
+                if memory.leaf is not None and memory.failed_tries:
+                    kept[memory.leaf] = (memory.failed_tries, memory.recoveries)
+                memory.failed_tries, memory.recoveries = memory.tries_by_leaf.get(leaf, (0, 0))
+                memory.tries_by_leaf = kept
                 memory.leaf, memory.skill, memory.recovering, memory.finished = leaf, None, False, False
-                memory.failed_tries, memory.recoveries, memory.retry_at, memory.gave_up = 0, 0, 0.0, False
+                memory.retry_at, memory.gave_up = 0.0, False
             if memory.skill is None and now >= memory.retry_at and not (memory.finished or memory.gave_up):
                 memory.block_regions = regions
                 self._start(memory, leaf, obs, now)

@@ -116,8 +116,11 @@ class Scenario:
     planner_rate_hz: float = 10.0
     planning_latency_s: float = 0.1
     max_sim_s: float = 300.0
-    skill_retries: int = 3
-    """How many times a leaf's failed skill is started again before the task fails with the skill's reason."""
+    skill_retries: int = 9
+    """How many times a leaf's failed skill is started again before the task fails with the skill's reason (the
+    executor runs the robot's recovery skill after every third failure, so 9 gives recovery three chances).
+    With 3, ``bench turtlebot --episodes 10`` fell from 20/20 to 16/20: its doorway pushes that went through
+    only after 5 to 7 failed tries (and two recoveries) were given up on."""
     lidar: Lidar = field(default_factory=Lidar)
     perturbation: typing.Optional[Perturbation] = None
     behaviours: typing.Dict[str, BehaviourGoal] = field(default_factory=dict)

@@ -15,6 +15,14 @@ held out, the model is scored on it after every epoch (exact match under
 greedy decoding, then the held-out loss to break ties), and training stops
 once ``patience`` epochs in a row bring no improvement, or at ``epochs``
 (the ceiling); the best epoch's weights are kept.
+
+On a few hundred real commands a model can sit on the majority formula for
+its first epochs and learn only later, so the rule can wait longer: it never
+stops before ``min_epochs``, its patience grows with the epoch of the best
+model so far (``patience_growth`` x that epoch, when that is more than
+``patience``), and with ``lr_decay`` < 1 each stretch of half a patience
+without gain multiplies the learning rates by it (a plateau schedule) before
+training gives up.
 """
 
 from __future__ import annotations
@@ -51,6 +59,9 @@ class TrainingConfig:
     patience: int = 0
     validation: float = 0.1
     encoder_learning_rate: float = 5e-5
+    min_epochs: int = 0
+    patience_growth: float = 0.0
+    lr_decay: float = 1.0
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -59,12 +70,20 @@ class TrainingConfig:
             raise ValueError(f"teacher_forcing must be a probability, got {self.teacher_forcing}")
         if self.patience < 0 or not 0.0 < self.validation < 1.0:
             raise ValueError(f"patience must be >= 0 and validation in (0, 1), got {self.patience}, {self.validation}")
+        if self.min_epochs < 0 or self.patience_growth < 0 or not 0.0 < self.lr_decay <= 1.0:
+            raise ValueError(f"min_epochs and patience_growth must be >= 0 and lr_decay in (0, 1], got "
+                             f"{self.min_epochs}, {self.patience_growth}, {self.lr_decay}")
+
+    def patience_at(self, best_epoch: int) -> int:
+        """Epochs without gain that end training when the best model so far is from ``best_epoch``."""
+        return max(self.patience, int(np.ceil(self.patience_growth * best_epoch)))
 
     def to_dict(self) -> dict:
         return asdict(self)
 
     @classmethod
     def from_dict(cls, data: Mapping) -> "TrainingConfig":
+        """A config from :meth:`to_dict`; files written before a field existed get its default."""
         return cls(**data)
 
 
@@ -179,10 +198,14 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
             continue
         if best is None or (accuracy, -held_loss) > best[1:]:
             best, best_state, since_best = (epoch, accuracy, -held_loss), copy.deepcopy(model.state_dict()), 0
-        else:
-            since_best += 1
-            if since_best >= config.patience:
-                break
+            continue
+        since_best += 1
+        patience = config.patience_at(best[0])
+        if config.lr_decay < 1.0 and since_best % max(1, patience // 2) == 0:
+            for group in optimiser.param_groups:
+                group["lr"] *= config.lr_decay
+        if since_best >= patience and epoch >= config.min_epochs:
+            break
     if best_state is not None:
         model.load_state_dict(best_state)
     return reports

@@ -68,3 +68,25 @@ def test_a_skill_that_keeps_failing_gives_up_after_its_retries_with_a_recovery_b
     executor.start_over(context)  # a new task: the leaf is tried again
     simulator.AdvanceTo(10.15)
     assert [e.kind for e in executor.memory(context).events][-1] is SkillEventKind.FAILED
+
+
+def test_a_leafs_failed_tries_are_kept_while_the_planner_sends_the_robot_elsewhere():
+    """After its recovery the planner may give another leaf first (drive back into the room) and then the failing
+    one again: its count goes on from where it was, so the executor still gives up."""
+    executor = SkillExecutor({"stuck": lambda leaf, obs, seed: Stuck(), "nudge": lambda leaf, obs, seed: Nudge(False)},
+                             "robot", 1, rate_hz=10.0, region_of=lambda x, y: "room", retry_delay_s=0.2, retries=3)
+    simulator = Simulator(executor)
+    context = simulator.get_mutable_context()
+    executor.GetInputPort("state").FixValue(context, ProjectedState({"robot": np.zeros(3)}, {}, None))
+    leaf_port = executor.GetInputPort("leaf_subtask")
+    for _ in range(3):  # one failure of the stuck leaf, then the other leaf, then back
+        leaf_port.FixValue(context, Invocation("stuck"))
+        simulator.AdvanceTo(context.get_time() + 0.15)
+        leaf_port.FixValue(context, Invocation("nudge"))
+        simulator.AdvanceTo(context.get_time() + 0.5)
+    leaf_port.FixValue(context, Invocation("stuck"))
+    simulator.AdvanceTo(context.get_time() + 1.0)
+    memory = executor.memory(context)
+    failed = [e for e in memory.events if e.kind is SkillEventKind.FAILED]
+    assert memory.gave_up and len(failed) == 4
+    assert memory.events.last().reason == "wedged (failed 4 times in a row: gave up)"
