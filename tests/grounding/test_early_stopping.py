@@ -80,3 +80,48 @@ def test_eval_with_a_model_scores_it_on_a_corpus_it_never_saw(tmp_path):
     assert "never saw Y" in result.output
     data = json.loads((tmp_path / "e.json").read_text())
     assert data["commands"] == 2 and data["decodings"]["constrained"]["accuracy"] == 0.5
+
+
+def test_the_small_corpus_rule_waits_for_its_minimum_and_its_growing_patience():
+    """A model that plateaus early still trains to ``min_epochs``; a late best epoch earns a longer patience; the
+    learning rate falls on a plateau."""
+    config = TrainingConfig(patience=3, patience_growth=0.5, min_epochs=12, lr_decay=0.5)
+    assert config.patience_at(2) == 3 and config.patience_at(10) == 5 and config.patience_at(21) == 11
+    commands, formulas = corpus()
+    seen = []
+    training = TrainingConfig(epochs=40, batch_size=8, learning_rate=0.01, patience=1, validation=0.2, seed=1,
+                              min_epochs=38)
+    LtlTranslator.fit(commands, formulas, attention="bahdanau", training=training, hidden_size=32, embedding_size=16,
+                      on_epoch=seen.append)
+    assert len(seen) >= 38, "never stopped before min_epochs"
+    plain = []
+    LtlTranslator.fit(commands, formulas, attention="bahdanau", hidden_size=32, embedding_size=16,
+                      training=TrainingConfig(**{**training.to_dict(), "min_epochs": 0}), on_epoch=plain.append)
+    assert len(plain) < len(seen), "without the minimum the same run stops sooner"
+    for bad in ({"min_epochs": -1}, {"patience_growth": -0.5}, {"lr_decay": 0.0}, {"lr_decay": 1.5}):
+        try:
+            TrainingConfig(**bad)
+        except ValueError as err:
+            assert "min_epochs" in str(err)
+        else:
+            raise AssertionError(f"{bad} was accepted")
+
+
+def test_eval_seq2seq_cross_validates_a_seeded_subsample(tmp_path):
+    commands, formulas = corpus()
+    folder = tmp_path / "c"
+    folder.mkdir()
+    (folder / "a.en").write_text("".join(c + "\n" for c in commands))
+    (folder / "a.ml").write_text("".join(f + "\n" for f in formulas))
+    args = ["eval", "seq2seq", "--corpus", str(folder), "--folds", "2", "--runs", "1", "--epochs", "2",
+            "--subsample", "20", "--min-epochs", "2", "--json"]
+    result = CliRunner().invoke(app, args + [str(tmp_path / "s.json")])
+    assert result.exit_code == 0, result.output
+    assert "a seeded subsample of 20 commands" in result.output and "at least 2 epochs" in result.output
+    data = json.loads((tmp_path / "s.json").read_text())
+    assert data["commands"] == 20 and data["subsample"] == 20 and data["training"]["min_epochs"] == 2
+    lines = sorted({p["line"] for p in data["predictions"]})
+    assert len(lines) == 20 and max(lines) <= len(commands)
+    result = CliRunner().invoke(app, args[:-1] + ["--subsample", str(len(commands) + 1)])
+    flat = "".join(result.output.split()).replace("│", "")
+    assert result.exit_code == 2 and "'--subsample'" in flat and "commandsaskedfor" in flat
