@@ -15,8 +15,9 @@ committed to (Algorithm 1 executes a subtask until it terminates): a new
 leaf replaces it only once it ends or
 when an object other than the robot has changed region since it started (the
 world changed under it). A skill that fails is retried after
-``retry_delay_s`` of standing still, and after every third failure in a row
-the robot first runs the robot's recovery skill (backing away) so that the
+``retry_delay_s`` of standing still, and after the third failure in a row
+and every second one after it (a recovery takes a try's place in the window
+of three) the robot first runs the robot's recovery skill (backing away) so that the
 next attempt starts from a freer pose; once the leaf's skill has failed
 ``retries`` + 1 times in a row the executor gives up on the leaf (an event
 with the skill's reason: the task fails with it) and holds the robot still.
@@ -47,7 +48,9 @@ from .state_projection import ProjectedState
 
 
 RECOVER_EVERY = 3
-"""The robot's recovery skill runs after every this many failed tries of a leaf's skill in a row."""
+"""The robot's recovery skill runs once this many tries of a leaf in a row, a recovery counting as one, have
+failed: after failures 3, 5, 7, ... (the cadence of the original executor; recovering only after every third
+failure, 3, 6, 9, left Turtlebot doorway pushes failing that the earlier recovery frees)."""
 
 
 @dataclass
@@ -61,6 +64,9 @@ class ExecutorMemory:
     leaves while the planner is on another one: a recovery that backs the robot
     out of a region makes the planner send it back there first, and coming back
     to the failing leaf must not start its count again (it would retry forever).
+    The tries count while the world stays as it was: once an object other than
+    the robot is in another region than at the last try (a person moved the
+    block), they start again.
     """
 
     leaf: Invocation | None = None
@@ -142,7 +148,8 @@ class SkillExecutor(LeafSystem):
 
     def _start(self, memory: ExecutorMemory, leaf: Invocation, obs: Observation, now: float) -> None:
         """Start the leaf's skill, or the recovery skill when the failed tries call for it."""
-        recover = self._recovery is not None and memory.failed_tries // RECOVER_EVERY > memory.recoveries
+        recover = (self._recovery is not None
+                   and (memory.failed_tries + memory.recoveries) // RECOVER_EVERY > memory.recoveries)
         if recover:
             memory.skill, memory.recoveries = self._recovery(leaf, obs, self._seed), memory.recoveries + 1
         else:
@@ -187,12 +194,15 @@ class SkillExecutor(LeafSystem):
             if leaf != memory.leaf and not (memory.skill is not None and regions == memory.block_regions):
                 kept = {k: v for k, v in memory.tries_by_leaf.items() if k != leaf}
                 if memory.leaf is not None and memory.failed_tries:
-                    kept[memory.leaf] = (memory.failed_tries, memory.recoveries)
-                memory.failed_tries, memory.recoveries = memory.tries_by_leaf.get(leaf, (0, 0))
+                    kept[memory.leaf] = (memory.failed_tries, memory.recoveries, memory.block_regions)
+                memory.failed_tries, memory.recoveries, memory.block_regions = memory.tries_by_leaf.get(
+                    leaf, (0, 0, regions))
                 memory.tries_by_leaf = kept
                 memory.leaf, memory.skill, memory.recovering, memory.finished = leaf, None, False, False
                 memory.retry_at, memory.gave_up = 0.0, False
             if memory.skill is None and now >= memory.retry_at and not (memory.finished or memory.gave_up):
+                if regions != memory.block_regions:
+                    memory.failed_tries, memory.recoveries = 0, 0  # the world changed: the tries start again
                 memory.block_regions = regions
                 self._start(memory, leaf, obs, now)
             if memory.skill is not None:

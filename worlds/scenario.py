@@ -118,7 +118,7 @@ class Scenario:
     max_sim_s: float = 300.0
     skill_retries: int = 9
     """How many times a leaf's failed skill is started again before the task fails with the skill's reason (the
-    executor runs the robot's recovery skill after every third failure, so 9 gives recovery three chances).
+    executor runs the robot's recovery skill after failures 3, 5, 7 and 9: four chances).
     With 3, ``bench turtlebot --episodes 10`` fell from 20/20 to 16/20: its doorway pushes that went through
     only after 5 to 7 failed tries (and two recoveries) were given up on."""
     lidar: Lidar = field(default_factory=Lidar)

@@ -160,10 +160,10 @@ def test_a_push_that_always_fails_gives_up_after_its_tries_and_the_episode_fails
     pushes = [e for e in report.events if e.skill == "push"]
     assert [e.kind for e in pushes].count(SkillEventKind.FAILED) == SCENARIO.skill_retries + 1
     assert pushes[-1].kind is SkillEventKind.GAVE_UP
-    # a recovery after every third failure backs the robot out of the room, so the planner sends it back
+    # a recovery (after failures 3, 5, 7, 9) backs the robot out of the room, so the planner sends it back
     # (another leaf) before the push again: the push's count is kept across that, or it would retry forever
     kinds = [e.kind for e in report.events]
-    assert kinds.count(SkillEventKind.RECOVERING) == SCENARIO.skill_retries // 3
+    assert kinds.count(SkillEventKind.RECOVERING) == (SCENARIO.skill_retries - 1) // 2
     assert any(e.skill == "navigate" for e in report.events[kinds.index(SkillEventKind.RECOVERING):])
     assert report.sim_s < 60.0 < SCENARIO.max_sim_s
 
