@@ -176,7 +176,7 @@ def demo(
     """
     from ..bench.episode import random_starts, run_station_episode
     from ..bench.perturbations import BlockLift
-    from ..worlds.cleanup_plot import draw_episode
+    from ..worlds.top_view import draw_episode
 
     if scenario_name is None and robot is not None:
         scenario_name = robot_module_or_exit(robot).demo.scenario

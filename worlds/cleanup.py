@@ -138,6 +138,12 @@ class CleanupWorld:
         """Every wall slab once (W frame), doorway gaps left open."""
         return [s.rectangle(self.wall_thickness) for s in wall_segments(self)]
 
+    def floor_patches(self) -> list[tuple[str, Rectangle]]:
+        """(colour, rectangle) of each room's floor, for pictures (W frame)."""
+        c = self.cell_size
+        return [(r.colour, Rectangle((r.left + r.right) * c / 2, (r.bottom + r.top) * c / 2, 0.0,
+                                     (r.right - r.left) * c / 2, (r.top - r.bottom) * c / 2)) for r in self.rooms]
+
     def wall_facings(self) -> typing.Iterator[tuple[str, str, Rectangle]]:
         """(room, colour, rectangle): each room's walls painted its colour on the inside."""
         return room_wall_visuals(self)

@@ -69,6 +69,11 @@ class CorridorWorld:
     def wall_rectangles(self) -> list[Rectangle]:
         return self.corridor_map.wall_rectangles()
 
+    def floor_patches(self) -> list[tuple[str, Rectangle]]:
+        """(colour, rectangle) of each corridor's floor, for pictures (W frame)."""
+        return [("grey", Rectangle((k.x0 + k.x1) / 2, (k.y0 + k.y1) / 2, 0.0, (k.x1 - k.x0) / 2, (k.y1 - k.y0) / 2))
+                for k in self.corridors]
+
     def wall_facings(self) -> tuple:
         """None: a corridor's walls are all one colour."""
         return ()

@@ -54,6 +54,9 @@ class PlanarWorld(World, Protocol):
     def wall_rectangles(self) -> list:
         """Every wall slab once (W frame)."""
 
+    def floor_patches(self) -> list:
+        """(colour, rectangle) floor areas (rooms, corridors), for pictures."""
+
     def wall_facings(self) -> Iterable[tuple[str, str, object]]:
         """(region, colour, rectangle) coloured facings of the walls, if any."""
 

@@ -1,4 +1,4 @@
-"""A picture of an episode: the world's rooms and walls, the robot's and the first block's paths (W frame)."""
+"""A picture of an episode in a planar world: its floors and walls, the robot's and the first block's paths (W frame)."""
 
 from __future__ import annotations
 
@@ -18,11 +18,10 @@ def draw_episode(scenario, report, path: Path) -> None:
 
     world = scenario.world_data
     fig, ax = plt.subplots(figsize=(6, 6))
-    c = world.cell_size
-    for room in world.rooms:
-        rgba = [float(v) for v in RGBA.get(room.colour, "0.6 0.6 0.6 1").split()]
-        ax.add_patch(plt.Rectangle((room.left * c, room.bottom * c), (room.right - room.left) * c,
-                                   (room.top - room.bottom) * c, color=rgba[:3], alpha=0.15))
+    for colour, rect in world.floor_patches():
+        rgba = [float(v) for v in RGBA.get(colour, "0.6 0.6 0.6 1").split()]
+        ax.add_patch(plt.Rectangle((rect.cx - rect.half_length, rect.cy - rect.half_width), 2 * rect.half_length,
+                                   2 * rect.half_width, color=rgba[:3], alpha=0.15))
     for rect in world.wall_rectangles():
         ax.add_patch(plt.Rectangle((rect.cx - rect.half_length, rect.cy - rect.half_width),
                                    2 * rect.half_length, 2 * rect.half_width, color="0.35"))
