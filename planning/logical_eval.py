@@ -29,7 +29,6 @@ checked on any later state (:func:`holds`) in microseconds, from a
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
 from .domains.cleanup import AGENT, BLOCK, BOTTOM, COLOUR, DOOR, LEFT, RIGHT, ROOM, SHAPE, TOP, X, Y
 from .logical_form import E, ET, LogicError, Term, Type, const, free_vars

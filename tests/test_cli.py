@@ -171,3 +171,25 @@ def test_every_old_spelling_is_gone_and_refused_with_its_new_name():
 def test_bench_table_takes_a_robot_and_the_gltl_option():
     result = invoke("bench", "table", "--help")
     assert result.exit_code == 0 and "--robot" in result.output and "--gltl" in result.output
+
+
+def test_help_loads_no_heavy_library():
+    """``groundplan --help`` and every verb's ``--help`` answer without importing torch, Drake, Spot or sklearn: each
+    verb imports what it needs when it runs."""
+    import subprocess
+    import sys
+
+    probe = ("import sys\nimport click, typer\nfrom typer.testing import CliRunner\nfrom groundplan.cli import app\n"
+             "def paths(command, prefix=()):\n"
+             "    yield list(prefix)\n"
+             "    for name, sub in getattr(command, 'commands', {}).items():\n"
+             "        yield from paths(sub, prefix + (name,))\n"
+             "runner, verbs = CliRunner(), list(paths(typer.main.get_command(app)))\n"
+             "for args in verbs:\n"
+             "    assert runner.invoke(app, args + ['--help']).exit_code == 0, args\n"
+             "heavy = sorted({m.split('.')[0] for m in sys.modules} & {'torch', 'pydrake', 'spot', 'sklearn'})\n"
+             "print(len(verbs), ','.join(heavy))\n")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    count, _, heavy = done.stdout.strip().partition(" ")
+    assert int(count) > 30 and heavy == "", f"--help of {count} verbs imported {heavy}"
