@@ -60,6 +60,12 @@ def eval_seq2seq(
                                 help="Translators per fold, seeds voting on the formula (an ensemble)."),
     expand: int = typer.Option(1, "--expand", min=1, metavar="K",
                                help="Train on up to K colour variants of each training pair (1: none)."),
+    train_corpus: Optional[Path] = typer.Option(None, "--train-corpus", metavar="DIR",
+                                                help="Train on this corpus (e.g. ltl-corpus's synthetic commands) and "
+                                                     "--annotate K commands of --corpus, and test on the rest of "
+                                                     "--corpus (synthetic to real), --runs draws of the K."),
+    annotate: int = typer.Option(0, "--annotate", min=0, metavar="K",
+                                 help="With --train-corpus: real commands drawn from --seed into the training set."),
     subsample: Optional[int] = typer.Option(None, "--subsample", min=2, metavar="N",
                                             help="Cross-validate on N commands of the corpus drawn from --seed "
                                                  "(a small corpus cut from a larger one)."),
@@ -82,6 +88,7 @@ def eval_seq2seq(
     from ..grounding.seq2seq.errors import error_report
     from ..grounding.seq2seq.evaluation import DECODINGS, CrossValidationInterrupted, cross_validate
     from ..grounding.seq2seq.evaluation import validate as validate_once
+    from ..grounding.seq2seq.transfer import synthetic_to_real
 
     _check_attention(attention)
     if validate is not None and not 0.0 < validate < 1.0:
@@ -100,6 +107,11 @@ def eval_seq2seq(
         rows = np.sort(np.random.default_rng([seed, subsample]).choice(len(commands), subsample, replace=False))
         commands, formulas, lines = [commands[i] for i in rows], [formulas[i] for i in rows], [int(i) for i in rows]
         console.print(f"a seeded subsample of {subsample} commands (seed {seed})")
+    if annotate and train_corpus is None:
+        raise typer.BadParameter("give --train-corpus DIR to train on beside the K commands", param_hint="'--annotate'")
+    if train_corpus is not None and annotate >= len(commands):
+        raise typer.BadParameter(f"{annotate} of {len(commands)} commands leaves none to test",
+                                 param_hint="'--annotate'")
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
     options = _encoder_options(encoder, glove, seed)
@@ -109,7 +121,8 @@ def eval_seq2seq(
     total, ambiguous, lost = unreachable(commands, formulas)
     ceiling = 1.0 - lost / total
     what = (f"{validate:g} of fold 1's training part held out" if validate is not None
-            else f"{folds}-fold CV x {_runs_text(runs)}")
+            else f"trained on {train_corpus} and {annotate} of these, tested on the rest, {_runs_text(runs)}"
+            if train_corpus is not None else f"{folds}-fold CV x {_runs_text(runs)}")
     voting = f", {members} seeds voting" if members > 1 else ""
     expanding = f", up to {expand} colour variants a training pair" if expand > 1 else ""
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
@@ -126,7 +139,11 @@ def eval_seq2seq(
                       f"CPU {_fmt_seconds(fold.train_cpu_seconds)})")
 
     stopped = None
-    if validate is not None:
+    if train_corpus is not None:
+        synthetic, synthetic_formulas, _ = _load_corpus(train_corpus, ",".join(declared) or None)
+        result = synthetic_to_real(synthetic, synthetic_formulas, commands, formulas, annotate, runs, attention,
+                                   training, seed, on_fold=progress, declared=declared, **options)
+    elif validate is not None:
         result = validate_once(commands, formulas, folds, validate, attention, training, seed, members, expand,
                                declared=declared, **options)
         progress(result.folds[0], result)
@@ -170,6 +187,7 @@ def eval_seq2seq(
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
         data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
+                "train_corpus": None if train_corpus is None else str(train_corpus), "annotate": annotate,
                 "members": members, "expand": expand, "validate": validate,
                 "ceiling": {"accuracy": ceiling, "ambiguous_texts": ambiguous, "unreachable": lost},
                 "patience": patience, "validation": validation, "encoder": encoder, "epochs_used": used,
