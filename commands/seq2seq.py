@@ -91,7 +91,7 @@ def stopping_text(training) -> str:
     rule = [f"patience {training.patience}"]
     if training.patience_growth:
         rule.append(f"growing to {training.patience_growth:g} x the best epoch")
-    if training.min_epochs:
+    if training.min_epochs and training.min_epochs < training.epochs:
         rule.append(f"at least {training.min_epochs} epochs")
     if training.lr_decay < 1.0:
         rule.append(f"learning rate x {training.lr_decay:g} on a plateau")
@@ -132,8 +132,12 @@ def _encoder_options(encoder: str, glove: Optional[Path], seed: int) -> dict:
 CEILING = epochs_option(100, help="Most training epochs (with --patience 0: exactly this many).")
 PATIENCE = patience_option()
 VALIDATION = validation_option()
-MIN_EPOCHS = typer.Option(0, "--min-epochs", min=0, metavar="N", help="Never stop early before epoch N.")
-PATIENCE_GROWTH = typer.Option(0.0, "--patience-growth", min=0.0, metavar="G",
+# The small-corpus stopping rule's defaults, chosen on an inner split (fold 1's training part, a fifth held out)
+# of a seeded 857-command cut of datasets/cleanup-rss2017-ltl, where today's rule stopped the no-attention
+# model at epoch 6 on the plateau (35.0% held out; 78.8% with the rule); 5-fold on cuts of 345 and 857
+# commands it is as good or better for all three variants (README, eval seq2seq).
+MIN_EPOCHS = typer.Option(30, "--min-epochs", min=0, metavar="N", help="Never stop early before epoch N.")
+PATIENCE_GROWTH = typer.Option(0.5, "--patience-growth", min=0.0, metavar="G",
                                help="Patience grows to G x the best epoch so far when that is more than --patience.")
 LR_DECAY = typer.Option(1.0, "--lr-decay", min=0.01, max=1.0, metavar="F",
                         help="Multiply the learning rates by F after each half patience without gain (1: never).")

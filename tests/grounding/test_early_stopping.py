@@ -66,7 +66,8 @@ def test_eval_with_a_model_scores_it_on_a_corpus_it_never_saw(tmp_path):
     result = runner.invoke(app, ["train", "seq2seq", "--corpus", str(train), "--attention", "bahdanau",
                                  "--epochs", "2", "--patience", "3", "--out", str(tmp_path / "cli.pt")])
     assert result.exit_code == 0, result.output
-    assert "early stopping (patience 3, at most 2 epochs)" in result.output and "kept" in result.output
+    assert "early stopping (patience 3, growing to 0.5 x the best epoch, at most 2 epochs)" in result.output
+    assert "kept" in result.output
     translator = LtlTranslator.fit(commands, formulas, attention="bahdanau", hidden_size=32, embedding_size=16,
                                    training=TrainingConfig(epochs=25, batch_size=8, learning_rate=0.01, seed=1))
     save_translator(translator, tmp_path / "m.pt")
@@ -113,7 +114,7 @@ def test_eval_seq2seq_cross_validates_a_seeded_subsample(tmp_path):
     folder.mkdir()
     (folder / "a.en").write_text("".join(c + "\n" for c in commands))
     (folder / "a.ml").write_text("".join(f + "\n" for f in formulas))
-    args = ["eval", "seq2seq", "--corpus", str(folder), "--folds", "2", "--runs", "1", "--epochs", "2",
+    args = ["eval", "seq2seq", "--corpus", str(folder), "--folds", "2", "--runs", "1", "--epochs", "3",
             "--subsample", "20", "--min-epochs", "2", "--json"]
     result = CliRunner().invoke(app, args + [str(tmp_path / "s.json")])
     assert result.exit_code == 0, result.output
