@@ -5,7 +5,9 @@ a block seen without its tag is matched to the nearest record within
 :data:`MATCH_RADIUS`, or becomes a new ``unknown<k>`` block): where it is
 (W), its colour and where on the table that is (``table``, ``bin``,
 ``aside``). A scan taken over the table forgets the table blocks it no
-longer sees inside its view. From the records it builds the symbolic state
+longer sees inside its view: those whose top face the wrist camera (the
+world's camera intrinsics, at the scan's pose) would have seen whole, at
+least :data:`VIEW_EDGE_PX` pixels inside the image. From the records it builds the symbolic state
 of :mod:`groundplan.planning.domains.pick_place`:
 
 - ``pending`` (a placed block may be unseen, ``S`` false): no scan has been
@@ -37,6 +39,7 @@ from pydrake.math import RigidTransform
 from pydrake.systems.framework import LeafSystem
 
 from ..planning.domains.pick_place import PickPlaceState, TabletopState
+from .block_clusters import Intrinsics
 from .state_projection import ProjectedState
 from ..worlds.table import ASIDE_AREA, BIN_AREA, TABLE, TabletopWorld
 
@@ -45,6 +48,9 @@ MATCH_RADIUS = 0.03
 UNREAD_AS = "red"
 """The colour the domain state gives a block whose colour the camera could not read (no tag, no clear
 pixels): red, so that "all but red" never bins a block it cannot read."""
+VIEW_EDGE_PX = 8
+"""A table block is in a scan's view (forgotten if the scan did not see it) when its top face projects at least
+this many pixels inside every edge of the image: a block cut by the image's edge may go unseen."""
 
 
 @dataclass(frozen=True)
@@ -76,12 +82,13 @@ class TabletopProjection(LeafSystem):
     (m) below which the gripper has closed (the robot's :attr:`~groundplan.robots.base.RobotModule.gripper_closed_m`)."""
 
     def __init__(self, world: TabletopWorld, agent: str, arm_joints: int, rate_hz: float, offset_s: float = 0.0,
-                 rescan_s: float = 3.0, view_half_extent: tuple[float, float] = (0.15, 0.22),
-                 *, gripper_closed: float):
+                 rescan_s: float = 3.0, *, gripper_closed: float):
         super().__init__()
         self._world, self._agent, self._arm = world, agent, arm_joints
         self._closed = gripper_closed
-        self._rescan, self._view = rescan_s, view_half_extent
+        self._rescan = rescan_s
+        cam = world.camera
+        self._intrinsics = Intrinsics.from_fov(cam.width, cam.height, cam.fov_y_deg)
         self._detections = self.DeclareAbstractInputPort("detections", AbstractValue.Make(()))
         self._scans = self.DeclareVectorInputPort("scan_count", 1)
         self._camera = self.DeclareAbstractInputPort("scan_camera", AbstractValue.Make(None))
@@ -147,9 +154,19 @@ class TabletopProjection(LeafSystem):
         return best.name if best is not None and np.linalg.norm(best.p_W[:2] - p_W[:2]) < MATCH_RADIUS else None
 
     def _in_view(self, X_WC: RigidTransform, p_W: np.ndarray) -> bool:
-        """Whether ``p_W`` lies in the central part of the view of a camera looking down from X_WC."""
-        p_C = X_WC.inverse() @ p_W
-        return p_C[2] > 0 and abs(p_C[0]) <= self._view[1] and abs(p_C[1]) <= self._view[0]
+        """Whether the camera at X_WC sees the whole top face of a block centred at ``p_W`` (any yaw: the
+        face's circumscribed square), :data:`VIEW_EDGE_PX` inside the image and within its depth range."""
+        k, cam, half = self._intrinsics, self._world.camera, self._world.block_size / 2
+        corners = [np.asarray(p_W, float) + (dx * half * np.sqrt(2), dy * half * np.sqrt(2), half)
+                   for dx in (-1.0, 1.0) for dy in (-1.0, 1.0)]
+        for p_C in (X_WC.inverse() @ np.array(corners).T).T:
+            if not cam.depth_min <= p_C[2] <= cam.depth_max:
+                return False
+            u, v = k.fx * p_C[0] / p_C[2] + k.cx, k.fy * p_C[1] / p_C[2] + k.cy
+            edge = VIEW_EDGE_PX
+            if not (edge <= u <= k.width - 1 - edge and edge <= v <= k.height - 1 - edge):
+                return False
+        return True
 
     def _project(self, memory: ProjectionMemory, joints: np.ndarray, now: float) -> ProjectedState:
         records = memory.records

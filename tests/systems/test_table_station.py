@@ -117,6 +117,23 @@ def test_a_block_of_unreadable_colour_counts_as_red_and_a_vanished_table_block_i
     assert p.update(0.2).state.symbolic.workspace is None
 
 
+def test_a_scan_forgets_a_vanished_block_anywhere_its_image_shows_whole_and_keeps_one_it_cannot_see(world):
+    """The scan view over the reveal and aside areas' box: a block gone from the reveal area's far corner is
+    forgotten (the image shows that corner whole), one past the image's edge is kept."""
+    p = Projection(world)
+    z = world.table.z + world.block_size / 2
+    (rx0, ry0, rx1, ry1), (ax0, ay0, ax1, ay1) = world.reveal.bounds, world.aside.bounds
+    corner = [rx1 - 0.03, ry1 - 0.03, z]
+    beyond = [rx0 + 0.03, ry1 + 0.20, z]  # on the table, out of the picture
+    p.scan([_observation("green", corner, tag_id=4), _observation("blue", beyond, tag_id=8)], 1)
+    assert {"block4", "block8"} <= set(p.update(0.1).poses)
+    centre = [(min(rx0, ax0) + max(rx1, ax1)) / 2, (min(ry0, ay0) + max(ry1, ay1)) / 2, z + 0.02 + 0.4]
+    camera = RigidTransform(RotationMatrix.MakeZRotation(np.pi / 2) @ RotationMatrix.MakeXRotation(np.pi), centre)
+    p.scan([], 2, camera)  # the scan sees neither
+    poses = p.update(0.2).poses
+    assert "block4" not in poses and "block8" in poses
+
+
 def test_a_grip_on_a_block_counts_as_closed_a_held_block_is_off_the_table_and_a_reveal_ends_just_binned(world):
     p = Projection(world)
     z = world.table.z + world.block_size / 2
