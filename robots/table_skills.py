@@ -214,8 +214,10 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
             if solve("release", (sx, sy, g.table_z + CARRY_HEIGHT), pre, held, grasp_yaw) is not None:
                 return poses
         raise JointPathFailure("no spot over the bin is reachable")
-    for sx, sy in free_spots(g.aside_bounds, obs, block, 1.2 * g.block_size):  # the freest reachable spot,
-        for turn in range(4):                                                   # the cube turned by any quarter turn
+    # the freest reachable spot of the aside area's 2 x 2 (a block's width apart: the fingers fit between two
+    # blocks set down side by side; the centre, nearer every corner, last), the cube turned by any quarter turn
+    for sx, sy in free_spots(g.aside_bounds, obs, block, g.block_size, centre_last=True):
+        for turn in range(4):
             yaw = grasp_yaw + turn * math.pi / 2
             above = solve("above", (sx, sy, top + PRE_GRASP), pre, held, yaw)
             if above is not None and solve("set-down", (sx, sy, top + 0.008), above, held, yaw) is not None:
@@ -224,12 +226,13 @@ def arm_poses(world, g: TableGeometry, obs: Observation, block: str, to_bin: boo
 
 
 def free_spots(bounds: tuple[float, float, float, float], obs: Observation, block: str,
-               margin: float) -> list[tuple[float, float]]:
-    """An area's centre and its 2 x 2 spots ``margin`` in from its sides, the farthest from every block
-    (but ``block``) seen there first."""
+               margin: float, centre_last: bool = False) -> list[tuple[float, float]]:
+    """An area's centre and its 2 x 2 spots ``margin`` in from its sides (the centre first, or last when
+    ``centre_last``), the farthest from every block (but ``block``) seen there first."""
     xmin, ymin, xmax, ymax = bounds
-    spots = [((xmin + xmax) / 2, (ymin + ymax) / 2)]
-    spots += [(float(a), float(b)) for a in (xmin + margin, xmax - margin) for b in (ymin + margin, ymax - margin)]
+    centre = [((xmin + xmax) / 2, (ymin + ymax) / 2)]
+    corners = [(float(a), float(b)) for a in (xmin + margin, xmax - margin) for b in (ymin + margin, ymax - margin)]
+    spots = corners + centre if centre_last else centre + corners
     taken = [p[:2] for n, p in obs.objects.items() if n != block and xmin <= p[0] <= xmax and ymin <= p[1] <= ymax]
     if not taken:
         return spots

@@ -12,7 +12,8 @@ from groundplan.robots import robot_module
 from groundplan.robots.table_arm import ArmPlanner, BlockObstacle, top_down
 from groundplan.robots.arm_model import actuated_joint_order
 from groundplan.robots.table_arm_module import SCAN_HEIGHT, table_geometry
-from groundplan.robots.table_skills import CARRY_HEIGHT
+from groundplan.robots.table_skills import CARRY_HEIGHT, arm_poses
+from groundplan.robots.skills import Observation
 from groundplan.robots.panda_model import (ARM_JOINTS, FINGER_FRICTION, FINGER_JOINTS, FINGER_OPEN, HOME, PANDA,
                                            X_HC, X_WBASE, add_panda)
 from groundplan.robots import load_scenario
@@ -76,6 +77,44 @@ def test_ik_reaches_top_down_grasps_over_the_reveal_and_aside_areas(planner, wor
                        for yaw in (0.0, np.pi / 2)]  # a cube is grasped at one of its quarter turns
             q = next(q for q in reached if q is not None)
             assert np.allclose(planner.hand_pose(q).translation(), [x, y, top + 0.005], atol=0.002 + 1e-6)
+
+
+def _seen(planner, geometry, objects):
+    """What a pick's skill sees as it starts: the blocks, the arm at the scan view over the bin (a scan's last)."""
+    arm = planner.arm
+    return Observation(0.0, np.zeros(3), objects, np.concatenate([geometry.scan_views[-1], 2 * [arm.finger_open]]))
+
+
+@pytest.mark.parametrize("to_bin", [True, False], ids=["bin", "aside"])
+def test_a_block_at_any_corner_of_the_reveal_area_is_picked_and_placed_from_the_scan_pose(planner, world, to_bin):
+    """The skill's own IK (pre-grasp, grasp, release or set-down), from where the arm is when a pick starts, at
+    the four corners of where the person puts blocks (three quarters of a block in from the sides), the block
+    turned either way, a neighbour put down the person's 7 cm away towards the area's centre."""
+    geometry = table_geometry(world, planner)
+    xmin, ymin, xmax, ymax = world.reveal.bounds
+    m = 0.75 * world.block_size
+    for x in (xmin + m, xmax - m):
+        for y in (ymin + m, ymax - m):
+            for yaw in (-np.pi / 4, np.pi / 4):
+                towards = np.array([world.reveal.x - x, world.reveal.y - y])
+                nx, ny = np.array([x, y]) + 0.07 * towards / np.linalg.norm(towards)
+                obs = _seen(planner, geometry, {"block4": np.array([x, y, yaw]), "block5": np.array([nx, ny, 0.3])})
+                poses = arm_poses(world, geometry, obs, "block4", to_bin, PANDA)
+                p = planner.hand_pose(poses["grasp"]).translation()
+                assert np.allclose(p[:2], [x, y], atol=0.002 + 1e-6)
+
+
+def test_four_blocks_set_aside_one_after_another_each_find_a_free_reachable_spot(planner, world):
+    """Every red block of the 16 set aside (the aside area's 2 x 2), each from the reveal area's far corner."""
+    geometry = table_geometry(world, planner)
+    xmin, ymin, xmax, ymax = world.reveal.bounds
+    aside = {}
+    for k in range(4):
+        obs = _seen(planner, geometry, {"block9": np.array([xmax - 0.03, ymax - 0.03, 0.5]), **aside})
+        X = planner.hand_pose(arm_poses(world, geometry, obs, "block9", False, PANDA)["set-down"])
+        assert world.region_of(*X.translation()[:2]) == "aside"
+        assert all(np.linalg.norm(X.translation()[:2] - p[:2]) > 1.5 * world.block_size for p in aside.values())
+        aside[f"block{k}"] = np.array([*X.translation()[:2], 0.4])
 
 
 def test_ik_reaches_the_release_pose_over_the_bin_holding_a_block(planner, world):
