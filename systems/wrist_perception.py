@@ -17,6 +17,11 @@ periodic tick (``rate_hz``, phase ``phase_s``), the camera at its pose at
 that instant: the camera body's frame pose from the query object composed
 with the mount X_BC (frame C as Drake's cameras: z forward, x right, y
 down), so it works on a moving wrist. No tick renders without a request.
+In mode ``"image"`` the images rendered at that tick are read on a thread
+of the camera's own and the scan is published :data:`READ_TICKS` ticks
+later (the same detections, a fixed sim-time latency, so runs stay
+deterministic): a paced control loop does not wait for tag detection and
+depth clustering.
 
 Mode ``"image"`` (the default) renders the colour and depth images with
 SceneGraph's VTK renderer (``renderer_name``, added unless the scene graph
@@ -46,6 +51,7 @@ from __future__ import annotations
 
 import math
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -82,6 +88,9 @@ DEPTH_NOISE_STD = 0.001
 """m: the depth noise of a short-range RGB-D camera at 0.4 m (about 0.25% of the range), white, seeded per scan."""
 PIXEL_NOISE_STD = 2.0
 """Grey levels of white noise on the grey image the tags are detected in, seeded per scan."""
+READ_TICKS = 2
+"""A scan's detections are published this many camera ticks after its render (67 ms at 30 Hz): reading the
+images (tags, depth: 25-50 ms on a shared core) runs beside the simulation instead of inside one tick."""
 FUSE_DISTANCE = 0.02
 """m (half a block): a tag is fused with the cluster its corners, cut with the cluster's top plane, centre on."""
 
@@ -246,6 +255,12 @@ class WristPerception(LeafSystem):
         self._detections = self.DeclareAbstractState(AbstractValue.Make(()))
         self._request_seen = self.DeclareDiscreteState(1)
         self._count = self.DeclareDiscreteState(1)
+        self._in_flight = self.DeclareDiscreteState(2)
+        """The number of the scan whose images are being read (0: none) and when it is due; the reading is in ``_jobs`` (the last
+        scan's only: a Context holds one scan in flight at most)."""
+        self._jobs: dict[int, tuple[Future, RigidTransform]] = {}
+        self._reader: ThreadPoolExecutor | None = None
+        self._period = 1.0 / rate_hz
         self.DeclarePeriodicUnrestrictedUpdateEvent(1.0 / rate_hz, phase_s, self._tick)
         self._scan_camera = self.DeclareAbstractState(AbstractValue.Make(None))
         self.DeclareStateOutputPort("detections", self._detections)
@@ -264,15 +279,37 @@ class WristPerception(LeafSystem):
         return result
 
     def _tick(self, context: Context, state: State) -> None:
+        """A new request renders now; in mode "image" the images are read (tags, depth) on a thread of their
+        own and published :data:`READ_TICKS` ticks later (a camera pipeline's latency): the control ticks in
+        between do not wait for it."""
+        in_flight, due = context.get_discrete_state(self._in_flight).value()
+        if in_flight and context.get_time() < due:
+            return
+        if in_flight:
+            job, X_WC = self._jobs[int(in_flight)]
+            self._publish(state, int(in_flight), job.result(), X_WC)
+            return
         request = self._request_port.Eval(context)[0] if self._request_port.HasValue(context) else 0.0
         if request == context.get_discrete_state(self._request_seen).GetAtIndex(0):
             return
         count = int(context.get_discrete_state(self._count).GetAtIndex(0)) + 1
-        result = self.scan(self._query_port.Eval(context), count, context.get_time())
-        state.get_mutable_abstract_state(self._detections).set_value(result.observations)
-        state.get_mutable_abstract_state(self._scan_camera).set_value(result.X_WC)
         state.get_mutable_discrete_state(self._request_seen).SetAtIndex(0, request)
+        query_object, now = self._query_port.Eval(context), context.get_time()
+        if self._mode != "image":
+            self._publish(state, count, self.scan(query_object, count, now), None)
+            return
+        X_WC, rgb, depth, render_ms = self._render_scan(query_object)
+        if self._reader is None:
+            self._reader = ThreadPoolExecutor(max_workers=1, thread_name_prefix="wrist_camera")
+        self._jobs = {count: (self._reader.submit(self._read_images, X_WC, rgb, depth, render_ms, count, now), X_WC)}
+        state.get_mutable_discrete_state(self._in_flight).set_value([count, now + (READ_TICKS - 0.5) * self._period])
+
+    def _publish(self, state: State, count: int, result: ScanResult, X_WC: RigidTransform | None) -> None:
+        self.last_scan = result
+        state.get_mutable_abstract_state(self._detections).set_value(result.observations)
+        state.get_mutable_abstract_state(self._scan_camera).set_value(result.X_WC if X_WC is None else X_WC)
         state.get_mutable_discrete_state(self._count).SetAtIndex(0, count)
+        state.get_mutable_discrete_state(self._in_flight).set_value([0.0, 0.0])
 
     def render(self, query_object: QueryObject) -> tuple[np.ndarray, np.ndarray]:
         """The colour (h, w, 3) uint8 and depth (h, w) float32 images from the camera's current pose."""
@@ -282,11 +319,20 @@ class WristPerception(LeafSystem):
         return rgb, depth
 
     def _scan_image(self, query_object: QueryObject, scan: int, time_s: float) -> ScanResult:
-        world = self._world
+        return self._read_images(*self._render_scan(query_object), scan, time_s)
+
+    def _render_scan(self, query_object: QueryObject) -> tuple[RigidTransform, np.ndarray, np.ndarray, float]:
+        """The camera's pose, its colour and depth images now, and the render's cost (ms)."""
         clock = time.perf_counter()
         X_WC = self.camera_pose(query_object)
         rgb, depth = self.render(query_object)
-        timing = {"render": time.perf_counter() - clock}
+        return X_WC, np.array(rgb), np.array(depth), 1000 * (time.perf_counter() - clock)
+
+    def _read_images(self, X_WC: RigidTransform, rgb: np.ndarray, depth: np.ndarray, render_ms: float, scan: int,
+                     time_s: float) -> ScanResult:
+        """The blocks in one scan's images (a pure function of its arguments: it may run on another thread)."""
+        world = self._world
+        timing = {"render": render_ms / 1000}
         clock = time.perf_counter()
         rng = np.random.default_rng([self._seed, scan])
         depth_std, pixel_std = self._image_noise

@@ -132,7 +132,7 @@ def test_one_render_per_scan_request_finds_every_block_and_reads_an_untagged_one
     simulator.AdvanceTo(0.2)
     assert perception.render_count == renders and _outputs(image_station, root) == ((), 0)
     diagram.GetInputPort("scan_request").FixValue(root, [1.0])
-    simulator.AdvanceTo(0.25)
+    simulator.AdvanceTo(0.28)  # rendered at the tick of 0.21, published two ticks later
     detections, count = _outputs(image_station, root)
     assert perception.render_count == renders + 1 and count == 1
     by_id = _check_against_truth(image_station, context, detections)
@@ -146,6 +146,26 @@ def test_one_render_per_scan_request_finds_every_block_and_reads_an_untagged_one
     assert perception.render_count == renders + 1 and _outputs(image_station, root)[1] == 1
 
 
+def test_a_scan_is_rendered_at_one_tick_and_published_two_ticks_later_with_the_images_of_the_render(image_station):
+    """The images are read off the control loop's path: published two camera periods after the render, they
+    show the scene as it was at the render."""
+    diagram, plant, perception, _ = image_station
+    simulator, root, context = _scene(image_station)
+    slide = plant.GetJointByName("slide")
+    diagram.GetInputPort("scan_request").FixValue(root, [1.0])
+    simulator.AdvanceTo(0.05)  # the tick at 0.01 rendered, the one at 0.0433 waited
+    renders = perception.render_count
+    assert _outputs(image_station, root)[1] == 0
+    slide.set_translation(context, 0.03)  # the wrist moves before the images are read
+    simulator.AdvanceTo(0.08)  # the tick at 0.0767 published
+    detections, count = _outputs(image_station, root)
+    assert count == 1 and perception.render_count == renders
+    slide.set_translation(context, 0.0)
+    _check_against_truth(image_station, context, detections)
+    camera = perception.GetOutputPort("scan_camera").Eval(perception.GetMyContextFromRoot(root))
+    assert np.allclose(camera.GetAsMatrix4(), (X_WF @ X_BC).GetAsMatrix4(), atol=1e-9)
+
+
 def test_the_camera_is_where_the_wrist_is_at_the_scan(image_station):
     diagram, plant, perception, _ = image_station
     simulator, root, context = _scene(image_station)
@@ -154,7 +174,7 @@ def test_the_camera_is_where_the_wrist_is_at_the_scan(image_station):
     for request, offset in ((1.0, 0.0), (2.0, 0.03)):
         slide.set_translation(context, offset)
         diagram.GetInputPort("scan_request").FixValue(root, [request])
-        simulator.AdvanceTo(simulator.get_context().get_time() + 0.05)
+        simulator.AdvanceTo(simulator.get_context().get_time() + 0.1)  # rendered at a tick, published two later
         detections, count = _outputs(image_station, root)
         assert count == int(request)
         _check_against_truth(image_station, context, detections)
@@ -170,7 +190,7 @@ def test_a_block_cut_by_the_image_border_is_not_reported_off_its_place(image_sta
     half_view = (0.40 - WORLD.block_size) * math.tan(math.radians(WORLD.camera.fov_y_deg / 2))
     place_block(plant, context, edge, WORLD, R.x - half_view + 0.01, R.y, 0.0, drop=0.0)
     diagram.GetInputPort("scan_request").FixValue(root, [1.0])
-    simulator.AdvanceTo(0.05)
+    simulator.AdvanceTo(0.08)
     detections, _ = _outputs(image_station, root)
     truths = [block_pose(plant, context, blocks[name]).translation() for name in [*PLACED, "block2"]]
     for detection in detections:
@@ -183,7 +203,7 @@ def test_a_block_whose_tag_is_covered_is_found_by_depth_with_its_colour_from_its
     simulator, root, context = _scene(image_station)
     place_block(plant, context, blocks["covered"], WORLD, R.x + 0.07, R.y, 0.3, drop=0.0)
     diagram.GetInputPort("scan_request").FixValue(root, [1.0])
-    simulator.AdvanceTo(0.05)
+    simulator.AdvanceTo(0.08)
     detections, _ = _outputs(image_station, root)
     truth = block_pose(plant, context, blocks["covered"]).translation()
     (found,) = [d for d in detections if np.linalg.norm(d.p_W[:2] - truth[:2]) < 0.02]
@@ -196,7 +216,7 @@ def test_a_covered_tag_seen_from_straight_above_leaves_the_colour_unknown(image_
     diagram, plant, perception, blocks = image_station
     simulator, root, context = _scene(image_station, {"covered": (R.x, R.y, 0.3), "block5": PLACED["block5"]})
     diagram.GetInputPort("scan_request").FixValue(root, [1.0])
-    simulator.AdvanceTo(0.05)
+    simulator.AdvanceTo(0.08)
     covered, green = sorted(_outputs(image_station, root)[0], key=lambda d: d.tag_id is not None)
     assert covered.tag_id is None and covered.colour is None and np.linalg.norm(covered.p_W[:2] - [R.x, R.y]) < 0.003
     assert green.tag_id == 5 and green.colour == "green"
@@ -207,14 +227,14 @@ def test_geometric_mode_reports_blocks_in_view_with_seeded_noise_and_never_rende
     diagram, plant, perception, _ = station
     simulator, root, context = _scene(station)
     diagram.GetInputPort("scan_request").FixValue(root, [1.0])
-    simulator.AdvanceTo(0.05)
+    simulator.AdvanceTo(0.08)
     detections, count = _outputs(station, root)
     assert count == 1 and perception.render_count == 0
     by_id = _check_against_truth(station, context, detections, position_tol=0.006)
     assert by_id[None].colour == "red" and by_id[5].colour == "green"
     again = _scene(station)
     diagram.GetInputPort("scan_request").FixValue(again[1], [1.0])
-    again[0].AdvanceTo(0.05)
+    again[0].AdvanceTo(0.08)
     assert [d.p_W.tolist() for d in _outputs(station, again[1])[0]] == [d.p_W.tolist() for d in detections]
 
 
