@@ -25,7 +25,7 @@ from groundplan.planning.spec_planners.pick_place import PickPlaceFormulaPlanner
 from groundplan.planning.domains.pick_place import TabletopState
 from groundplan.systems.tabletop_projection import TabletopProjection
 from groundplan.worlds.kinds import load_world
-from groundplan.systems.wrist_perception import BlockObservation
+from groundplan.systems.scan_observations import BlockObservation
 
 PROPS = tuple(pick_place.propositions())
 ORDER = [FINGER_JOINTS[1], FINGER_JOINTS[0], *ARM_JOINTS]

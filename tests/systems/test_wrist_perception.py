@@ -24,7 +24,8 @@ from groundplan.worlds.table_scene import (
     place_block,
 )
 from groundplan.worlds.kinds import load_world
-from groundplan.systems.wrist_perception import BlockObservation, WristPerception
+from groundplan.systems.scan_observations import BlockObservation
+from groundplan.systems.wrist_perception import WristPerception
 
 WORLD = load_world("baxter-table")
 R = WORLD.reveal
