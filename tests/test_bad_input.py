@@ -1,7 +1,8 @@
 """The issue-17 probe classes as tests: bad input gets one clear line and exit 2, a failed task exit 1.
 
 Each class of the 254-input probe (seeds, output paths, exit codes of
-failed tasks, deep formulas, scenario files, corpora) is run through the
+failed tasks, deep formulas, corpora; scenario and world files are
+``tests/worlds/test_bad_files.py``) is run through the
 real CLI (``typer.testing.CliRunner``); a test fails on a Python traceback,
 on the wrong exit code, on a message that does not name the bad key or
 token, and (through pytest's own timeout of the subprocess cases) on a hang.
@@ -18,10 +19,6 @@ import pytest
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.robots import load_scenario
-from groundplan.worlds.scenario import SCENARIOS
-from groundplan.worlds.files import WORLDS
-from groundplan.worlds.schema import ScenarioError
 
 GRID = f"{Path(__file__).resolve().parent / 'planning' / 'test_benchmark.py'}:grid_scenario"
 runner = CliRunner()
@@ -128,83 +125,6 @@ def test_a_long_shallow_formula_plans():
 def test_malformed_formulas_name_the_token(formula, words):
     result = invoke("plan", "-d", "cleanup-4room", "--ltl", formula)
     assert result.exit_code == 2 and words in result.output, result.output
-
-
-# --------------------------------------------------------------------------- scenario and world files
-
-BASE = (SCENARIOS / "cleanup-3room.yaml").read_text()
-WORLD = (WORLDS / "cleanup-3room.yaml").read_text()
-
-SCENARIO_CASES = [
-    ("time_step: 0.004", "time_step: 1.0e-12", "plant.time_step"),
-    ("planner_rate_hz: 10", "planner_rate_hz: 1.0e+12", "planner_rate_hz"),
-    ("rate_hz: 30", "rate_hz: 1.0e+12", "lidar.rate_hz"),
-    ("time_step: 0.004}\nplanner_rate_hz: 10\nplanning_latency_s: 0.1\nmax_sim_s: 300",
-     "time_step: 1.0e-4}\nplanner_rate_hz: 10\nplanning_latency_s: 0.1\nmax_sim_s: 80000.0", "budget of 2e+08"),
-    ("enabled: true", 'enabled: "maybe"', "lidar.enabled: expected true or false"),
-    ("x: 2.06", 'x: "two"', "start.x: expected a number"),
-    ("max_sim_s: 300", "max_sim_s: 1e308", "max_sim_s: 1e+308 s is outside"),
-    ("x: 2.06", "x: 1.0e9", "start.x: 1000000000.0 m is outside"),
-    ("planner_rate_hz: 10", "planner_rate_hz: 1.0e12", "planner_rate_hz: 1000000000000.0 Hz is outside"),
-    ("{goal: blockInRoom block0 roomIsBlue}", "{goal: 42}", "task.goal: expected text"),
-    ("rays: 270", "rays: -5", "lidar.rays"),
-    ("rays: 270", "rays: 2.5", "lidar.rays: expected a whole number"),
-    ("noise_std: 0.01", "noise_std: .nan", "lidar.noise_std: expected a finite number"),
-    ("lidar:", "lidar: 5\nx_lidar:", "lidar: expected a mapping"),
-    ("robot: turtlebot", "robot: [turtlebot]", "robot: expected text"),
-    ("max_sim_s: 300", "max_sim_s: 300\nperturbation: {after_push_s: \"soon\"}", "perturbation.after_push_s"),
-    ("max_sim_s: 300", "max_sim_s: 300\ncolour_scheme: dark", "colour_scheme: unknown key"),
-]
-
-
-@pytest.mark.parametrize("old, new, named", SCENARIO_CASES)
-def test_bad_scenario_values_are_refused_at_load_with_the_key_named(tmp_path, old, new, named):
-    assert old in BASE
-    path = tmp_path / "bad.yaml"
-    path.write_text(BASE.replace(old, new, 1))
-    with pytest.raises(ScenarioError, match="bad.yaml: ") as err:
-        load_scenario(str(path))
-    assert named in str(err.value)
-
-
-@pytest.mark.parametrize("old, new, named", [
-    ("cell_size: 0.3429", "cell_size: 1000", "cell_size"),
-    ("cell_size: 0.3429", 'cell_size: "big"', "cell_size: expected a number"),
-    ("door_width: 0.45", "door_width: -1", "door_width"),
-    ("tag_id: 1", "tag_id: 100000", "blocks[0].tag_id"),
-    ("rooms:\n", "rooms: 5\nx_rooms:\n", "rooms: expected a list"),
-])
-def test_bad_world_values_are_refused_at_load(tmp_path, old, new, named):
-    assert old in WORLD
-    (tmp_path / "w.yaml").write_text(WORLD.replace(old, new, 1))
-    path = tmp_path / "s.yaml"
-    path.write_text(BASE.replace("world: cleanup-3room", "world: w.yaml"))
-    with pytest.raises(ScenarioError, match="w.yaml: ") as err:
-        load_scenario(str(path))
-    assert named in str(err.value)
-
-
-@pytest.mark.parametrize("content", [b"\x00\x01\xff garbage: [", b"- just\n- a list\n", b"", b"key: [unclosed"])
-def test_unreadable_scenario_files_are_refused(tmp_path, content):
-    path = tmp_path / "bad.yaml"
-    path.write_bytes(content)
-    with pytest.raises(ScenarioError, match="bad.yaml"):
-        load_scenario(str(path))
-
-
-def test_an_unreadable_world_file_is_refused(tmp_path):
-    (tmp_path / "w.yaml").write_bytes(b"name: \xff\xfe\x00")
-    path = tmp_path / "s.yaml"
-    path.write_text(BASE.replace("world: cleanup-3room", "world: w.yaml"))
-    with pytest.raises(ScenarioError, match="w.yaml"):
-        load_scenario(str(path))
-
-
-def test_demo_refuses_a_bad_scenario_before_building_anything(tmp_path):
-    path = tmp_path / "bad.yaml"
-    path.write_text(BASE.replace("time_step: 0.004", "time_step: 1.0e-12"))
-    result = invoke("demo", "--headless", "--scenario", str(path))
-    assert result.exit_code == 2 and "plant.time_step" in result.output
 
 
 # --------------------------------------------------------------------------- corpora
