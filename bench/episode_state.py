@@ -62,6 +62,8 @@ class Episode:
                  on_task: Callable[[int, TaskSpec], None] | None):
         self.station, self.context, self._checks, self._on_task = station, context, checks, on_task
         self.spec: TaskSpec | None = None
+        self.refused: str | None = None
+        """Why the running task was refused when it was given (a goal that binds to nothing), or None."""
         self.given_at = 0.0
         self.tasks: list[TaskResult] = []
         plant = station.plant
@@ -98,13 +100,14 @@ class Episode:
     def give_task(self, spec: TaskSpec | None) -> None:
         """Give the robot ``spec`` now (preempting nothing: end the running task first); a goal not bound where it
         was given is bound here, once, in the state the robot sees (the planner and the checks read it). One
-        that cannot be bound goes to the planner as it is, which refuses it with the reason, ending the task."""
+        that cannot be bound ends at once with the binder's reason; the robot is given no task."""
+        self.refused = None
         if isinstance(spec, GoalSpec):
             try:
                 spec = bound(spec, self.symbolic_state())
-            except BindingError:
-                pass
-        self.station.set_task(self.context, spec)
+            except BindingError as err:
+                self.refused = str(err)
+        self.station.set_task(self.context, None if self.refused else spec)
         self.spec, self.given_at = spec, self.now
         for check in self._checks:
             check.begin(self)
@@ -119,6 +122,8 @@ class Episode:
 
     def verdict(self, limit_s: float) -> Verdict | None:
         """How the running task has ended, if it has (see the module docstring)."""
+        if self.refused:
+            return Verdict(False, self.refused, False)
         memory = self.planner
         if memory.spec != self.spec:
             return None  # the planner has not taken the task yet (its next tick does)
