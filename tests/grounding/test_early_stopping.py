@@ -11,18 +11,9 @@ from groundplan.cli import app
 from groundplan.grounding.seq2seq.training import EpochReport, TrainingConfig, epochs_used, validation_split
 from groundplan.grounding.seq2seq.translator import LtlTranslator, load_translator, save_translator
 
+from ltl_pairs import colour_pairs
+
 torch.set_num_threads(1)
-COLOURS = {"red": "R", "green": "C", "blue": "B"}
-
-
-def corpus():
-    commands, formulas = [], []
-    for a, pa in COLOURS.items():
-        for b, pb in COLOURS.items():
-            if a != b:
-                commands += [f"go to the {a} room but avoid the {b} room", f"go to the {a} room then the {b} room"]
-                formulas += [f"& F {pa} G ! {pb}", f"F & {pa} F {pb}"]
-    return commands * 4, formulas * 4
 
 
 def test_the_validation_split_is_seeded_and_disjoint():
@@ -43,7 +34,7 @@ def test_epochs_used_is_the_first_best_held_out_epoch():
 
 
 def test_training_stops_when_held_out_accuracy_stops_improving(tmp_path):
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs()
     seen = []
     config = TrainingConfig(epochs=60, batch_size=8, learning_rate=0.01, patience=2, validation=0.2, seed=1)
     translator = LtlTranslator.fit(commands, formulas, attention="bahdanau", training=config, hidden_size=32,
@@ -58,7 +49,7 @@ def test_training_stops_when_held_out_accuracy_stops_improving(tmp_path):
 
 def test_eval_with_a_model_scores_it_on_a_corpus_it_never_saw(tmp_path):
     runner = CliRunner()
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs()
     train = tmp_path / "train"
     train.mkdir()
     (train / "a.en").write_text("".join(c + "\n" for c in commands))
@@ -88,7 +79,7 @@ def test_the_small_corpus_rule_waits_for_its_minimum_and_its_growing_patience():
     learning rate falls on a plateau."""
     config = TrainingConfig(patience=3, patience_growth=0.5, min_epochs=12, lr_decay=0.5)
     assert config.patience_at(2) == 3 and config.patience_at(10) == 5 and config.patience_at(21) == 11
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs()
     seen = []
     training = TrainingConfig(epochs=40, batch_size=8, learning_rate=0.01, patience=1, validation=0.2, seed=1,
                               min_epochs=38)
@@ -109,7 +100,7 @@ def test_the_small_corpus_rule_waits_for_its_minimum_and_its_growing_patience():
 
 
 def test_eval_seq2seq_cross_validates_a_seeded_subsample(tmp_path):
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs()
     folder = tmp_path / "c"
     folder.mkdir()
     (folder / "a.en").write_text("".join(c + "\n" for c in commands))

@@ -12,19 +12,9 @@ from groundplan.cli import app
 from groundplan.grounding.seq2seq.training import TrainingConfig
 from groundplan.grounding.seq2seq.transfer import annotated_rows, synthetic_to_real
 
+from ltl_pairs import colour_pairs
+
 torch.set_num_threads(1)
-COLOURS = {"red": "R", "green": "C", "blue": "B"}
-
-
-def synthetic():
-    commands, formulas = [], []
-    for a, pa in COLOURS.items():
-        for b, pb in COLOURS.items():
-            if a != b:
-                commands += [f"go to the {a} room but avoid the {b} room", f"go to the {a} room then the {b} room"]
-                formulas += [f"& F {pa} G ! {pb}", f"F & {pa} F {pb}"]
-    return commands * 4, formulas * 4
-
 
 REAL = ["please head to the red room and stay out of the blue one", "visit the green room, then the red room",
         "go into the blue room but never the green room", "red room first and then green",
@@ -42,7 +32,7 @@ def test_the_annotations_are_a_seeded_draw_and_the_test_is_the_rest():
 
 
 def test_runs_train_on_the_synthetic_corpus_and_k_real_commands_and_test_on_the_rest():
-    commands, formulas = synthetic()
+    commands, formulas = colour_pairs()
     training = TrainingConfig(epochs=30, batch_size=8, learning_rate=0.01, seed=1)
     result = synthetic_to_real(commands, formulas, REAL, REAL_FORMULAS, annotate=2, runs=2, training=training,
                                hidden_size=32, embedding_size=16)
@@ -54,7 +44,7 @@ def test_runs_train_on_the_synthetic_corpus_and_k_real_commands_and_test_on_the_
 
 
 def test_eval_seq2seq_reads_a_real_corpus_with_a_synthetic_training_corpus(tmp_path):
-    commands, formulas = synthetic()
+    commands, formulas = colour_pairs()
     for name, (c, f) in {"syn": (commands, formulas), "real": (REAL, REAL_FORMULAS)}.items():
         (tmp_path / name).mkdir()
         (tmp_path / name / "a.en").write_text("".join(x + "\n" for x in c))
