@@ -74,23 +74,20 @@ def read_text(path: Path, what: str) -> str:
         raise ScenarioError(f"cannot read {what} {path}: not UTF-8 text (byte {err.start})") from None
 
 
-def read_yaml_data(path: Path, what: str):
-    """The plain YAML values of ``path``; unreadable files and YAML syntax errors name the file."""
+def read_yaml_file(path: Path, what: str) -> tuple[str, object]:
+    """The text of ``path`` and its plain YAML values; unreadable files and YAML syntax errors name the file."""
     text = read_text(path, what)
     try:
-        return load_yaml(text)
+        return text, load_yaml(text)
     except yaml.YAMLError as err:
         raise ScenarioError(f"cannot read {what} {path}: {err}") from None
 
 
-def read_yaml(path: Path, schema, what: str):
+def read_yaml(path: Path, schema, what: str, read: tuple[str, object] | None = None):
     """``path`` read into dataclass ``schema`` by Drake's typed YAML loader, its types checked before and its
-    ranges after (:mod:`.schema`); errors name the file and the key."""
-    text = read_text(path, what)
-    try:
-        data = load_yaml(text)
-    except yaml.YAMLError as err:
-        raise ScenarioError(f"cannot read {what} {path}: {err}") from None
+    ranges after (:mod:`.schema`); errors name the file and the key. ``read``: the file's
+    :func:`read_yaml_file`, when the caller has read it already."""
+    text, data = read if read is not None else read_yaml_file(path, what)
     try:
         check_types(data, schema)
         loaded = yaml_load_typed(schema=schema, data=text)

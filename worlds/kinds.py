@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .cleanup import CleanupWorld
 from .corridor import CorridorWorld
-from .files import WORLDS, read_yaml, read_yaml_data, resolve_embedded
+from .files import WORLDS, read_yaml, read_yaml_file, resolve_embedded
 from .schema import ScenarioError
 from .table import TabletopWorld
 from .world import World
@@ -24,15 +24,12 @@ WORLD_KINDS: dict[str, type] = {"cleanup": CleanupWorld, "corridor": CorridorWor
 def load_world(name_or_path: str | Path) -> World:
     """An embedded world by name (``cleanup-4room``) or a world YAML file, of the kind it declares, validated."""
     path = resolve_embedded(name_or_path, WORLDS, "world")
-    data = read_yaml_data(path, "world")
-    kind = data.get("kind") if isinstance(data, dict) else None
+    read = read_yaml_file(path, "world")
+    kind = read[1].get("kind") if isinstance(read[1], dict) else None
     if kind not in WORLD_KINDS:
         given = "no 'kind' key" if kind is None else f"kind {kind!r}"
         raise ScenarioError(f"{path}: {given}: a world file declares its kind, one of {', '.join(WORLD_KINDS)}")
-    world = read_yaml(path, WORLD_KINDS[kind], f"{kind} world")
+    world = read_yaml(path, WORLD_KINDS[kind], f"{kind} world", read)
     world.validate(str(path))
     return world
 
-
-def embedded_worlds() -> list[str]:
-    return sorted(p.stem for p in WORLDS.glob("*.yaml"))

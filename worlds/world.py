@@ -13,14 +13,13 @@ formulas use, its symbolic state) and looks its Drake parts up by ``kind``
 
 from __future__ import annotations
 
-from typing import Iterable, Mapping, Protocol, runtime_checkable
+from typing import Iterable, Mapping, Protocol
 
 import numpy as np
 
 from ..planning.oomdp import OOState
 
 
-@runtime_checkable
 class World(Protocol):
     """Every world kind."""
 
@@ -40,7 +39,6 @@ class World(Protocol):
         """Refuse a world that cannot be built, naming ``where`` (its file) and the key."""
 
 
-@runtime_checkable
 class PlanarWorld(World, Protocol):
     """A world a mobile base drives in, seen from above: walls, a symbolic state projected from planar poses."""
 
