@@ -29,3 +29,15 @@ def test_headless_demo_writes_the_plot_and_the_replay_unless_told_not_to(tmp_pat
         html = (out / "replay.html").read_text()
         assert "<html" in html.lower() and "meshcat" in html.lower()
     assert "Meshcat:" not in result.output  # no live view was offered
+
+
+def test_a_skill_that_gives_up_fails_the_demo_with_its_reason(tmp_path):
+    """A block pushed into a corner leaves no pose behind it: the push gives up after its tries, exit 1."""
+    world = (SCENARIOS.parent / "worlds" / "cleanup-3room.yaml").read_text().replace("x: 1.03, y: 0.69", "x: 0.12, y: 0.12")
+    (tmp_path / "w.yaml").write_text(world)
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text((SCENARIOS / "cleanup-3room.yaml").read_text().replace("world: cleanup-3room", "world: w.yaml"))
+    result = CliRunner().invoke(app, ["demo", "--scenario", str(scenario), "--headless", "--no-replay",
+                                      "--out", str(tmp_path / "out")], env={"COLUMNS": "200", "NO_COLOR": "1"})
+    assert result.exit_code == 1, result.output
+    assert "no free pose behind the block (failed 10 times in a row: gave up)" in result.output
