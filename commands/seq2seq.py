@@ -11,6 +11,7 @@ train on it.
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import List, Optional
 
@@ -77,11 +78,63 @@ def _load_corpus(corpus: Path, propositions: Optional[str] = None):
 
 
 def _training(epochs: int, batch_size: int, seed: int, patience: int = 0, validation: float = 0.1,
-              min_epochs: int = 0, patience_growth: float = 0.0, lr_decay: float = 1.0):
+              min_epochs: int = 0, patience_growth: float = 0.0, lr_decay: float = 1.0, mixed_precision: bool = False):
     from ..grounding.seq2seq.training import TrainingConfig
 
     return TrainingConfig(epochs=epochs, batch_size=batch_size, seed=seed, patience=patience, validation=validation,
-                          min_epochs=min_epochs, patience_growth=patience_growth, lr_decay=lr_decay)
+                          min_epochs=min_epochs, patience_growth=patience_growth, lr_decay=lr_decay,
+                          mixed_precision=mixed_precision)
+
+
+ARCHS = ("gru", "pretrained")
+ARCH_HELP = ("gru: the published GRU encoder-decoder (with --attention and --encoder); pretrained: MiniLM "
+             "fine-tuned under a Transformer decoder with copy attention.")
+# The pretrained translator's settings, chosen on an inner split (README, eval seq2seq --validate).
+PRETRAINED_FROZEN_LAYERS = 4
+PRETRAINED_MIN_EPOCHS = 10
+GRU_MIN_EPOCHS = 30
+
+
+@dataclass(frozen=True)
+class Architecture:
+    """What ``--arch`` (with ``--attention``/``--encoder`` for the GRU) hands to training: the attention,
+    :meth:`LtlTranslator.fit`'s architecture keywords, the name shown, and the stopping rule's minimum."""
+
+    attention: str
+    options: dict
+    label: str
+    min_epochs: int
+
+    @property
+    def pretrained(self) -> bool:
+        return self.options.get("decoder") == "transformer"
+
+    def training(self, epochs: int, batch_size: int, seed: int, patience: int, validation: float,
+                 min_epochs: Optional[int], patience_growth: float, lr_decay: float):
+        """The training settings: ``min_epochs`` None is the architecture's; bf16 for the pretrained one."""
+        return _training(epochs, batch_size, seed, patience, validation,
+                         self.min_epochs if min_epochs is None else min_epochs, patience_growth, lr_decay,
+                         mixed_precision=self.pretrained)
+
+
+def architecture(arch: str, attention: Optional[str], default_attention: str, encoder: str,
+                 glove: Optional[Path], seed: int) -> Architecture:
+    """``--arch`` with the GRU's ``--attention`` and ``--encoder`` checked against it (usage errors name the flag)."""
+    if arch not in ARCHS:
+        raise typer.BadParameter(f"{arch!r} is not one of {', '.join(ARCHS)}", param_hint="'--arch'")
+    if arch == "pretrained":
+        from ..grounding.seq2seq.model import COPY
+
+        for flag, given in (("--attention", attention is not None), ("--encoder", encoder != "none"),
+                            ("--glove", glove is not None)):
+            if given:
+                raise typer.BadParameter(f"{flag} is the GRU translator's; --arch pretrained is MiniLM under a "
+                                         "Transformer decoder with copy attention", param_hint=f"'{flag}'")
+        return Architecture(COPY, {"encoder": "minilm-ft", "decoder": "transformer",
+                                   "frozen_layers": PRETRAINED_FROZEN_LAYERS}, "pretrained", PRETRAINED_MIN_EPOCHS)
+    attention = attention or default_attention
+    _check_attention(attention)
+    return Architecture(attention, _encoder_options(encoder, glove, seed), f"{attention} attention", GRU_MIN_EPOCHS)
 
 
 def stopping_text(training) -> str:
@@ -136,7 +189,10 @@ VALIDATION = validation_option()
 # of a seeded 857-command cut of datasets/cleanup-rss2017-ltl, where today's rule stopped the no-attention
 # model at epoch 6 on the plateau (35.0% held out; 78.8% with the rule); 5-fold on cuts of 345 and 857
 # commands it is as good or better for all three variants (README, eval seq2seq).
-MIN_EPOCHS = typer.Option(30, "--min-epochs", min=0, metavar="N", help="Never stop early before epoch N.")
+MIN_EPOCHS = typer.Option(None, "--min-epochs", min=0, metavar="N",
+                          help=f"Never stop early before epoch N (default {GRU_MIN_EPOCHS}; "
+                               f"{PRETRAINED_MIN_EPOCHS} for --arch pretrained).")
+ARCH_OPTION = typer.Option("gru", "--arch", metavar="NAME", help=ARCH_HELP)
 PATIENCE_GROWTH = typer.Option(0.5, "--patience-growth", min=0.0, metavar="G",
                                help="Patience grows to G x the best epoch so far when that is more than --patience.")
 LR_DECAY = typer.Option(1.0, "--lr-decay", min=0.01, max=1.0, metavar="F",
@@ -156,10 +212,12 @@ PROPOSITIONS = typer.Option(None, "--propositions", "-p", metavar="A,B",
 
 def train_seq2seq(
     corpus: Path = CORPUS,
-    attention: str = typer.Option("agnostic", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
+    arch: str = ARCH_OPTION,
+    attention: Optional[str] = typer.Option(None, "--attention", "-a", metavar="KIND",
+                                            help=ATTENTION_HELP + " Default: agnostic."),
     out: Path = out_file_option(Path("out/seq2seq/model.pt")),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
-    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
+    min_epochs: Optional[int] = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
@@ -169,22 +227,21 @@ def train_seq2seq(
 
     from ..grounding.seq2seq.translator import LtlTranslator, save_translator
 
-    _check_attention(attention)
+    chosen = architecture(arch, attention, "agnostic", encoder, glove, seed)
     commands, formulas, declared = _load_corpus(corpus, propositions)
-    options = _encoder_options(encoder, glove, seed)
     set_torch_threads(threads)
-    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    training = chosen.training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
     stopping = stopping_text(training)
-    console.print(f"training seq2seq ({attention} attention) on {len(commands)} commands, "
+    console.print(f"training seq2seq ({chosen.label}) on {len(commands)} commands, "
                   f"{len(set(formulas))} distinct formulas; {stopping}")
     start, cpu_start = time.perf_counter(), time.process_time()
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console) as progress:
         task = progress.add_task("train", total=epochs, loss="—")
-        translator = LtlTranslator.fit(commands, formulas, attention=attention,
-                                       training=training,
-                                       declared=declared, on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
-                                       **options)
+        translator = LtlTranslator.fit(commands, formulas, attention=chosen.attention, training=training,
+                                       declared=declared,
+                                       on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
+                                       **chosen.options)
         progress.update(task, completed=epochs)
     console.print(f"trained in {_fmt_seconds(time.perf_counter() - start)} wall, "
                   f"{_fmt_seconds(time.process_time() - cpu_start)} CPU; weights of epoch {translator.epochs_used} kept")

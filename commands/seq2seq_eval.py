@@ -25,9 +25,9 @@ from ..provenance import write_json
 from . import Apps
 from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
                       runs_option, seed_option, set_torch_threads, with_sweep)
-from .seq2seq import (ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, PATIENCE, PROPOSITIONS, THREADS,
-                      LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION, _check_attention, _encoder_options, _load_corpus,
-                      _training, stopping_text)
+from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
+                      PATIENCE, PROPOSITIONS, THREADS, LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION,
+                      _check_attention, _load_corpus, _training, architecture, stopping_text)
 
 
 def register(apps: Apps) -> None:
@@ -46,11 +46,13 @@ def eval_seq2seq(
     corpus: Path = CORPUS,
     folds: int = folds_option(5),
     runs: int = runs_option(3, help="Runs with different fold assignments."),
-    attention: str = typer.Option("none", "--attention", "-a", metavar="KIND", help=ATTENTION_HELP),
+    arch: str = ARCH_OPTION,
+    attention: Optional[str] = typer.Option(None, "--attention", "-a", metavar="KIND",
+                                            help=ATTENTION_HELP + " Default: none."),
     decoding: str = typer.Option("constrained", "--decoding", metavar="HOW",
                                  help="Decoding --json reports first: constrained or greedy (both are measured)."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
-    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
+    min_epochs: Optional[int] = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Run r uses folds from SEED + r."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
@@ -90,7 +92,8 @@ def eval_seq2seq(
     from ..grounding.seq2seq.evaluation import validate as validate_once
     from ..grounding.seq2seq.transfer import synthetic_to_real
 
-    _check_attention(attention)
+    chosen = architecture(arch, attention, "none", encoder, glove, seed)
+    attention = chosen.attention
     if validate is not None and not 0.0 < validate < 1.0:
         raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")
     if decoding not in DECODINGS:
@@ -114,9 +117,9 @@ def eval_seq2seq(
                                  param_hint="'--annotate'")
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
-    options = _encoder_options(encoder, glove, seed)
+    options = chosen.options
     set_torch_threads(threads)
-    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    training = chosen.training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
     stopping = stopping_text(training)
     total, ambiguous, lost = unreachable(commands, formulas)
     ceiling = 1.0 - lost / total
@@ -126,7 +129,7 @@ def eval_seq2seq(
     voting = f", {members} seeds voting" if members > 1 else ""
     expanding = f", up to {expand} colour variants a training pair" if expand > 1 else ""
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{what}, {attention} attention, encoder {encoder}, {stopping}{voting}{expanding}", soft_wrap=True)
+                  f"{what}, {chosen.label}, encoder {options.get('encoder', encoder)}, {stopping}{voting}{expanding}", soft_wrap=True)
     console.print(f"ceiling: {100 * ceiling:.2f}% ({ambiguous} texts with two or more gold formulas; {lost} "
                   "commands no text-only model can get right)", soft_wrap=True)
     start = time.perf_counter()
@@ -162,7 +165,7 @@ def eval_seq2seq(
                                            "folds_finished": 0, "folds_total": stop.jobs}, seeds={"seed": seed})
                 raise typer.Exit(1) from None
     wall = time.perf_counter() - start
-    table = Table(title=f"{what} ({attention} attention)", title_justify="left", box=box.SIMPLE_HEAD)
+    table = Table(title=f"{what} ({chosen.label})", title_justify="left", box=box.SIMPLE_HEAD)
     for name, justify in (("decoding", "left"), ("exact match", "right"), ("std", "right"),
                           ("equivalent", "right"), ("of ceiling", "right"), ("invalid", "right")):
         table.add_column(name, justify=justify)
@@ -186,7 +189,7 @@ def eval_seq2seq(
                                   declared=declared)
     _print_errors(reports[decoding], decoding)
     if json_path is not None:
-        data = {"corpus": str(corpus), "folds": folds, "runs": runs, "attention": attention, "epochs": epochs,
+        data = {"corpus": str(corpus), "folds": folds, "runs": runs, "arch": arch, "attention": attention, "epochs": epochs,
                 "train_corpus": None if train_corpus is None else str(train_corpus), "annotate": annotate,
                 "members": members, "expand": expand, "validate": validate,
                 "ceiling": {"accuracy": ceiling, "ambiguous_texts": ambiguous, "unreachable": lost},
@@ -287,7 +290,7 @@ def eval_seq2seq_unseen(
                                   help="Comma-separated fractions of the distinct formulas kept for training."),
     runs: int = runs_option(10, help="Random splits per fraction, each trained and scored once."),
     epochs: int = CEILING, patience: int = PATIENCE, validation: float = VALIDATION, batch_size: int = BATCH,
-    min_epochs: int = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
+    min_epochs: Optional[int] = MIN_EPOCHS, patience_growth: float = PATIENCE_GROWTH, lr_decay: float = LR_DECAY,
     seed: int = seed_option(0, help="Seed of the splits and the training."),
     threads: int = THREADS, propositions: Optional[str] = PROPOSITIONS,
     sweep: Sweep = Sweep(),
@@ -318,7 +321,8 @@ def eval_seq2seq_unseen(
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
     set_torch_threads(threads)
-    training = _training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
+    training = _training(epochs, batch_size, seed, patience, validation,
+                         GRU_MIN_EPOCHS if min_epochs is None else min_epochs, patience_growth, lr_decay)
     stopping = stopping_text(training)
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
                   f"{', '.join(kinds)} attention, {runs} runs a fraction, {stopping}", soft_wrap=True)

@@ -136,11 +136,16 @@ class FineTunedNetwork(nn.Module):
         return self.classify(self._layers(hidden, mask, layers, len(self.transformer.encoder.layer)), mask)
 
     def _layers(self, hidden: torch.Tensor, mask: torch.Tensor, first: int, end: int) -> torch.Tensor:
-        additive = (1.0 - mask[:, None, None, :].to(hidden.dtype)) * torch.finfo(hidden.dtype).min
-        for layer in self.transformer.encoder.layer[first:end]:
-            hidden = layer(hidden, additive)
-            hidden = hidden[0] if isinstance(hidden, tuple) else hidden
-        return hidden
+        return run_layers(self.transformer, hidden, mask, first, end)
+
+
+def run_layers(transformer: nn.Module, hidden: torch.Tensor, mask: torch.Tensor, first: int, end: int) -> torch.Tensor:
+    """``hidden`` through the transformer's layers ``first`` to ``end`` (exclusive) under the padding ``mask``."""
+    additive = (1.0 - mask[:, None, None, :].to(hidden.dtype)) * torch.finfo(hidden.dtype).min
+    for layer in transformer.encoder.layer[first:end]:
+        hidden = layer(hidden, additive)
+        hidden = hidden[0] if isinstance(hidden, tuple) else hidden
+    return hidden
 
 
 def bf16_available() -> bool:

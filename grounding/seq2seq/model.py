@@ -6,7 +6,11 @@ source command fed in reverse (Sutskever et al. 2014). The decoder runs one
 token at a time from the encoder's final state, with no attention, Bahdanau
 attention or the encoder-agnostic attention (:mod:`.attention`). With
 ``encoder="minilm-ft"`` the GRU encoder is replaced by the fine-tuned MiniLM
-transformer (:mod:`.transformer_encoder`), which reads the command in order.
+transformer (:mod:`.transformer_encoder`), which reads the command in order;
+with ``decoder="transformer"`` (attention ``copy``) the GRU decoder is
+replaced by a Transformer decoder with copy attention (:mod:`.copy_decoder`),
+and each source position carries the target id its word copies to. The two
+together are ``--arch pretrained``.
 """
 
 from __future__ import annotations
@@ -24,6 +28,8 @@ from .vocabulary import PAD_ID
 
 ATTENTIONS = ("none", "bahdanau", "agnostic")
 ENCODERS = ("gru", "minilm-ft")
+DECODERS = ("gru", "transformer")
+COPY = "copy"
 
 
 @dataclass(frozen=True)
@@ -39,9 +45,15 @@ class ModelConfig:
     max_source_length: int = 64
     frozen_embeddings: bool = False
     encoder: str = "gru"
+    decoder: str = "gru"
+    frozen_layers: int = 0
 
     def __post_init__(self) -> None:
-        if self.attention not in ATTENTIONS:
+        if self.decoder not in DECODERS:
+            raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
+        if self.decoder == "transformer" and self.attention != COPY:
+            raise ValueError(f"the transformer decoder's attention is {COPY!r}, got {self.attention!r}")
+        if self.decoder == "gru" and self.attention not in ATTENTIONS:
             raise ValueError(f"attention must be one of {', '.join(ATTENTIONS)}, got {self.attention!r}")
         if self.encoder not in ENCODERS:
             raise ValueError(f"encoder must be one of {', '.join(ENCODERS)}, got {self.encoder!r}")
@@ -103,6 +115,10 @@ class Decoder(nn.Module):
             self.gru = nn.GRUCell(embedding, hidden)
             self.out = nn.Linear(hidden, config.target_vocabulary_size)
 
+    def initial(self, start: torch.Tensor) -> torch.Tensor:
+        """The state before the first step: the encoder's final state."""
+        return start
+
     def keys(self, encoder_outputs: torch.Tensor) -> Optional[torch.Tensor]:
         return None if self.attention is None else self.attention.keys(encoder_outputs)
 
@@ -133,17 +149,39 @@ class Seq2Seq(nn.Module):
         if config.encoder == "minilm-ft":
             from .transformer_encoder import TransformerEncoder
 
-            self.encoder = TransformerEncoder(config.hidden_size, config.keep_probability, pretrained_transformer)
+            self.encoder = TransformerEncoder(config.hidden_size, config.keep_probability, pretrained_transformer,
+                                              config.frozen_layers)
         else:
             self.encoder = Encoder(config, pretrained)
-        self.decoder = Decoder(config)
+        if config.decoder == "transformer":
+            from .copy_decoder import CopyTransformerDecoder
+
+            self.decoder = CopyTransformerDecoder(config.target_vocabulary_size, config.hidden_size,
+                                                  config.keep_probability)
+        else:
+            self.decoder = Decoder(config)
+
+    @property
+    def copies(self) -> bool:
+        """Whether a source is (ids, copy target ids), as the copy decoder reads it."""
+        return self.config.decoder == "transformer"
 
     def sources(self, ids) -> tuple[torch.Tensor, torch.Tensor]:
-        """A padded source batch as this encoder reads it: reversed for the GRU, in order for the transformer."""
-        return source_batch(ids, self.config.max_source_length, reverse=self.config.encoder == "gru")
+        """A padded source batch as this encoder reads it: reversed for the GRU, in order for the transformer;
+        for the copy decoder (batch x time x 2), the ids and their copy targets."""
+        reverse = self.config.encoder == "gru"
+        if not self.copies:
+            return source_batch(ids, self.config.max_source_length, reverse=reverse)
+        pieces, lengths = source_batch([p for p, _ in ids], self.config.max_source_length, reverse=reverse)
+        copies, _ = source_batch([c for _, c in ids], self.config.max_source_length, reverse=reverse)
+        return torch.stack([pieces, copies], dim=-1), lengths
 
     def encode(self, source: torch.Tensor, lengths: torch.Tensor):
-        """Encoder outputs, their attention keys, the padding mask and the decoder's start state."""
-        outputs, final = self.encoder(source, lengths)
+        """Encoder outputs, their attention keys (the copy targets for the copy decoder), the padding mask and
+        the decoder's start state."""
         mask = torch.arange(source.shape[1])[None, :] < lengths[:, None]
-        return outputs, self.decoder.keys(outputs), mask, final
+        if self.copies:
+            outputs, final = self.encoder(source[..., 0], lengths)
+            return outputs, self.decoder.keys(outputs, source[..., 1]), mask, self.decoder.initial(final)
+        outputs, final = self.encoder(source, lengths)
+        return outputs, self.decoder.keys(outputs), mask, self.decoder.initial(final)

@@ -36,6 +36,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from ..finetuned import bf16_available
 from .batching import target_batch
 from .decoding import decode
 from .model import Seq2Seq
@@ -48,7 +49,9 @@ class TrainingConfig:
 
     ``patience`` 0 trains exactly ``epochs``; otherwise ``epochs`` is the
     ceiling of early stopping on a ``validation`` share of the pairs.
-    ``encoder_learning_rate`` is that of a fine-tuned transformer encoder.
+    ``encoder_learning_rate`` is that of a fine-tuned transformer encoder;
+    ``mixed_precision`` trains in bfloat16 autocast (weights and loss in float32) where the CPU computes
+    bf16 natively (:func:`groundplan.grounding.finetuned.bf16_available`), in float32 elsewhere.
     """
 
     epochs: int = 20
@@ -62,6 +65,7 @@ class TrainingConfig:
     min_epochs: int = 0
     patience_growth: float = 0.0
     lr_decay: float = 1.0
+    mixed_precision: bool = False
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -100,8 +104,11 @@ class EpochReport:
 
 def batch_loss(model: Seq2Seq, source: torch.Tensor, lengths: torch.Tensor, target: torch.Tensor,
                forced: torch.Tensor) -> torch.Tensor:
-    """Mean token cross-entropy; rows with ``forced`` True are teacher-forced, the others free-running."""
+    """Mean token cross-entropy; rows with ``forced`` True are teacher-forced, the others free-running.
+    The copy decoder (:mod:`.copy_decoder`) is always teacher-forced, in one pass."""
     outputs, keys, mask, state = model.encode(source, lengths)
+    if model.copies:
+        return model.decoder.forced_loss(target, outputs, mask, keys)
     previous = torch.full((source.shape[0],), SOS_ID, dtype=torch.long)
     step_logits = []
     for t in range(target.shape[1]):
@@ -171,8 +178,9 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
     train_rows, held_rows = validation_split(len(sources), config)
     held_sources, held_targets = [sources[i] for i in held_rows], [targets[i] for i in held_rows]
     sources, targets = [sources[i] for i in train_rows], [targets[i] for i in train_rows]
-    source_lengths = np.array([min(len(s), max_source) for s in sources])
+    source_lengths = np.array([min(len(s[0] if model.copies else s), max_source) for s in sources])
     target_lengths = np.array([len(t) for t in targets])
+    mixed = config.mixed_precision and bf16_available()
     reports: list[EpochReport] = []
     best, best_state, since_best = None, None, 0
     for epoch in range(1, config.epochs + 1):
@@ -182,7 +190,8 @@ def train_model(model: Seq2Seq, sources: Sequence[Sequence[int]], targets: Seque
             source, lengths = model.sources([sources[i] for i in rows])
             target = target_batch([targets[i] for i in rows])
             forced = torch.from_numpy(rng.random(len(rows)) < config.teacher_forcing)
-            loss = batch_loss(model, source, lengths, target, forced)
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=mixed):
+                loss = batch_loss(model, source, lengths, target, forced)
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()

@@ -48,7 +48,8 @@ class LtlTranslator:
 
     def source_ids(self, commands: Sequence[str]) -> list[list[int]]:
         """What the encoder reads: word ids of the source vocabulary, or MiniLM word pieces (``minilm-ft``)."""
-        return _source_ids(self.model.config.encoder, commands, self.source_vocabulary)
+        return _source_ids(self.model.config, commands, self.source_vocabulary, self.target_vocabulary,
+                           self.declared)
 
     @property
     def grammar(self) -> PrefixGrammar:
@@ -87,9 +88,10 @@ class LtlTranslator:
         if not PrefixGrammar(target_vocabulary, tuple(declared)).propositions:
             raise TrainingDataError("the formulas use no proposition")
         pretrained = embeddings(source_vocabulary) if embeddings is not None else None
-        sources = _source_ids(architecture.get("encoder", "gru"), commands, source_vocabulary)
-        config = ModelConfig(len(source_vocabulary), len(target_vocabulary), attention=attention,
-                             max_source_length=max(1, max(len(s) for s in sources)), **architecture)
+        config = ModelConfig(len(source_vocabulary), len(target_vocabulary), attention=attention, **architecture)
+        sources = _source_ids(config, commands, source_vocabulary, target_vocabulary, tuple(declared))
+        config = replace(config, max_source_length=max(1, max(len(s[0] if config.decoder == "transformer" else s)
+                                                                for s in sources)))
         if pretrained is not None:
             config = replace(config, embedding_size=int(pretrained.shape[1]), frozen_embeddings=True)
         torch.manual_seed(training.seed)
@@ -124,7 +126,7 @@ class LtlTranslator:
         plain data and tensors only, loadable with ``torch.load(weights_only=True)``."""
         return {
             "format": FORMAT, "format_version": FORMAT_VERSION, "kind": KIND,
-            "architecture": f"gru-{self.model.config.attention}", "corpus": corpus,
+            "architecture": architecture_name(self.model.config), "corpus": corpus,
             "vocabulary": list(self.source_vocabulary.tokens),
             "labels": list(self.target_vocabulary.tokens),
             "hyperparameters": {"model": self.model.config.to_dict(), "training": self.training.to_dict(),
@@ -154,12 +156,26 @@ class LtlTranslator:
 _WORD_PIECES: dict[str, object] = {}
 
 
-def _source_ids(encoder: str, commands: Sequence[str], vocabulary: Vocabulary) -> list[list[int]]:
-    if encoder == "minilm-ft":
+def architecture_name(config: ModelConfig) -> str:
+    """The model file's ``architecture``: ``gru-<attention>`` (any encoder) or ``pretrained`` (MiniLM under
+    the copy decoder)."""
+    return "pretrained" if config.decoder == "transformer" else f"gru-{config.attention}"
+
+
+def _source_ids(config: ModelConfig, commands: Sequence[str], vocabulary: Vocabulary, targets: Vocabulary,
+                declared: tuple[str, ...]) -> list:
+    """What the encoder reads (:meth:`LtlTranslator.source_ids`); for the copy decoder each command's ids come
+    with the target id each word copies to: a proposition of the formulas whose name is that word."""
+    if config.encoder == "minilm-ft":
         from .transformer_encoder import WordPieces
 
         pieces = _WORD_PIECES.setdefault("tokenizer", WordPieces())
+        if config.decoder == "transformer":
+            copyable = {p.lower(): targets.index(p) for p in reversed(PrefixGrammar(targets, declared).propositions)}
+            return pieces.encode_with_copies(list(commands), copyable)
         return pieces.encode(list(commands))
+    if config.decoder == "transformer":
+        raise ValueError("the copy decoder reads the minilm-ft encoder's word pieces")
     return [vocabulary.encode(tokenize_command(c)) for c in commands]
 
 
