@@ -212,7 +212,10 @@ def eval_seq2seq(
 
 
 def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:
-    """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings."""
+    """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings, and
+    the time to translate one command."""
+    import numpy as np
+
     from ..grounding.error_analysis import unreachable
     from ..grounding.model_file import ModelFileError
     from ..grounding.seq2seq.canonical import equivalent
@@ -244,6 +247,9 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
         reports[d] = error_report(commands, formulas, predictions, declared=translator.declared)
         table.add_row(d, f"{100 * accuracy:.2f}%", f"{100 * same:.2f}%", f"{100 * invalid:.2f}%")
     console.print(table)
+    latency = _single_command_ms(translator, commands)
+    console.print(f"one command at a time (first {len(latency)}, one thread): median "
+                  f"{np.median(latency):.1f} ms, p95 {np.percentile(latency, 95):.1f} ms")
     total, _, lost = unreachable(commands, formulas)
     console.print(f"ceiling: {100 * (1 - lost / total):.2f}% ({lost} commands no text-only model can get right)")
     _print_errors(reports[decoding], decoding)
@@ -251,8 +257,26 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
         write_json(json_path, {"corpus": str(corpus), "model": str(path), "commands": len(commands),
                                "decoding": decoding, **summaries[decoding], "decodings": summaries,
                                "unknown_target_tokens": unknown,
+                               "single_command_ms": {"median": float(np.median(latency)),
+                                                     "p95": float(np.percentile(latency, 95)),
+                                                     "commands": len(latency)},
                                "errors": {d: r.to_dict() for d, r in reports.items()}}, seeds={}, indent=1)
         console.print(f"json: {json_path}")
+
+
+LATENCY_COMMANDS = 200
+
+
+def _single_command_ms(translator, commands) -> list[float]:
+    """Wall milliseconds to translate each of the first :data:`LATENCY_COMMANDS` commands on its own
+    (constrained decoding), as ``ground`` does, after one untimed warm-up."""
+    translator.translate(commands[:1])
+    times = []
+    for command in commands[:LATENCY_COMMANDS]:
+        start = time.perf_counter()
+        translator.translate([command])
+        times.append(1000.0 * (time.perf_counter() - start))
+    return times
 
 
 def _runs_text(runs: int) -> str:

@@ -169,7 +169,9 @@ def _source_ids(config: ModelConfig, commands: Sequence[str], vocabulary: Vocabu
     if config.encoder == "minilm-ft":
         from .transformer_encoder import WordPieces
 
-        pieces = _WORD_PIECES.setdefault("tokenizer", WordPieces())
+        if "tokenizer" not in _WORD_PIECES:  # loaded once a process: reading it costs more than a translation
+            _WORD_PIECES["tokenizer"] = WordPieces()
+        pieces = _WORD_PIECES["tokenizer"]
         if config.decoder == "transformer":
             copyable = {p.lower(): targets.index(p) for p in reversed(PrefixGrammar(targets, declared).propositions)}
             return pieces.encode_with_copies(list(commands), copyable)
