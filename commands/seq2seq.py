@@ -251,7 +251,8 @@ def train_seq2seq(
 
 
 def ltl_corpus(
-    out: Path = out_dir_option(..., help="Folder for NAME.en / NAME.ml."),
+    out: Path = out_dir_option(..., help="Folder for NAME.en / NAME.ml (and, for a generated corpus, "
+                                              "NAME.spans.jsonl: its referring expressions' character spans)."),
     domain: Optional[str] = typer.Option(None, "--domain", "-d", metavar="NAME",
                                          help="Generate a synthetic corpus: cleanup-4room or pick-place."),
     expand: Optional[Path] = typer.Option(None, "--expand", metavar="DIR", help="Colour-expand this corpus instead."),
@@ -271,6 +272,7 @@ def ltl_corpus(
     """Write a synthetic command-formula corpus, the colour-substitution expansion of any corpus, or the LTL
     corpus derived from the real RSS 2017 commands."""
     from ..grounding.ltl_corpus_gen import COLOUR_PROPOSITIONS, GENERATORS, expand_colours, write_corpus
+    from ..grounding.ltl_spans import write_spans
 
     if derive is not None:
         _derive_corpus(derive, out, name)
@@ -292,8 +294,10 @@ def ltl_corpus(
             raise typer.BadParameter("--expand needs --colour WORD=PROP (or --domain for its colours)",
                                      param_hint="'--colour'")
         pairs = list(zip(*_load_corpus(expand)[:2]))
+        generated = []
     else:
-        pairs = [(p.command, p.formula) for p in GENERATORS[domain](size, seed=seed)]
+        generated = GENERATORS[domain](size, seed=seed)
+        pairs = [(p.command, p.formula) for p in generated]
     if expand is not None or expanded:
         try:
             pairs = expand_colours(pairs, colours, per_pair, seed)
@@ -301,6 +305,9 @@ def ltl_corpus(
             raise typer.BadParameter(str(err), param_hint="'--colour'") from None
     text_path, label_path = write_corpus(pairs, out, name)
     console.print(f"{len(pairs)} commands, {len(set(f for _, f in pairs))} distinct formulas: {text_path}, {label_path}")
+    if generated and not expanded:  # colour expansion rewrites the words, so the spans hold only unexpanded
+        spans_path = write_spans([(p.command, p.spans) for p in generated], out / f"{name}.spans.jsonl")
+        console.print(f"{sum(len(p.spans) for p in generated)} referring-expression spans: {spans_path}")
 
 
 def _derive_corpus(corpus: Path, out: Path, name: str) -> None:

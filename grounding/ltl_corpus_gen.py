@@ -31,16 +31,18 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from ..planning.domains import cleanup_4room, pick_place
+from .ltl_spans import Span, Token, mark, render, tokens_of
 from .seq2seq.vocabulary import tokenize_command
 
 
 @dataclass(frozen=True)
 class CommandPair:
-    """A command, its prefix formula and the pattern that produced it."""
+    """A command, its prefix formula, the pattern that produced it and its referring expressions' spans."""
 
     command: str
     formula: str
     pattern: str
+    spans: tuple[Span, ...] = ()
 
 
 CLEANUP_ROOM_PROPOSITIONS = {colour: proposition for _, colour, proposition in cleanup_4room.ROOMS}
@@ -77,30 +79,29 @@ def _room(rng: np.random.Generator, colour: str) -> str:
     noun = _pick(rng, _ROOM)
     form = int(rng.integers(5))
     if form == 0:
-        return f"{colour} {noun}"
-    if form == 1:
-        return f"the {noun} that is {colour}"
-    return f"the {colour} {noun}"
+        text = f"{colour} {noun}"
+    elif form == 1:
+        text = f"the {noun} that is {colour}"
+    else:
+        text = f"the {colour} {noun}"
+    return mark("room", colour, text)
 
 
-def _sentence(rng: np.random.Generator, core: str) -> str:
-    words = " ".join(p for p in (_pick(rng, _OPENERS), core, _pick(rng, _ENDINGS)) if p)
-    return words.replace(" ,", ",")
+def _sentence(rng: np.random.Generator, core: str) -> tuple[list[Token], list[tuple[str, str]]]:
+    return tokens_of(" ".join(p for p in (_pick(rng, _OPENERS), core, _pick(rng, _ENDINGS)) if p))
 
 
-def _typo(rng: np.random.Generator, sentence: str, rate: float) -> str:
+def _typo(rng: np.random.Generator, words: list[Token], rate: float) -> list[Token]:
     """With probability ``rate``, swap two adjacent letters of one longer word (as people type)."""
     if rng.random() >= rate:
-        return sentence
-    words = sentence.split()
-    long_words = [i for i, w in enumerate(words) if len(w) >= 5 and w.isalpha()]
+        return words
+    long_words = [i for i, w in enumerate(words) if len(w.text) >= 5 and w.text.isalpha()]
     if not long_words:
-        return sentence
+        return words
     i = long_words[int(rng.integers(len(long_words)))]
-    j = int(rng.integers(1, len(words[i]) - 2))
-    w = words[i]
-    words[i] = w[:j] + w[j + 1] + w[j] + w[j + 2:]
-    return " ".join(words)
+    j = int(rng.integers(1, len(words[i].text) - 2))
+    w = words[i].text
+    return words[:i] + [Token(w[:j] + w[j + 1] + w[j] + w[j + 2:], words[i].referent)] + words[i + 1:]
 
 
 # --------------------------------------------------------------------------- Cleanup World patterns
@@ -177,7 +178,7 @@ def _cleanup_patrol(rng, colours, props):
     return core, f"F & {pa} F & {pb} F & {pa} F {pb}"
 
 
-_CHAIR = ("the chair", "the chair", "the seat")
+_CHAIR = tuple(mark("object", "chair", c) for c in ("the chair", "the chair", "the seat"))
 _TAKE = ("take", "bring", "push", "move", "carry", "get")
 
 
@@ -220,8 +221,13 @@ _PUT = ("put", "place", "drop", "move", "bring")
 _PUTTING = ("putting", "placing", "dropping", "moving", "bringing")
 _SCAN = ("scan the table", "watch the table", "look at the table", "keep scanning the table",
          "monitor the table", "check the table")
-_EXCEPT = ("except the {c} ones", "but not the {c} ones", "other than the {c} ones", "that are not {c}",
-           "except {c} ones", "but leave the {c} ones", "apart from the {c} ones")
+_EXCEPT = (("except", "the {c} ones"), ("but not", "the {c} ones"), ("other than", "the {c} ones"),
+           ("that are not", "{c}"), ("except", "{c} ones"), ("but leave", "the {c} ones"),
+           ("apart from", "the {c} ones"))  # (words before, the colour group)
+
+
+def _group(colour: str, text: str) -> str:
+    return mark("colour", colour, text)
 
 
 def _all_blocks(rng) -> str:
@@ -249,11 +255,12 @@ def _pick_place_scan_until(rng, colours, props):
 
 def _pick_place_all_but(rng, colours, props):
     (c,) = colours
-    except_ = _pick(rng, _EXCEPT).format(c=c)
+    before, group = _EXCEPT[int(rng.integers(len(_EXCEPT)))]
+    except_ = f"{before} {_group(c, group.format(c=c))}"
     core = _pick(rng, (f"{_pick(rng, _SCAN)} and {_pick(rng, _PUT)} {_all_blocks(rng)} {except_} in {_pick(rng, _BIN)}",
                        f"keep {_pick(rng, _PUTTING)} {_all_blocks(rng)} {except_} into {_pick(rng, _BIN)}",
                        f"bin every block you see {except_}",
-                       f"{_pick(rng, _PUT)} everything but the {c} {_pick(rng, _BLOCKS)} in {_pick(rng, _BIN)} "
+                       f"{_pick(rng, _PUT)} everything but {_group(c, f'the {c} {_pick(rng, _BLOCKS)}')} in {_pick(rng, _BIN)} "
                        "as they arrive"))
     s, n, binned = props["scanned"], props["all_but"][c], props["binned"][c]
     return core, f"& G F & {s} {n} G ! {binned}"
@@ -261,9 +268,10 @@ def _pick_place_all_but(rng, colours, props):
 
 def _pick_place_never(rng, colours, props):
     (c,) = colours
-    core = _pick(rng, (f"never put a {c} block in {_pick(rng, _BIN)}",
-                       f"do not ever {_pick(rng, _PUT)} {c} {_pick(rng, _BLOCKS)} into {_pick(rng, _BIN)}",
-                       f"keep {c} {_pick(rng, _BLOCKS)} out of {_pick(rng, _BIN)}"))
+    core = _pick(rng, (f"never put {_group(c, f'a {c} block')} in {_pick(rng, _BIN)}",
+                       f"do not ever {_pick(rng, _PUT)} {_group(c, f'{c} {_pick(rng, _BLOCKS)}')} into "
+                       f"{_pick(rng, _BIN)}",
+                       f"keep {_group(c, f'{c} {_pick(rng, _BLOCKS)}')} out of {_pick(rng, _BIN)}"))
     return core, f"G ! {props['binned'][c]}"
 
 
@@ -294,7 +302,9 @@ def _generate(patterns, colours: Sequence[str], props, count: int, seed: int, ty
         name, needed, _, build = patterns[int(rng.choice(len(patterns), p=weights / weights.sum()))]
         chosen = [colours[i] for i in rng.permutation(len(colours))[:needed]]
         core, formula = build(rng, chosen, props)
-        pairs.append(CommandPair(_typo(rng, _sentence(rng, core), typo_rate), formula, name))
+        words, referents = _sentence(rng, core)
+        command, spans = render(_typo(rng, words, typo_rate), referents)
+        pairs.append(CommandPair(command, formula, name, spans))
     return pairs
 
 
