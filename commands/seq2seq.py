@@ -20,6 +20,7 @@ from rich.markup import escape
 
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from . import Apps
+from .lifted import LIFTED_OPTION, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger
 from .options import (batch_size_option, corpus_option, epochs_option, glove_option, out_dir_option, out_file_option,
                       patience_option, seed_option, set_torch_threads, threads_option, validation_option)
 
@@ -221,32 +222,40 @@ def train_seq2seq(
     seed: int = seed_option(0, help="Seed for initialisation, dropout, batches and teacher forcing."),
     encoder: str = ENCODER_OPTION, glove: Optional[Path] = GLOVE, threads: int = THREADS,
     propositions: Optional[str] = PROPOSITIONS,
+    lifted: bool = LIFTED_OPTION, tagger_corpus: Optional[Path] = TAGGER_CORPUS, tagger_vectors: bool = TAGGER_VECTORS,
 ) -> None:
-    """Train the GRU encoder-decoder on a whole corpus and save it (vocabularies, settings, weights)."""
+    """Train the GRU encoder-decoder on a whole corpus and save it (vocabularies, settings, weights); with --lifted,
+    on the corpus with its referring expressions lifted, the tagger kept in the model file."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from ..grounding.seq2seq.lifted import LiftedTranslator
     from ..grounding.seq2seq.translator import LtlTranslator, save_translator
 
     chosen = architecture(arch, attention, "agnostic", encoder, glove, seed)
     commands, formulas, declared = _load_corpus(corpus, propositions)
+    tagger = build_tagger(formulas, tagger_corpus, tagger_vectors, seed)[0] if lifted else None
     set_torch_threads(threads)
     training = chosen.training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
     stopping = stopping_text(training)
-    console.print(f"training seq2seq ({chosen.label}) on {len(commands)} commands, "
+    console.print(f"training {'lifted ' if lifted else ''}seq2seq ({chosen.label}) on {len(commands)} commands, "
                   f"{len(set(formulas))} distinct formulas; {stopping}")
     start, cpu_start = time.perf_counter(), time.process_time()
     with Progress(TextColumn("epoch"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]}"),
                   TimeElapsedColumn(), console=console) as progress:
         task = progress.add_task("train", total=epochs, loss="—")
-        translator = LtlTranslator.fit(commands, formulas, attention=chosen.attention, training=training,
-                                       declared=declared,
-                                       on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
-                                       **chosen.options)
+
+        def fit(texts, labels):
+            return LtlTranslator.fit(texts, labels, attention=chosen.attention, training=training, declared=declared,
+                                     on_epoch=lambda r: progress.update(task, advance=1, loss=f"{r.loss:.4f}"),
+                                     **chosen.options)
+
+        translator = fit(commands, formulas) if tagger is None else LiftedTranslator.fit(commands, formulas, tagger, fit)
         progress.update(task, completed=epochs)
     console.print(f"trained in {_fmt_seconds(time.perf_counter() - start)} wall, "
                   f"{_fmt_seconds(time.process_time() - cpu_start)} CPU; weights of epoch {translator.epochs_used} kept")
     save_translator(translator, out, corpus=str(corpus))
-    console.print(f"propositions: {' '.join(translator.propositions)}")
+    console.print(f"propositions: {' '.join(translator.propositions)}" +
+                  (f" (lifted; filled in {translator.domain})" if tagger is not None else ""))
     console.print(f"model: {out}")
 
 

@@ -25,6 +25,7 @@ from ..provenance import write_json
 from . import Apps
 from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
                       runs_option, seed_option, set_torch_threads, with_sweep)
+from .lifted import LIFTED_OPTION, READING_DOMAIN, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger, print_shapes
 from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
                       PATIENCE, PROPOSITIONS, THREADS, LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION,
                       _check_attention, _load_corpus, _training, architecture, stopping_text)
@@ -75,6 +76,8 @@ def eval_seq2seq(
                                              help="Instead of cross-validating, train once on fold 1's training "
                                                   "part less SHARE of it and score that held-out share (to "
                                                   "choose settings without any test fold)."),
+    lifted: bool = LIFTED_OPTION, tagger_corpus: Optional[Path] = TAGGER_CORPUS, tagger_vectors: bool = TAGGER_VECTORS,
+    domain: Optional[str] = READING_DOMAIN,
     sweep: Sweep = Sweep(),
     json_path: Optional[Path] = json_option(help="Write accuracies and the error report here."),
 ) -> None:
@@ -100,8 +103,10 @@ def eval_seq2seq(
         raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
     commands, formulas, declared = _load_corpus(corpus, propositions)
     if model is not None:
-        _eval_model(model, corpus, commands, formulas, decoding, json_path)
+        _eval_model(model, corpus, commands, formulas, decoding, json_path, domain)
         return
+    if domain is not None:
+        raise typer.BadParameter("--domain chooses the propositions a lifted --model fills in", param_hint="'--domain'")
     lines = list(range(len(commands)))
     if subsample is not None:
         if subsample > len(commands):
@@ -117,7 +122,10 @@ def eval_seq2seq(
                                  param_hint="'--annotate'")
     if folds > len(commands):
         raise typer.BadParameter(f"{folds} folds but only {len(commands)} commands", param_hint="'--folds'")
-    options = chosen.options
+    options = dict(chosen.options)
+    tagger_report = None
+    if lifted:
+        options["tagger"], _, tagger_report = build_tagger(formulas, tagger_corpus, tagger_vectors, seed)
     set_torch_threads(threads)
     training = chosen.training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
     stopping = stopping_text(training)
@@ -129,7 +137,8 @@ def eval_seq2seq(
     voting = f", {members} seeds voting" if members > 1 else ""
     expanding = f", up to {expand} colour variants a training pair" if expand > 1 else ""
     console.print(f"{len(commands)} commands, {len(set(formulas))} distinct formulas from {corpus}; "
-                  f"{what}, {chosen.label}, encoder {options.get('encoder', encoder)}, {stopping}{voting}{expanding}", soft_wrap=True)
+                  f"{what}, {'lifted, ' if lifted else ''}{chosen.label}, encoder {options.get('encoder', encoder)}, "
+                  f"{stopping}{voting}{expanding}", soft_wrap=True)
     console.print(f"ceiling: {100 * ceiling:.2f}% ({ambiguous} texts with two or more gold formulas; {lost} "
                   "commands no text-only model can get right)", soft_wrap=True)
     start = time.perf_counter()
@@ -199,7 +208,7 @@ def eval_seq2seq(
                 **summaries[decoding],
                 "decodings": summaries, "train_seconds": train_times, "train_cpu_seconds": cpu_times, "wall_s": wall,
                 "errors": {d: r.to_dict() for d, r in reports.items()},
-                "subsample": subsample, "training": training.to_dict(),
+                "subsample": subsample, "training": training.to_dict(), "lifted": lifted, "tagger": tagger_report,
                 "predictions": [{"run": f.run, "fold": f.fold, "line": lines[i] + 1, "prediction": p}
                                 for f in result.folds for i, p in zip(f.test_indices, f.predictions[decoding])],
                 **sweep.envelope(stopped is not None)}
@@ -211,24 +220,34 @@ def eval_seq2seq(
         raise typer.Exit(1)
 
 
-def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path]) -> None:
+def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, json_path: Optional[Path],
+                domain: Optional[str] = None) -> None:
     """``eval seq2seq --model``: one trained translator on every command of a corpus, both decodings, and
-    the time to translate one command."""
+    the time to translate one command; a lifted one fills in ``domain``'s propositions."""
     import numpy as np
 
     from ..grounding.error_analysis import unreachable
+    from ..grounding.lifting import accuracy_by_shape
     from ..grounding.model_file import ModelFileError
     from ..grounding.seq2seq.canonical import equivalent
     from ..grounding.seq2seq.errors import error_report
     from ..grounding.seq2seq.evaluation import DECODINGS, is_valid_formula
-    from ..grounding.seq2seq.translator import load_translator
+    from ..grounding.seq2seq.grammar import OPERATOR_ARITY
+    from ..grounding.seq2seq.lifted import LiftedTranslator, load_any_translator
 
     try:
-        translator = load_translator(path)
+        translator = load_any_translator(path)
     except ModelFileError as err:
         _fail(str(err), code=2)
+    if domain is not None:
+        if not isinstance(translator, LiftedTranslator):
+            raise typer.BadParameter(f"{path} is not lifted: its propositions are fixed", param_hint="'--domain'")
+        try:
+            translator = translator.reading(domain)
+        except ValueError as err:
+            raise typer.BadParameter(str(err), param_hint="'--domain'") from None
     set_torch_threads(1)
-    unknown = sorted({t for f in formulas for t in f.split()} - set(translator.target_vocabulary.tokens))
+    unknown = sorted({t for f in formulas for t in f.split()} - set(translator.propositions) - set(OPERATOR_ARITY))
     if unknown:
         console.print(f"[yellow]warning[/yellow]: the model never saw {', '.join(unknown)}: those commands "
                       "cannot be right", soft_wrap=True)
@@ -237,9 +256,10 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
     for name, justify in (("decoding", "left"), ("exact match", "right"), ("equivalent", "right"),
                           ("invalid", "right")):
         table.add_column(name, justify=justify)
-    summaries, reports = {}, {}
+    summaries, reports, shapes = {}, {}, {}
     for d in DECODINGS:
         predictions = translator.translate(commands, constrained=d == "constrained")
+        shapes[d] = accuracy_by_shape(formulas, predictions)
         accuracy = sum(p == f for p, f in zip(predictions, formulas)) / len(formulas)
         same = sum(equivalent(f, p, translator.declared) for p, f in zip(predictions, formulas)) / len(formulas)
         invalid = sum(not is_valid_formula(p, translator.declared) for p in predictions) / len(formulas)
@@ -253,10 +273,13 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
     total, _, lost = unreachable(commands, formulas)
     console.print(f"ceiling: {100 * (1 - lost / total):.2f}% ({lost} commands no text-only model can get right)")
     _print_errors(reports[decoding], decoding)
+    print_shapes(shapes[decoding])
     if json_path is not None:
         write_json(json_path, {"corpus": str(corpus), "model": str(path), "commands": len(commands),
                                "decoding": decoding, **summaries[decoding], "decodings": summaries,
-                               "unknown_target_tokens": unknown,
+                               "unknown_target_tokens": unknown, "shapes": shapes,
+                               "lifted": isinstance(translator, LiftedTranslator),
+                               "domain": getattr(translator, "domain", None),
                                "single_command_ms": {"median": float(np.median(latency)),
                                                      "p95": float(np.percentile(latency, 95)),
                                                      "commands": len(latency)},

@@ -41,6 +41,7 @@ from .parser.grounder import ParserGrounder
 from .result import DEFAULT_THRESHOLD, FormulaGrounding, GoalGrounding, Grounding
 from .seq2seq import translator as seq2seq_translator
 from .seq2seq.end_to_end import ground_formula
+from .seq2seq.lifted import translator_from_payload
 from .seq2seq.translator import LtlTranslator
 
 CLASSIFIER, SEQ2SEQ, PARSER, SYMBOLS = "classifier", "seq2seq", parser_grounder.KIND, "symbols"
@@ -71,7 +72,8 @@ class ClassifierGrounder:
 
 @dataclass
 class Seq2SeqGrounder:
-    """A trained command-to-LTL translator (:mod:`.seq2seq.translator`) as a grounder."""
+    """A trained command-to-LTL translator (:mod:`.seq2seq.translator`, or lifted: :mod:`.seq2seq.lifted`) as a
+    grounder."""
 
     translator: LtlTranslator
     threshold: float = DEFAULT_THRESHOLD
@@ -86,7 +88,7 @@ Reader = Callable[[dict, "str | Path", float], Grounder]
 
 READERS: Mapping[str, tuple[str, Reader]] = {
     model_file.CLASSIFIER: (CLASSIFIER, lambda p, path, t: ClassifierGrounder(classifier_from_payload(p, path), t)),
-    seq2seq_translator.KIND: (SEQ2SEQ, lambda p, path, t: Seq2SeqGrounder(LtlTranslator.from_payload(p, path), t)),
+    seq2seq_translator.KIND: (SEQ2SEQ, lambda p, path, t: Seq2SeqGrounder(translator_from_payload(p, path), t)),
     parser_model_file.KIND: (PARSER, lambda p, path, t: ParserGrounder(parser_model_file.parser_from_payload(p, path), t)),
 }
 """A model file's ``kind`` field -> (the grounder kind it is, its reader), for this package's grounders."""

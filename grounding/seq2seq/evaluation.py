@@ -24,7 +24,9 @@ import torch
 from ...sweep import collect_sweep
 from ..corpus import Example, load_parallel
 from .canonical import equivalent
+from ..span_tagger import SpanTagger
 from .ensemble import TranslatorVote, expanded_training_pairs
+from .lifted import LiftedTranslator
 from .propositions import check_label, is_valid, sidecar_propositions
 from .training import TrainingConfig
 from .translator import LtlTranslator
@@ -114,15 +116,24 @@ def fold_indices(count: int, folds: int, seed: int) -> list[np.ndarray]:
 
 def fit_and_predict(commands: Sequence[str], formulas: Sequence[str], train: Sequence[int], test: Sequence[int],
                     attention: str, config: TrainingConfig, members: int = 1, expand: int = 1,
-                    run: int = 0, fold: int = 0, **fit_options) -> FoldResult:
+                    run: int = 0, fold: int = 0, tagger: Optional[SpanTagger] = None, **fit_options) -> FoldResult:
     """Train on rows ``train`` (colour-expanded to ``expand`` variants a pair; ``members`` seeds voting,
-    member ``m`` seeded ``config.seed + 100 m``) and translate rows ``test`` under both decodings."""
+    member ``m`` seeded ``config.seed + 100 m``; lifted by ``tagger``'s spans when given, :mod:`.lifted`) and
+    translate rows ``test`` under both decodings."""
     start, cpu_start = time.perf_counter(), time.process_time()
     train_commands, train_formulas = expanded_training_pairs([commands[i] for i in train],
                                                              [formulas[i] for i in train], expand, config.seed)
-    fitted = [LtlTranslator.fit(train_commands, train_formulas, attention=attention,
-                                training=TrainingConfig(**{**config.to_dict(), "seed": config.seed + 100 * m}),
-                                **fit_options) for m in range(members)]
+
+    def member(m: int):
+        training = TrainingConfig(**{**config.to_dict(), "seed": config.seed + 100 * m})
+
+        def fit(c: Sequence[str], f: Sequence[str]) -> LtlTranslator:
+            return LtlTranslator.fit(c, f, attention=attention, training=training, **fit_options)
+
+        return fit(train_commands, train_formulas) if tagger is None else \
+            LiftedTranslator.fit(train_commands, train_formulas, tagger, fit)
+
+    fitted = [member(m) for m in range(members)]
     translator = fitted[0] if members == 1 else TranslatorVote(fitted)
     seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
     test_commands = [commands[i] for i in test]
