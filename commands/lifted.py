@@ -30,9 +30,10 @@ LIFTED_OPTION = typer.Option(False, "--lifted/--unlifted",
 TAGGER_CORPUS = typer.Option(None, "--tagger-corpus", metavar="PATH",
                              help="With --lifted: train the tagger on this NAME.spans.jsonl file or the ones in this "
                                   "folder (ltl-corpus --out) instead of generated commands of the corpus's domain.")
-TAGGER_VECTORS = typer.Option(False, "--tagger-vectors/--tagger-letters",
-                              help="With --lifted: the tagger also reads each word's frozen MiniLM vector (slower; "
-                                   "no better on the hand-marked commands, README).")
+TAGGER_VECTORS = typer.Option(True, "--tagger-vectors/--tagger-letters",
+                              help="With --lifted: the tagger also reads each word's frozen MiniLM vector (the "
+                                   "default: more referents right on hand-marked real commands, README), or only "
+                                   "its letters and neighbours (faster).")
 READING_DOMAIN = typer.Option(None, "--domain", "-d", metavar="NAME",
                               help="With a lifted --model: fill its placeholders with this domain's propositions "
                                    "(cleanup-4room or pick-place; default: the domain it was trained on).")

@@ -243,8 +243,9 @@ _ARTICLES = frozenset({"the", "a", "an"})
 
 def augmented(rows: Sequence[SpanRow], share: float, rng: np.random.Generator) -> list[SpanRow]:
     """Variants of ``share`` of the rows that generated language lacks: each span's leading article dropped
-    ("red room"), and one colour span with its colour words (words only ever inside spans of one value) swapped
-    for a word from outside any span, so it is no referring expression ("the next room")."""
+    ("red room"), half its colour words (words only ever inside spans of one value) misspelt by one letter
+    ("rde", "bleu"), and one colour span with its colour words swapped for a word from outside any span, so it
+    is no referring expression ("the next room")."""
     values_of = _value_words(rows)
     outside: dict[str, None] = {}
     for text, spans in rows:
@@ -272,6 +273,8 @@ def augmented(rows: Sequence[SpanRow], share: float, rng: np.random.Generator) -
                 k = None
                 if rng.random() < 0.5:
                     continue
+            elif k is not None and len(values_of.get(word, ())) == 1 and rng.random() < 0.5:
+                word = _misspelt(word, rng)
             kept.append((word, k))
         text = ""
         bounds: dict[int, list[int]] = {}
@@ -282,6 +285,19 @@ def augmented(rows: Sequence[SpanRow], share: float, rng: np.random.Generator) -
                 bounds.setdefault(k, [start, len(text)])[1] = len(text)
         out.append((text, tuple(Span(b, e, spans[k].kind, spans[k].value) for k, (b, e) in sorted(bounds.items()))))
     return out
+
+
+def _misspelt(word: str, rng: np.random.Generator) -> str:
+    """``word`` with one letter edit: two neighbours swapped, one dropped, doubled or replaced."""
+    i = int(rng.integers(len(word) - 1))
+    edit = int(rng.integers(4))
+    if edit == 0:
+        return word[:i] + word[i + 1] + word[i] + word[i + 2:]
+    if edit == 1:
+        return word[:i] + word[i + 1:]
+    if edit == 2:
+        return word[:i] + word[i] + word[i:]
+    return word[:i] + "abcdefghijklmnopqrstuvwxyz"[int(rng.integers(26))] + word[i + 1:]
 
 
 def _value_words(rows: Sequence[SpanRow]) -> dict[str, Counter]:
