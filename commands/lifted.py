@@ -34,7 +34,7 @@ TAGGER_VECTORS = typer.Option(True, "--tagger-vectors/--tagger-letters",
                               help="With --lifted: the tagger also reads each word's frozen MiniLM vector (the "
                                    "default: more referents right on hand-marked real commands, README), or only "
                                    "its letters and neighbours (faster).")
-READING_DOMAIN = typer.Option(None, "--domain", "-d", metavar="NAME",
+READING_DOMAIN = typer.Option(None, "--domain", metavar="NAME",
                               help="With a lifted --model: fill its placeholders with this domain's propositions "
                                    "(cleanup-4room or pick-place; default: the domain it was trained on).")
 
