@@ -30,6 +30,7 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
 from ..provenance import write_json
 from . import Apps
+from .lifted import READING_DOMAIN
 from .options import (Sweep, backend_errors, corpus_option, epochs_option, glove_option, grounder_option, json_option,
                       model_option, out_file_option, plot_option, runs_option, seed_option, set_torch_threads,
                       threads_option, with_sweep)
@@ -191,6 +192,7 @@ def ground(
     state: Optional[Path] = typer.Option(None, "--state", metavar="STATE.json",
                                          help="Parser: one Cleanup state in the ICRA 2018 schema to resolve the goal "
                                               "and plan in."),
+    domain: Optional[str] = READING_DOMAIN,
 ) -> None:
     """Ground a command to a task spec: level, lifted and grounded goal (classifier), formula (seq2seq) or the k
     best parses and logical goal (parser), and its probability; with --plan, the plan."""
@@ -198,6 +200,8 @@ def ground(
 
     expected = _corpus(corpus)[2].labels if corpus is not None else None
     chosen = cli_grounder(grounder, model, threshold, expected)
+    if domain is not None:
+        chosen = reading_in(chosen, domain)
     set_torch_threads(1)
     if chosen.kind == PARSER:
         from .parser import ground_with_parser
@@ -232,6 +236,22 @@ def ground(
         console.print(f"{verdict} in {episode.steps} steps")
         if not episode.success:
             raise typer.Exit(1)
+
+
+def reading_in(grounder, domain: str):
+    """``ground --domain``: a lifted seq2seq grounder filling in ``domain``'s propositions (exit 2 for any other)."""
+    from dataclasses import replace
+
+    from ..grounding.seq2seq.lifted import LiftedTranslator
+
+    translator = getattr(grounder, "translator", None)
+    if not isinstance(translator, LiftedTranslator):
+        raise typer.BadParameter("only a lifted seq2seq model (train seq2seq --lifted) fills in another domain",
+                                 param_hint="'--domain'")
+    try:
+        return replace(grounder, translator=translator.reading(domain))
+    except ValueError as err:
+        raise typer.BadParameter(str(err), param_hint="'--domain'") from None
 
 
 def print_grounding(grounding) -> None:

@@ -192,6 +192,10 @@ class SpanTagger:
                    _Linear.fit(letter_rows, np.stack(letter_vectors), colours, config, seed),
                    {k: tuple(v) for k, v in kind_values.items()}, config, prototypes, encoder)
 
+    def __getstate__(self) -> dict:
+        """Pickled for a sweep's worker processes without the loaded encoder (each loads its own)."""
+        return {**self.__dict__, "encoder": None}
+
     def _encoder(self) -> SentenceEncoder | None:
         if self.config.word_vectors and self.encoder is None:
             self.encoder = SentenceEncoder()

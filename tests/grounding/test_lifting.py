@@ -79,11 +79,15 @@ def test_the_tagger_survives_its_payload(tagger, tmp_path):
         assert loaded.spans(command) == tagger.spans(command)
 
 
-def test_a_lifted_translator_reads_colours_and_domains_its_training_never_had(tagger, tmp_path):
+@pytest.fixture(scope="module")
+def lifted(tagger):
     commands, formulas = colour_pairs(4)  # red, green and blue rooms only
-    lifted = LiftedTranslator.fit(commands, formulas, tagger, lambda c, f: LtlTranslator.fit(
+    return LiftedTranslator.fit(commands, formulas, tagger, lambda c, f: LtlTranslator.fit(
         c, f, attention="bahdanau", training=TrainingConfig(epochs=15, batch_size=8, learning_rate=0.005),
         hidden_size=48, embedding_size=16))
+
+
+def test_a_lifted_translator_reads_colours_and_domains_its_training_never_had(lifted, tmp_path):
     assert "Y" not in lifted.translator.propositions and "ref2" in lifted.translator.propositions
     unseen = ["go to the yellow room but avoid the red room", "go to the green room then the yellow room"]
     assert lifted.translate(unseen) == ["& F Y G ! R", "F & C F Y"]
@@ -98,6 +102,16 @@ def test_a_lifted_translator_reads_colours_and_domains_its_training_never_had(ta
     ((formula, probability),) = lifted.translate_scored(["go to the room"])
     if "ref" in formula:  # a placeholder the command gave no colour for cannot be filled
         assert probability == 0.0
+
+
+def test_ground_fills_a_lifted_model_in_the_domain_asked_for(lifted, tmp_path):
+    path = save_translator(lifted, tmp_path / "lifted.pt")
+    env = {"COLUMNS": "200", "NO_COLOR": "1"}
+    command = "go to the yellow room but avoid the red room"
+    result = CliRunner().invoke(app, ["ground", "--model", str(path), "--domain", "pick-place", command], env=env)
+    assert result.exit_code == 0 and "binned_yellow" in result.output, result.output
+    result = CliRunner().invoke(app, ["ground", "--model", str(path), command], env=env)
+    assert result.exit_code == 0 and "binned" not in result.output and "Y" in result.output
 
 
 def test_the_cli_refuses_lifting_what_cannot_be_lifted(tmp_path):
