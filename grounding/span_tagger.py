@@ -8,7 +8,9 @@ trained on the spans the LTL generator records (:mod:`.ltl_spans`):
   :data:`.ltl_spans.SPAN_KINDS`) from sparse features (the word, its
   prefixes, suffixes and letter trigrams, the words around it) and,
   with ``word_vectors``, the frozen all-MiniLM-L6-v2 vector of the word on
-  its own (:class:`.embeddings.SentenceEncoder`); the most probable tag
+  its own (:class:`.embeddings.SentenceEncoder`) and its cosine to each
+  colour's prototype (the mean vector of the words only ever inside spans of
+  that colour in training); the most probable tag
   sequence that obeys BIO (no ``I-x`` after anything but ``B-x``/``I-x``) is
   decoded with Viterbi, as a linear-chain tagger would;
 - the value classifier gives every word inside a colour span a distribution
@@ -16,6 +18,11 @@ trained on the spans the LTL generator records (:mod:`.ltl_spans`):
   colour of largest summed log-probability, so a misspelt or unseen colour
   word ("rde", "crimson") is read by its letters or its vector, never by a
   list of synonyms. A kind with a single value (``object``: the chair) takes it.
+
+Generated commands are regular, so training adds variants of them that crowd
+language has and the generator lacks (:func:`augmented`): articles dropped,
+colour words misspelt, and colour words swapped for other words, so that a
+span needs a colour ("the next room" is none).
 
 Weights are plain arrays (:meth:`SpanTagger.to_payload`: lists and tensors
 for a grounding model file, no pickle); scikit-learn only fits them.
@@ -101,8 +108,6 @@ class _Linear:
     @classmethod
     def fit(cls, rows: Sequence[list[str]], vectors: np.ndarray, targets: Sequence[str], config: TaggerConfig,
             seed: int) -> "_Linear":
-        from collections import Counter
-
         from scipy.sparse import csr_matrix, hstack
         from sklearn.linear_model import LogisticRegression
 
