@@ -127,3 +127,15 @@ def test_the_cli_refuses_lifting_what_cannot_be_lifted(tmp_path):
     result = runner.invoke(app, ["eval", "seq2seq", "--model", str(unlifted), "--corpus",
                                  str(DATASETS / "pick-place-commands"), "--domain", "pick-place"], env=env)
     assert result.exit_code == 2 and "not lifted" in result.output
+
+
+def test_the_wrapper_lifts_any_architecture_and_its_file_says_which(tagger, tmp_path):
+    commands, formulas = colour_pairs(1)
+    lifted = LiftedTranslator.fit(commands, formulas, tagger, lambda c, f: LtlTranslator.fit(
+        c, f, attention="copy", encoder="minilm-ft", decoder="transformer", hidden_size=32,
+        training=TrainingConfig(epochs=1, batch_size=8)))
+    payload = lifted.to_payload()
+    assert payload["architecture"] == "pretrained" and LIFTED in payload
+    loaded = load_any_translator(save_translator(lifted, tmp_path / "pretrained-lifted.pt"))
+    assert isinstance(loaded, LiftedTranslator)
+    assert loaded.translate_scored(commands[:3]) == lifted.translate_scored(commands[:3])
