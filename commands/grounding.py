@@ -30,7 +30,7 @@ from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from ..datasets import RSS2017_CORPUS
 from ..provenance import write_json
 from . import Apps
-from .lifted import READING_DOMAIN
+from .lifted import READING_DOMAIN, read_in_domain
 from .options import (Sweep, backend_errors, corpus_option, epochs_option, glove_option, grounder_option, json_option,
                       model_option, out_file_option, plot_option, runs_option, seed_option, set_torch_threads,
                       threads_option, with_sweep)
@@ -201,7 +201,10 @@ def ground(
     expected = _corpus(corpus)[2].labels if corpus is not None else None
     chosen = cli_grounder(grounder, model, threshold, expected)
     if domain is not None:
-        chosen = reading_in(chosen, domain)
+        from dataclasses import replace
+
+        chosen = replace(chosen, translator=read_in_domain(getattr(chosen, "translator", None), domain,
+                                                           model or f"the {chosen.kind} grounder"))
     set_torch_threads(1)
     if chosen.kind == PARSER:
         from .parser import ground_with_parser
@@ -236,22 +239,6 @@ def ground(
         console.print(f"{verdict} in {episode.steps} steps")
         if not episode.success:
             raise typer.Exit(1)
-
-
-def reading_in(grounder, domain: str):
-    """``ground --domain``: a lifted seq2seq grounder filling in ``domain``'s propositions (exit 2 for any other)."""
-    from dataclasses import replace
-
-    from ..grounding.seq2seq.lifted import LiftedTranslator
-
-    translator = getattr(grounder, "translator", None)
-    if not isinstance(translator, LiftedTranslator):
-        raise typer.BadParameter("only a lifted seq2seq model (train seq2seq --lifted) fills in another domain",
-                                 param_hint="'--domain'")
-    try:
-        return replace(grounder, translator=translator.reading(domain))
-    except ValueError as err:
-        raise typer.BadParameter(str(err), param_hint="'--domain'") from None
 
 
 def print_grounding(grounding) -> None:

@@ -101,3 +101,16 @@ def print_shapes(rows: Sequence[dict]) -> None:
     for row in rows:
         table.add_row(escape(row["shape"]), str(row["commands"]), f"{100 * row['accuracy']:.1f}%")
     console.print(table)
+
+
+def read_in_domain(translator, domain: str, path: Path | str):
+    """``--domain``: a lifted translator filling in ``domain``'s propositions (a usage error for any other)."""
+    from ..grounding.seq2seq.lifted import LiftedTranslator
+
+    if not isinstance(translator, LiftedTranslator):
+        raise typer.BadParameter(f"{path} is not lifted (train seq2seq --lifted): its propositions are fixed",
+                                 param_hint="'--domain'")
+    try:
+        return translator.reading(domain)
+    except ValueError as err:
+        raise typer.BadParameter(str(err), param_hint="'--domain'") from None

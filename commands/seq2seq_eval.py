@@ -25,7 +25,8 @@ from ..provenance import write_json
 from . import Apps
 from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
                       runs_option, seed_option, set_torch_threads, with_sweep)
-from .lifted import LIFTED_OPTION, READING_DOMAIN, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger, print_shapes
+from .lifted import (LIFTED_OPTION, READING_DOMAIN, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger, print_shapes,
+                     read_in_domain)
 from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
                       PATIENCE, PROPOSITIONS, THREADS, LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION,
                       _check_attention, _load_corpus, _training, architecture, stopping_text)
@@ -240,12 +241,7 @@ def _eval_model(path: Path, corpus: Path, commands, formulas, decoding: str, jso
     except ModelFileError as err:
         _fail(str(err), code=2)
     if domain is not None:
-        if not isinstance(translator, LiftedTranslator):
-            raise typer.BadParameter(f"{path} is not lifted: its propositions are fixed", param_hint="'--domain'")
-        try:
-            translator = translator.reading(domain)
-        except ValueError as err:
-            raise typer.BadParameter(str(err), param_hint="'--domain'") from None
+        translator = read_in_domain(translator, domain, path)
     set_torch_threads(1)
     unknown = sorted({t for f in formulas for t in f.split()} - set(translator.propositions) - set(OPERATOR_ARITY))
     if unknown:
