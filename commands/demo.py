@@ -19,22 +19,6 @@ if TYPE_CHECKING:
 
 ROBOT_HELP = ("Swap the scenario's robot (turtlebot, baxter, movo); a robot that does not fit the world is refused. "
               "Without --scenario, the robot's own scenario (baxter: baxter-table, movo: corridor-unseen-1).")
-def default_symbol_model(robot: str) -> Path:
-    """``robot``'s default symbol model file, recorded and trained once (a progress line) and cached."""
-    from ..symbols.default_model import default_model_path, ensure_default_symbol_model
-    from .symbols import TRAINING_WORLDS, corridor_scenarios, record_set, robot_or_exit
-
-    profile = robot_or_exit(robot)
-    if not default_model_path(robot).exists():
-        console.print(f"training the {robot}'s default symbol model once ({profile.default_demonstrations} recorded "
-                      "demonstrations; under a minute) ...")
-    scenarios = corridor_scenarios(TRAINING_WORLDS, robot)
-    with console.status("training") as status:
-        return ensure_default_symbol_model(
-            profile, lambda folder, count: record_set(scenarios, 0, folder, 0, count=count, robot=robot),
-            status.update)
-
-
 def robot_module_or_exit(name: str):
     """The robot module called ``name``; an unknown one exits 2 naming the known robots."""
     from ..robots import robot_module
@@ -191,6 +175,8 @@ def demo(
     if scenario.world_data.kind == "corridor" and not (goal or ltl):
         command = command or ([defaults.command] if defaults.command else [])
         if command and model is None and grounder in (None, "symbols"):
+            from .symbols import default_symbol_model
+
             grounder, model = "symbols", default_symbol_model(scenario.robot)
     specs = task_specs(scenario, goal, ltl, gltl, command, grounder, model)
     if seed is not None and scenario.world_data.kind == "corridor":

@@ -92,6 +92,24 @@ def record_set(scenarios, per_behaviour: int, out: Path, seed: int, count: Optio
     return total
 
 
+def default_symbol_model(robot: str, encoder: Optional[str] = None) -> Path:
+    """``robot``'s default symbol model file (its translator on ``encoder``, by default the default models'),
+    recorded and trained once (a progress line) and cached."""
+    from ..symbols.default_model import DEFAULT_ENCODER, default_model_path, ensure_default_symbol_model
+
+    profile = robot_or_exit(robot)
+    encoder = encoder or DEFAULT_ENCODER
+    if not default_model_path(robot, encoder).exists():
+        took = "under a minute" if encoder != "minilm-ft" else "about two minutes"
+        console.print(f"training the {robot}'s default symbol model ({encoder} encoder) once "
+                      f"({profile.default_demonstrations} recorded demonstrations; {took}) ...")
+    scenarios = corridor_scenarios(TRAINING_WORLDS, robot)
+    with console.status("training") as status:
+        return ensure_default_symbol_model(
+            profile, lambda folder, count: record_set(scenarios, 0, folder, 0, count=count, robot=robot),
+            status.update, encoder=encoder)
+
+
 def load_demos_or_exit(folder: Path, profile=None):
     """The demonstrations in ``folder``; with a robot ``profile``, also refused (exit 2) unless they are its
     scanner's width and rate and its demonstrator's twist rate (another robot's demonstrations train nonsense)."""
@@ -169,6 +187,21 @@ def record_demos(
         console.print(f"wrote test-phrasing commands to {commands_out}")
 
 
+ENCODER_OPTION = typer.Option("gru", "--encoder", metavar="KIND",
+                              help="The translator's encoder: gru (published: learned word embeddings), minilm (the "
+                                   "GRU on frozen all-MiniLM-L6-v2 word vectors) or minilm-ft (MiniLM over word "
+                                   "pieces, fine-tuned with the translator).")
+
+
+def encoder_or_exit(name: str) -> str:
+    """``name`` if it is one of the symbol translator's encoders; otherwise exit 2 naming them."""
+    from ..symbols.translator import ENCODERS
+
+    if name not in ENCODERS:
+        fail(f"--encoder: no translator encoder {name!r} (known: {', '.join(ENCODERS)})", 2)
+    return name
+
+
 def symbol_robots() -> dict:
     """The symbol pipeline's description (:mod:`groundplan.symbols.robots`) of every robot that learns symbols,
     read from its robot module's profile."""
@@ -237,8 +270,9 @@ def train_symbols(
                                         help="DBSCAN eps on the end scans' features (turtlebot: 4, metres, 270-D; movo: 200, cm, forward 90 degrees; published 88)."),
     min_skill_s: Optional[float] = typer.Option(None, "--min-skill-s", min=0.0, metavar="S",
                                                 help="Minimum skill length (turtlebot 1.0, movo 0.5)."),
-    epochs: int = epochs_option(40, help="Translator training epochs."),
-    glove: Optional[Path] = glove_option(help="Frozen GloVe vectors for the translator."),
+    encoder: str = ENCODER_OPTION,
+    epochs: Optional[int] = epochs_option(None, help="Translator training epochs (gru, minilm: 40; minilm-ft: 20)."),
+    glove: Optional[Path] = glove_option(help="Frozen GloVe vectors for the translator (the gru encoder)."),
     seed: int = seed_option(0),
     json_path: Optional[Path] = json_option(help="Write the report as JSON."),
 ) -> None:
@@ -252,6 +286,9 @@ def train_symbols(
     if kernel not in ("rbf", "sigmoid"):
         fail(f"--kernel must be rbf or sigmoid, not {kernel!r}", 2)
     profile = robot_or_exit(robot)
+    encoder = encoder_or_exit(encoder)
+    if glove is not None and encoder != "gru":
+        fail(f"--glove gives the gru encoder its word vectors; it cannot go with --encoder {encoder}", 2)
     torch.set_num_threads(1)
     loaded = load_demos_or_exit(demos, profile)
     longest = max(float(d.t_actions[-1] - d.t_actions[0]) for d in loaded)
@@ -264,7 +301,8 @@ def train_symbols(
         if not glove.is_file():
             fail(f"--glove {glove}: no such file", 2)
         embeddings = glove_embeddings(glove, seed)  # read when the translator's vocabulary is known
-    config = profile.pipeline_config(seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs)
+    config = profile.pipeline_config(seed, kernel=kernel, eps=eps, min_skill_s=min_skill_s, epochs=epochs,
+                                     encoder=encoder)
     with console.status("training") as status:
         try:
             model, report = train_symbol_model(loaded, config, profile.scanner, embeddings=embeddings,
@@ -299,14 +337,16 @@ def describe_training(demos, model, report, published_symbols: Optional[int] = 4
                       f"{record.second_in_first:.0%} inliers -> {'merged' if record.merged else 'kept apart'}")
     f1, ari = report_f1(demos, report), report.adjusted_rand()
     console.print(f"segmentation boundary F1 (within 3 steps) {f1:.3f}; symbols {report.symbol_count} "
-                  f"(published: {published_symbols}); ARI against the true end places {ari:.3f}; "
+                  f"(published: {published_symbols}); ARI against the true end places {ari:.3f}; translator "
+                  f"encoder {model.translator.encoder}; "
                   + ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds.items()))
     for behaviour, sequence in sorted(model.references.items()):
         console.print(f"  {behaviour}: {' -> '.join(sequence)}")
     return {"demonstrations": len(demos), "segmentation_f1": f1, "adjusted_rand_index": ari,
             "symbol_count": report.symbol_count, "skills": len(model.skills), "seconds": report.seconds,
             "references": {b: list(s) for b, s in model.references.items()},
-            "merges": [vars(m) for m in report.merges], "eps": model.config.eps, "kernel": model.config.kernel}
+            "merges": [vars(m) for m in report.merges], "eps": model.config.eps, "kernel": model.config.kernel,
+            "encoder": model.translator.encoder}
 
 
 def register(apps: Apps) -> None:

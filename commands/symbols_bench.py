@@ -1,4 +1,4 @@
-"""``groundplan eval symbols`` (commands on unseen maps) and ``bench symbols`` (the symbol pipeline end to end).
+"""``groundplan bench symbols``: the symbol pipeline end to end (``eval symbols`` is :mod:`.symbols_eval`).
 
 Records the published-size set (26 demonstrations) and a larger one (150),
 trains a model on each, and reports segmentation F1 (and the ``ruptures``
@@ -24,64 +24,12 @@ from rich.table import Table
 from ..console import console, fail
 from ..provenance import write_json
 from . import Apps
-from .options import (Sweep, folds_option, json_option, model_option, out_dir_option, robot_option, runs_option,
-                      seed_option, with_sweep)
+from .options import (Sweep, folds_option, json_option, out_dir_option, robot_option, runs_option, seed_option,
+                      with_sweep)
 from .symbol_maps import MapsInterrupted, evaluate_on_maps
-from .symbols import (TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
-                      progress_bar, record_set, robot_or_exit, start_of, symbol_robots, write_commands, read_commands)
-
-
-@with_sweep(help="Drake runs at once (processes, or Ray tasks).")
-def eval_symbols(
-    model_path: Path = model_option(..., help="A symbols model file (train symbols)."),
-    commands: Path = typer.Option(..., "--commands", metavar="FILE", help="Lines command<TAB>behaviour."),
-    worlds: str = typer.Option(UNSEEN_WORLDS, "--worlds", metavar="W1,W2,W3", help="Corridor scenarios to run in."),
-    robot: str = robot_option("turtlebot", help="The robot the model was trained on (turtlebot, movo)."),
-    drake: Optional[int] = typer.Option(None, "--drake", min=0, metavar="N",
-                                        help="Run only the first N (world, command) pairs in the Drake station (default all; 0: map only)."),
-    seed: int = seed_option(0),
-    sweep: Sweep = Sweep(),
-    json_path: Optional[Path] = json_option(),
-) -> None:
-    """Each command in each world from its start; success when the behaviour's ground truth holds at the end.
-
-    Every run is planned on the map (symbol regions by the ray caster) and,
-    for the first --drake pairs (all by default), executed by the real Drake
-    station: the robot (the Turtlebot with its LIDAR and overhead camera, or
-    the Movo localising itself by ICP on its LIDAR), the symbol planner and
-    OMPL + ruckig navigation. Exit 1 if no run succeeds; Ctrl-C writes the runs that finished to --json,
-    marked interrupted (exit 1).
-    """
-    import torch
-
-    from ..grounding.model_file import ModelFileError
-    from ..symbols.model import load_symbol_model
-
-    torch.set_num_threads(1)
-    try:
-        model = load_symbol_model(model_path)
-    except ModelFileError as err:
-        fail(str(err), 2)
-    profile = robot_or_exit(robot)
-    if model.scanner != profile.scanner:
-
-        own = [name for name, r in symbol_robots().items() if r.scanner == model.scanner]
-        fail(f"{model_path}: its symbols were learned from another robot's scans than the {robot}'s"
-             + (f" (the {own[0]}'s: --robot {own[0]})" if own else ""), 2)
-    pairs = read_commands(commands)
-    scenarios = corridor_scenarios(worlds, robot)
-    try:
-        result = evaluate_on_maps(model, pairs, scenarios, drake, seed, robot, sweep)
-    except MapsInterrupted as stop:
-        result = stop.result
-    result.update(sweep.envelope(result.get("interrupted", False)))
-    if json_path is not None:
-        write_json(json_path, result, {"seed": seed})
-        console.print(f"wrote {json_path}")
-    if result["interrupted"]:
-        console.print(f"[yellow]interrupted[/yellow]: {result['drake_runs']} Drake runs finished")
-    if result["interrupted"] or result["success_rate"] == 0:
-        raise typer.Exit(1)
+from .symbols import (ENCODER_OPTION, TRAINING_WORLDS, UNSEEN_WORLDS, corridor_scenarios, describe_training,
+                      encoder_or_exit, progress_bar, record_set, robot_or_exit, start_of, write_commands,
+                      read_commands)
 
 
 def region_share(model, scenarios) -> float:
@@ -95,7 +43,7 @@ def region_share(model, scenarios) -> float:
     return float(np.mean(shares))
 
 
-def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
+def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile, encoder: str = "gru") -> dict:
     """The published sigmoid kernel against the RBF default on the same demonstrations: how much of each unseen
     map the symbols cover, and success planned on the map."""
     from ..symbols.demos import load_demos
@@ -104,7 +52,7 @@ def compare_kernels(folder: Path, pairs, scenarios, seed: int, profile) -> dict:
     demos = load_demos(folder)
     out = {}
     for kernel in ("rbf", "sigmoid"):
-        config = profile.pipeline_config(seed, kernel=kernel)
+        config = profile.pipeline_config(seed, kernel=kernel, encoder=encoder)
         with console.status(f"training with the {kernel} kernel"):
             model, _ = train_symbol_model(demos, config, profile.scanner)
         console.rule(f"one-class SVM kernel {kernel}")
@@ -132,6 +80,7 @@ def bench_symbols(
                                         help="Drake station runs for the largest set (default all 90; 0: map only)."),
     rate_seconds: float = typer.Option(60.0, "--rate-seconds", min=0.0, metavar="S",
                                        help="Sim seconds of the paced rate test (movo; 0: skip)."),
+    encoder: str = ENCODER_OPTION,
     seed: int = seed_option(0),
     sweep: Sweep = Sweep(),
     json_path: Optional[Path] = json_option(),
@@ -142,6 +91,9 @@ def bench_symbols(
     default), its Drake runs localised by ICP (localisation_error_m_median),
     and a paced rate test of its diagram (twist 45 Hz, LIDAR 15 Hz;
     --rate-seconds, jitter and rate_test.deadline_misses in the JSON).
+    --encoder minilm-ft (or minilm) gives every translator it trains, the
+    cross-validation folds' too, that encoder (minilm-ft: about a minute per
+    fold on 150 demonstrations).
     The Drake runs go --workers at a time (--backend, --address); Ctrl-C
     writes the sets that finished (and the Drake runs so far) to --json,
     marked interrupted (exit 1).
@@ -159,6 +111,7 @@ def bench_symbols(
     from ..symbols.segmentation import ruptures_f1
 
     profile = robot_or_exit(robot)
+    encoder = encoder_or_exit(encoder)
     default_sizes = ",".join(str(n) for n in sorted({profile.demonstrations, profile.default_demonstrations}))
     try:
         counts = [int(n) for n in (default_sizes if sizes is None else sizes).split(",")]
@@ -172,6 +125,7 @@ def bench_symbols(
         out = out / robot
     commands_file = write_commands(out / "commands.tsv", 6, seed, profile.behaviours)
     pairs = read_commands(commands_file)
+    config = profile.pipeline_config(seed, encoder=encoder)
     results = {}
     try:
         for n in counts:
@@ -184,8 +138,7 @@ def bench_symbols(
             t0 = time.perf_counter()
             with console.status(f"training on {n} demonstrations") as status:
                 try:
-                    model, report = train_symbol_model(demos, profile.pipeline_config(seed), profile.scanner,
-                                                       on_stage=status.update)
+                    model, report = train_symbol_model(demos, config, profile.scanner, on_stage=status.update)
                 except NoSymbolsLearned as err:
                     fail(f"{n} demonstrations: {err}", 1)
             train_s = time.perf_counter() - t0
@@ -198,7 +151,7 @@ def bench_symbols(
             t0 = time.perf_counter()
             with progress_bar(f"translation {runs} x {folds}-fold", runs * folds) as advance:
                 cv = cross_validate_translation([d.instruction for d in demos], report.sequences, folds, runs,
-                                                seed=seed, on_fold=advance)
+                                                config.training, seed, advance, encoder)
             entry.update({"cross_validation_accuracy": cv.mean, "cross_validation_std": cv.std,
                           "cross_validation_s": time.perf_counter() - t0})
             console.print(f"translation {runs} x {folds}-fold: {cv.mean:.1%} +- {cv.std:.1%} (published "
@@ -218,10 +171,10 @@ def bench_symbols(
         console.print(f"[yellow]interrupted[/yellow] in the set of {n} demonstrations; {len(results)} of "
                       f"{len(counts)} sets kept")
         if json_path is not None:
-            write_json(json_path, {"robot": robot, "sizes": results, **sweep.envelope(True)}, {"seed": seed})
+            write_json(json_path, {"robot": robot, "encoder": encoder, "sizes": results, **sweep.envelope(True)}, {"seed": seed})
             console.print(f"wrote {json_path}")
         raise typer.Exit(1) from None
-    kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed, profile)
+    kernels = compare_kernels(out / f"demos{max(counts)}", pairs, unseen, seed, profile, encoder)
     table = Table("demos", "F1", "ARI", "symbols", "CV acc", "unseen-phrasing acc", "map success", "Drake success",
                   "pipeline (s)", box=box.SIMPLE_HEAD, title="bench symbols")
     for n, e in results.items():
@@ -232,7 +185,7 @@ def bench_symbols(
                       f"{u['drake_success_rate']:.1%}" if "drake_success_rate" in u else "-", f"{e['pipeline_s']:.0f}")
     console.print(table)
     console.print(f"plots in {out}/ (segments*.png, regions*_corridor-unseen-*.png)")
-    payload = {"robot": robot, "sizes": results, "kernels": kernels, **sweep.envelope(False)}
+    payload = {"robot": robot, "encoder": encoder, "sizes": results, "kernels": kernels, **sweep.envelope(False)}
     if rate_seconds > 0:
         payload["rate_test"] = symbol_rate_test(unseen[0], model, pairs, rate_seconds, seed)
     if json_path is not None:
@@ -288,10 +241,6 @@ def symbol_rate_test(scenario, model, pairs, seconds: float, seed: int) -> dict:
 
 
 def register(apps: Apps) -> None:
-    apps.evaluate.command("symbols", epilog=(
-        "[bold]Examples[/bold]\n\n"
-        "  [cyan]groundplan eval symbols --model out/symbols/model150.pt --commands out/symbols/commands.tsv "
-        "--worlds corridor-unseen-1,corridor-unseen-2,corridor-unseen-3 --json out/symbols/eval.json[/cyan]"))(eval_symbols)
     apps.bench.command("symbols", epilog=(
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan bench symbols --json out/symbols/bench.json[/cyan]\n\n"

@@ -41,8 +41,10 @@ class CrossValidation:
 
 def cross_validate_translation(instructions: Sequence[str], sequences: Sequence[tuple[str, ...]], folds: int = 5,
                                runs: int = 5, training: TrainingConfig = TrainingConfig(epochs=40, batch_size=16),
-                               seed: int = 0, on_fold: Callable[[], None] | None = None) -> CrossValidation:
-    """Per run, the exact-match accuracy over all held-out folds (folds from ``seed + run``)."""
+                               seed: int = 0, on_fold: Callable[[], None] | None = None,
+                               encoder: str = "gru") -> CrossValidation:
+    """Per run, the exact-match accuracy over all held-out folds (folds from ``seed + run``) of the translator on
+    ``encoder``."""
     usable = [i for i, s in enumerate(sequences) if s]
     accuracies = []
     for run in range(runs):
@@ -52,7 +54,8 @@ def cross_validate_translation(instructions: Sequence[str], sequences: Sequence[
         for k, test in enumerate(parts):
             train = np.concatenate([p for j, p in enumerate(parts) if j != k])
             translator = SymbolTranslator.fit([instructions[i] for i in train], [sequences[i] for i in train],
-                                              TrainingConfig(**{**training.to_dict(), "seed": seed + run}))
+                                              TrainingConfig(**{**training.to_dict(), "seed": seed + run}),
+                                              encoder=encoder)
             predicted = translator.translate([instructions[i] for i in test])
             correct += sum(p == sequences[i] for p, i in zip(predicted, test))
             if on_fold is not None:

@@ -79,13 +79,15 @@ class SymbolModel:
     def to_payload(self, demos: str = "") -> dict:
         arrays = lambda a: torch.from_numpy(np.ascontiguousarray(a, dtype=np.float64))  # noqa: E731
         translator = self.translator.to_payload()
+        reader = f"{self.translator.encoder}-{self.translator.model.config.attention}"
         return {
             "format": FORMAT, "format_version": FORMAT_VERSION, "kind": KIND,
-            "architecture": f"sticky-hdp-ar-hmm+dbscan+ocsvm-{self.config.kernel}+gru-{self.translator.model.config.attention}",
+            "architecture": f"sticky-hdp-ar-hmm+dbscan+ocsvm-{self.config.kernel}+{reader}",
             "corpus": demos, "vocabulary": translator["vocabulary"], "labels": translator["labels"],
             "hyperparameters": {"symbols": asdict(self.config), "scanner": asdict(self.scanner),
                                 "model": translator["model"], "training": translator["training"],
-                                "max_target_length": translator["max_target_length"]},
+                                "max_target_length": translator["max_target_length"],
+                                "encoder": translator["encoder"]},
             "weights": translator["weights"],
             "references": {b: list(seq) for b, seq in self.references.items()},
             "skills": [{"id": s.id, "count": s.count, "mean_action": list(s.mean_action),
@@ -108,7 +110,8 @@ class SymbolModel:
                               float(s["intercept"]), s["members"].numpy()) for s in payload["symbols"]]
             translator = SymbolTranslator.from_payload({
                 "vocabulary": payload["vocabulary"], "labels": payload["labels"], "model": hp["model"],
-                "training": hp["training"], "max_target_length": hp["max_target_length"], "weights": payload["weights"]})
+                "training": hp["training"], "max_target_length": hp["max_target_length"],
+                "encoder": hp.get("encoder", "gru"), "weights": payload["weights"]})
             references = {str(b): tuple(str(x) for x in seq) for b, seq in payload.get("references", {}).items()}
             return cls(skills, symbols, SymbolConfig(**hp["symbols"]), ScanModel(**hp["scanner"]), translator, references)
         except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as err:

@@ -8,7 +8,8 @@ demonstrations have them, are used only for the scores in the report):
    overlapping ones (:mod:`.classifiers`);
 3. a demonstration's symbol sequence is the symbols its segments end in, in
    order (segments ending in no symbol, DBSCAN noise, are skipped);
-4. train the translator on (instruction, symbol sequence) (:mod:`.translator`).
+4. train the translator on (instruction, symbol sequence) (:mod:`.translator`, with the encoder the
+   configuration names).
 """
 
 from __future__ import annotations
@@ -42,6 +43,8 @@ class PipelineConfig:
     training: TrainingConfig = TrainingConfig(epochs=40, batch_size=16)
     min_skill_s: float = 1.0
     attention: str = "bahdanau"
+    encoder: str = "gru"
+    """The translator's encoder (:data:`.translator.ENCODERS`)."""
 
 
 @dataclass
@@ -122,7 +125,7 @@ def train_symbol_model(demos: Sequence[Demonstration], config: PipelineConfig = 
         raise NoSymbolsLearned("no demonstration ends in a learned symbol: too few demonstrations per place "
                          f"(DBSCAN needs {config.symbols.min_samples} alike ends)")
     translator = SymbolTranslator.fit([demos[i].instruction for i in usable], [sequences[i] for i in usable],
-                                      config.training, config.attention, embeddings)
+                                      config.training, config.attention, embeddings, config.encoder)
     seconds["translator"] = time.perf_counter() - t0
     model = SymbolModel(segmentation.skills, symbols, config.symbols, scanner, translator,
                         reference_sequences(demos, sequences))

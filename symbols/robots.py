@@ -22,6 +22,7 @@ from .classifiers import SymbolConfig
 from .hmm import StickyHmmConfig
 from .pipeline import PipelineConfig
 from .recorder import ExpertConfig
+from .translator import EPOCHS
 
 
 @dataclass(frozen=True)
@@ -40,12 +41,15 @@ class DemoRobot:
     published: Mapping[str, Any]
 
     def pipeline_config(self, seed: int = 0, kernel: str = "rbf", eps: float | None = None,
-                        min_skill_s: float | None = None, epochs: int = 40) -> PipelineConfig:
-        """The pipeline's configuration for this robot, seeded, with any of its defaults overridden."""
+                        min_skill_s: float | None = None, epochs: int | None = None,
+                        encoder: str = "gru") -> PipelineConfig:
+        """The pipeline's configuration for this robot, seeded, with any of its defaults overridden (``epochs``:
+        the translator's, by default its ``encoder``'s :data:`.translator.EPOCHS`)."""
         symbols = dataclasses.replace(self.symbols, kernel=kernel, **({} if eps is None else {"eps": eps}))
         return PipelineConfig(hmm=StickyHmmConfig(seed=seed), symbols=symbols,
-                              training=TrainingConfig(epochs=epochs, batch_size=16, seed=seed),
-                              min_skill_s=self.min_skill_s if min_skill_s is None else min_skill_s)
+                              training=TrainingConfig(epochs=EPOCHS[encoder] if epochs is None else epochs,
+                                                      batch_size=16, seed=seed),
+                              min_skill_s=self.min_skill_s if min_skill_s is None else min_skill_s, encoder=encoder)
 
 
 def demo_robot(name: str, profile) -> DemoRobot:

@@ -12,6 +12,7 @@ transformer sees the command in order (no reversal: it attends both ways).
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Mapping
 
 import torch
@@ -81,3 +82,9 @@ class WordPieces:
                       for word in encoded.word_ids()]
             rows.append((encoded["input_ids"], copies))
         return rows
+
+
+@lru_cache(maxsize=None)
+def word_pieces() -> WordPieces:
+    """The shared :class:`WordPieces`, loaded once a process (reading the tokenizer costs more than a translation)."""
+    return WordPieces()

@@ -153,9 +153,6 @@ class LtlTranslator:
             raise ModelFileError(f"{path}: inconsistent {KIND} model file ({type(error).__name__}: {error})") from None
 
 
-_WORD_PIECES: dict[str, object] = {}
-
-
 def architecture_name(config: ModelConfig) -> str:
     """The model file's ``architecture``: ``gru-<attention>`` (any encoder) or ``pretrained`` (MiniLM under
     the copy decoder)."""
@@ -167,11 +164,9 @@ def _source_ids(config: ModelConfig, commands: Sequence[str], vocabulary: Vocabu
     """What the encoder reads (:meth:`LtlTranslator.source_ids`); for the copy decoder each command's ids come
     with the target id each word copies to: a proposition of the formulas whose name is that word."""
     if config.encoder == "minilm-ft":
-        from .transformer_encoder import WordPieces
+        from .transformer_encoder import word_pieces
 
-        if "tokenizer" not in _WORD_PIECES:  # loaded once a process: reading it costs more than a translation
-            _WORD_PIECES["tokenizer"] = WordPieces()
-        pieces = _WORD_PIECES["tokenizer"]
+        pieces = word_pieces()
         if config.decoder == "transformer":
             copyable = {p.lower(): targets.index(p) for p in reversed(PrefixGrammar(targets, declared).propositions)}
             return pieces.encode_with_copies(list(commands), copyable)

@@ -29,3 +29,17 @@ def tiny_model(tiny_demos):
     config = PipelineConfig(hmm=StickyHmmConfig(sweeps=40), training=TrainingConfig(epochs=40, batch_size=8))
     model, report = train_symbol_model(demos, config)
     return demos, model, report
+
+
+@pytest.fixture(scope="session")
+def tiny_minilm_model(tiny_demos, tiny_model):
+    """``tiny_model`` with its translator trained again on the fine-tuned MiniLM encoder (10 epochs)."""
+    import dataclasses
+
+    from groundplan.symbols.translator import SymbolTranslator
+
+    demos, model, report = tiny_model
+    usable = [i for i, s in enumerate(report.sequences) if s]
+    translator = SymbolTranslator.fit([demos[i].instruction for i in usable], [report.sequences[i] for i in usable],
+                                      TrainingConfig(epochs=10, batch_size=8), encoder="minilm-ft")
+    return dataclasses.replace(model, translator=translator), [(demos[i].instruction, report.sequences[i]) for i in usable]

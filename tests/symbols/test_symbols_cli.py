@@ -56,5 +56,6 @@ def test_ground_and_map_eval(tiny_model, tmp_path):
                     "--drake", 0, "--json", out)
     assert result.exit_code == 0, result.output
     data = json.loads(out.read_text())
-    assert set(data) >= {"success_rate", "translation_accuracy", "per_world", "per_behaviour", "provenance"}
-    assert data["per_world"].keys() == {"corridor-unseen-2"}
+    assert set(data) >= {"models", "misses", "provenance"} and len(data["models"]) == 1
+    assert set(data["models"][0]) >= {"success_rate", "translation_accuracy", "per_world", "per_behaviour", "encoder"}
+    assert data["models"][0]["per_world"].keys() == {"corridor-unseen-2"}
