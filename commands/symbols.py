@@ -100,7 +100,7 @@ def default_symbol_model(robot: str, encoder: Optional[str] = None) -> Path:
     profile = robot_or_exit(robot)
     encoder = encoder or DEFAULT_ENCODER
     if not default_model_path(robot, encoder).exists():
-        took = "under a minute" if encoder != "minilm-ft" else "about two minutes"
+        took = "under a minute" if encoder != "minilm-ft" else "under two minutes"
         console.print(f"training the {robot}'s default symbol model ({encoder} encoder) once "
                       f"({profile.default_demonstrations} recorded demonstrations; {took}) ...")
     scenarios = corridor_scenarios(TRAINING_WORLDS, robot)

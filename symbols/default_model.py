@@ -23,7 +23,7 @@ from ..cache import cache_root
 if TYPE_CHECKING:
     from .robots import DemoRobot
 
-RECIPE_VERSION = 1
+RECIPE_VERSION = 2
 """Bump when the recording or training below changes, so a cached default is rebuilt."""
 DEFAULT_ENCODER = "minilm-ft"
 """The default models' translator encoder (:data:`.translator.ENCODERS`)."""

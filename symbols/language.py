@@ -5,9 +5,13 @@ The published instructions came from one person (dissertation 7.4); these
 are generated: templates per behaviour, synonyms (corridor / hallway / hall,
 intersection / junction / crossing), word order, filler ("please", "okay
 robot"), references to corridor features ("where the corridors cross",
-"until the dead end") and typos. The Movo's in-place turns are phrased like the Turtlebot's turns on the spot. Every distinct phrasing (before typos) is
-put in the train or the test half by a seeded shuffle per behaviour, so a
-translator trained on train phrasings is measured on phrasings it never saw.
+"until the dead end") and typos; turns on the spot said as a rotation
+("clockwise", "anticlockwise"), and turns at a junction said without
+naming it ("go straight and then turn left", "take the first left"). The
+Movo's in-place turns are phrased like the Turtlebot's turns on the spot.
+Every distinct phrasing (before typos) is put in the train or the test half
+by a seeded shuffle per behaviour, so a translator trained on train
+phrasings is measured on phrasings it never saw.
 """
 
 from __future__ import annotations
@@ -27,9 +31,11 @@ _AHEAD = ("straight", "forward", "ahead")
 
 _VERB = ("turn", "rotate", "swing", "pivot", "spin")
 _HERE = ("", " here", " on the spot", " in place", " where you are")
+_ROTATION = {"right": ("clockwise",), "left": ("counterclockwise", "anticlockwise")}
+_NEXT = ("next", "first", "coming")
 _TURN = ("{verb} {side}{here}", "{verb} to the {side}{here}", "{verb} to your {side}{here}",
          "{verb} towards your {side} side{here}", "make a {side} turn{here}", "do a {side} turn{here}",
-         "face {side}{here}", "just {verb} {side}{here}")
+         "face {side}{here}", "just {verb} {side}{here}", "{verb} {rotation}{here}")
 _END = ("{go} {ahead} to the end of the {hall}", "{go} to the end of the {hall}", "{go} {ahead} until the dead end",
         "{go} all the way down the {hall}", "follow the {hall} to its end", "{go} {ahead} until you reach the wall",
         "keep going {ahead} to the end of the {hall}", "{go} down the {hall} until it ends",
@@ -40,7 +46,9 @@ _AT = ("{go} {ahead} and turn {side} at the {junction}", "{go} to the {junction}
        "turn {side} at the next {junction}", "{go} {ahead} then turn {side} where the {hall}s cross",
        "take the {side} at the {junction}", "{go} {ahead} to the {junction} then go {side}",
        "{go} up the {hall} and take a {side} at the {junction}", "when you reach the {junction} turn {side}",
-       "{go} {ahead} and take the {side} branch of the {junction}", "follow the {hall} and turn {side} at the {junction}")
+       "{go} {ahead} and take the {side} branch of the {junction}", "follow the {hall} and turn {side} at the {junction}",
+       "{go} {ahead} and then turn {side}", "{go} {ahead}, then make a {side}", "take the {next} {side}",
+       "{go} {ahead} and take the {next} {side}")
 _TO = ("{go} {ahead} to the {junction}", "{go} to the {junction}", "{go} {ahead} until the {junction}",
        "stop at the {junction}", "{go} down the {hall} to the {junction}", "{go} {ahead} and stop at the {junction}",
        "{go} up to the next {junction}", "{go} {ahead} until you reach the {junction}", "{go} as far as the {junction}",
@@ -54,8 +62,9 @@ TEMPLATES = {"turn_right": (_TURN, "right"), "turn_left": (_TURN, "left"), "corr
 
 
 def _fill(template: str, side: str) -> list[str]:
-    """Every rendering of ``template`` over the synonym slots it uses."""
-    slots = {"hall": _HALL, "junction": _JUNCTION, "go": _GO, "ahead": _AHEAD, "verb": _VERB, "here": _HERE}
+    """Every rendering of ``template`` over the synonym slots it uses (a rotation only for a side that has one)."""
+    slots = {"hall": _HALL, "junction": _JUNCTION, "go": _GO, "ahead": _AHEAD, "verb": _VERB, "here": _HERE,
+             "rotation": _ROTATION.get(side, ()), "next": _NEXT}
     used = [name for name in slots if "{" + name + "}" in template]
     out = []
     for values in itertools.product(*(slots[name] for name in used)):
