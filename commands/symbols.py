@@ -1,4 +1,4 @@
-"""``groundplan record-demos``, ``train symbols``, ``eval symbols`` (dissertation ch. 7: symbols from demonstrations).
+"""``groundplan record-demos`` and ``train symbols`` (dissertation ch. 7: symbols from demonstrations).
 
 The robot learns symbols (where its skills end) from demonstrations of
 LIDAR scans and twist commands paired with instructions, learns to
@@ -6,7 +6,8 @@ translate an instruction into a sequence of them, and follows new
 instructions in corridor maps it has never seen (:mod:`groundplan.symbols`).
 ``groundplan ground --model MODEL "..."`` prints an instruction's symbols;
 ``groundplan demo --scenario corridor-unseen-1 --grounder symbols --model MODEL --command "..."``
-runs one in Meshcat; ``groundplan eval symbols`` and ``bench symbols`` live in :mod:`.symbols_bench`.
+runs one in Meshcat; ``groundplan eval symbols`` lives in :mod:`.symbols_eval`, ``bench symbols`` in
+:mod:`.symbols_bench`.
 """
 
 from __future__ import annotations
