@@ -21,8 +21,9 @@ from rich.markup import escape
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from . import Apps
 from .lifted import LIFTED_OPTION, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger
-from .options import (batch_size_option, corpus_option, epochs_option, glove_option, out_dir_option, out_file_option,
-                      patience_option, seed_option, set_torch_threads, threads_option, validation_option)
+from .options import (batch_size_option, corpus_option, epochs_option, glove_option, json_option, out_dir_option,
+                      out_file_option, patience_option, seed_option, set_torch_threads, threads_option,
+                      validation_option)
 
 ATTENTION_HELP = "Decoder attention: none, bahdanau, or agnostic (the dissertation's encoder-agnostic attention)."
 CORPUS_HELP = "Parallel corpus: a directory (X.en/X.ml or X_src.txt/X_tar.txt) or one pair's prefix; labels are prefix formulas."
@@ -38,7 +39,9 @@ def register(apps: Apps) -> None:
         "[bold]Examples[/bold]\n\n"
         "  [cyan]groundplan ltl-corpus --domain pick-place --size 1000 --out data/ltl/pick-place[/cyan]\n\n"
         "  [cyan]groundplan ltl-corpus --expand data/ltl/cleanup --colour red=R --colour blue=B "
-        "--out data/ltl/cleanup-expanded[/cyan]"))(ltl_corpus)
+        "--out data/ltl/cleanup-expanded[/cyan]\n\n"
+        "  [cyan]groundplan ltl-corpus --rates datasets/cleanup-rss2017-ltl --json out/rss2017-rates.json[/cyan]"))(
+        ltl_corpus)
 
 
 def _check_attention(attention: str) -> None:
@@ -260,10 +263,15 @@ def train_seq2seq(
 
 
 def ltl_corpus(
-    out: Path = out_dir_option(..., help="Folder for NAME.en / NAME.ml (and, for a generated corpus, "
-                                              "NAME.spans.jsonl: its referring expressions' character spans)."),
+    out: Optional[Path] = out_dir_option(None, help="Folder for NAME.en / NAME.ml (and, for a generated corpus, "
+                                                    "NAME.spans.jsonl: its referring expressions' character spans)."),
     domain: Optional[str] = typer.Option(None, "--domain", "-d", metavar="NAME",
-                                         help="Generate a synthetic corpus: cleanup-4room or pick-place."),
+                                         help="Generate a synthetic corpus: cleanup-4room, cleanup-rss2017 (the "
+                                              "RSS 2017 world, its goals at that corpus's shares) or pick-place."),
+    rates: Optional[Path] = typer.Option(None, "--rates", metavar="DIR",
+                                         help="Measure the crowd-language rates of this corpus instead (length, "
+                                              "typos, politeness, colour words...), the generator's defaults."),
+    json_path: Optional[Path] = json_option(help="With --rates: write the rates here."),
     expand: Optional[Path] = typer.Option(None, "--expand", metavar="DIR", help="Colour-expand this corpus instead."),
     derive: Optional[Path] = typer.Option(None, "--derive", metavar="DIR",
                                           help="Derive the real LTL corpus of a multi-level RSS 2017 corpus instead: "
@@ -279,10 +287,17 @@ def ltl_corpus(
     name: str = typer.Option("corpus", "--name", metavar="NAME", help="File name stem."),
 ) -> None:
     """Write a synthetic command-formula corpus, the colour-substitution expansion of any corpus, or the LTL
-    corpus derived from the real RSS 2017 commands."""
+    corpus derived from the real RSS 2017 commands; or measure a corpus's crowd-language rates."""
     from ..grounding.ltl_corpus_gen import COLOUR_PROPOSITIONS, GENERATORS, expand_colours, write_corpus
     from ..grounding.ltl_spans import write_spans
 
+    if rates is not None:
+        from .ltl_rates import print_rates
+
+        print_rates(rates, json_path)
+        return
+    if out is None:
+        raise typer.BadParameter("give --out DIR for the corpus files", param_hint="'--out'")
     if derive is not None:
         _derive_corpus(derive, out, name)
         return

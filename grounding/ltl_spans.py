@@ -25,7 +25,7 @@ SPAN_KINDS = ("room", "object", "colour")
 """``room``: a room named by its colour (value: the colour); ``object``: the chair (value ``chair``);
 ``colour``: a colour group of blocks ("the red ones", value: the colour)."""
 
-_OPEN, _VALUE, _BODY, _CLOSE = "\x01", "\x1f", "\x02", "\x03"
+_OPEN, _VALUE, _BODY, _CLOSE = "\x01", "\x04", "\x02", "\x03"  # none of them whitespace to str.split
 _MARKER = re.compile(f"({_OPEN}[^{_BODY}]*{_BODY}|{_CLOSE})")
 _ATTACHED = frozenset(",.;:!?")
 

@@ -8,19 +8,20 @@ import pytest
 from typer.testing import CliRunner
 
 from groundplan.cli import app
-from groundplan.grounding.ltl_corpus_gen import GENERATORS
+from groundplan.grounding.ltl_corpus_gen import GENERATORS, RSS2017_NAME
 from groundplan.grounding.ltl_spans import Token, render, spans_overlap, tokens_of, mark
 from groundplan.planning.domains import cleanup_4room, pick_place
 
 # Colour words a crowd uses, written here independently of the generator's pools: a span of value v must
 # hold a word within one letter edit of one of v's words, and of no other colour's.
 COLOUR_WORDS = {
-    "red": {"red", "pink", "crimson", "maroon", "scarlet", "rose", "magenta"},
+    "red": {"red", "pink", "crimson", "maroon", "scarlet", "rose", "magenta", "orange"},
     "green": {"green", "lime", "olive", "emerald", "mint"},
     "blue": {"blue", "purple", "navy", "violet", "azure", "aqua", "cyan", "indigo", "teal", "lilac", "lavender"},
-    "yellow": {"yellow", "gold", "golden", "orange", "amber", "mustard"},
+    "yellow": {"yellow", "gold", "golden", "amber", "mustard"},
 }
-OBJECT_WORDS = {"chair", "seat", "object", "block", "box", "thing", "item", "stool", "armchair", "furniture"}
+OBJECT_WORDS = {"chair", "seat", "object", "block", "box", "thing", "item", "stool", "armchair", "furniture", "toy",
+                "backpack", "bag", "dog", "puppy", "duck", "doll"}
 
 
 def _one_edit(a: str, b: str) -> bool:
@@ -38,13 +39,15 @@ def _one_edit(a: str, b: str) -> bool:
 
 
 def _names(text: str, words: set[str]) -> bool:
-    return any(_one_edit(w.strip(",.").lower(), v) for w in text.split() for v in words if len(v) > 3 or w == v)
+    """A word of ``text`` is one of ``words``, up to one slip or joined to its neighbour ("redroom")."""
+    return any((_one_edit(w, v) and (len(v) > 3 or w == v)) or w.startswith(v) or w.endswith(v)
+               for w in (w.strip(",.").lower() for w in text.split()) for v in words)
 
 
-@pytest.mark.parametrize("domain", [cleanup_4room.NAME, pick_place.NAME])
+@pytest.mark.parametrize("domain", [cleanup_4room.NAME, RSS2017_NAME, pick_place.NAME])
 def test_every_span_is_a_referring_expression_of_its_value_and_spans_do_not_overlap(domain):
     pairs = GENERATORS[domain](300, seed=11)
-    kinds = {"room", "object"} if domain == cleanup_4room.NAME else {"colour"}
+    kinds = {"colour"} if domain == pick_place.NAME else {"room", "object"}
     seen = set()
     for pair in pairs:
         assert not spans_overlap(pair.spans), pair

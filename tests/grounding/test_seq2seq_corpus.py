@@ -5,9 +5,12 @@ from __future__ import annotations
 import pytest
 
 from groundplan.grounding.corpus import CorpusError
+from dataclasses import replace
+
 from groundplan.grounding.ltl_corpus_gen import (CLEANUP_PATTERNS, COLOUR_PROPOSITIONS, GENERATORS,
-                                                 PICK_PLACE_PATTERNS, expand_colours, generate_cleanup,
-                                                 generate_pick_place, write_corpus)
+                                                 PICK_PLACE_PATTERNS, RSS2017_NAME, RSS2017_PATTERNS, RSS2017_RATES,
+                                                 SCENARIO_OF, expand_colours, generate_cleanup, generate_pick_place,
+                                                 write_corpus)
 from groundplan.grounding.seq2seq.evaluation import load_ltl_corpus
 from groundplan.grounding.seq2seq.vocabulary import tokenize_command
 from groundplan.planning.ltl.formula import atoms, parse_prefix
@@ -17,8 +20,9 @@ from groundplan.planning.domains.labelled_scenarios import labelled_scenario
 @pytest.mark.parametrize("name", list(GENERATORS))
 def test_generated_formulas_parse_over_the_domain_propositions(name):
     pairs = GENERATORS[name](600, seed=3)
-    propositions = set(labelled_scenario(name).propositions)
-    patterns = {p for p, *_ in (CLEANUP_PATTERNS if name == "cleanup-4room" else PICK_PLACE_PATTERNS)}
+    propositions = set(labelled_scenario(SCENARIO_OF[name]).propositions)
+    patterns = {p for p, *_ in {"cleanup-4room": CLEANUP_PATTERNS, RSS2017_NAME: RSS2017_PATTERNS}.get(
+        name, PICK_PLACE_PATTERNS)}
     assert {p.pattern for p in pairs} == patterns
     for pair in pairs:
         assert atoms(parse_prefix(pair.formula, propositions))
@@ -34,8 +38,9 @@ def test_generation_is_seeded():
 
 def test_colour_words_and_their_propositions_agree_in_every_cleanup_command():
     colours = COLOUR_PROPOSITIONS["cleanup-4room"]
-    for pair in generate_cleanup(300, seed=0, typo_rate=0.0):
-        mentioned = {c for c in colours if c in tokenize_command(pair.command)}
+    words = {w: c for c, ws in RSS2017_RATES.colour_words for w, _ in ws} | {c: c for c in colours}
+    for pair in generate_cleanup(300, seed=0, rates=replace(RSS2017_RATES, out_of_dictionary=0.0)):
+        mentioned = {words[w] for w in tokenize_command(pair.command) if w in words}
         named = {c for c, props in colours.items() if set(props) & atoms(parse_prefix(pair.formula))}
         assert mentioned == named, pair
 
