@@ -61,6 +61,7 @@ class CrowdRates:
     room_without_article: float                         # "<colour> room" mentions with no article before
     missing_preposition: float                          # "go [the] <colour> room" among motions to a room
     route_only: float                                   # commands naming no coloured room and no object
+    object_without_room: float                          # commands naming the object but no coloured room
     door: float                                         # commands naming a door
     screen_directions: float                            # down/up/left/right among all direction words
     counted_directions: float                           # direction words with a count within two words
@@ -183,6 +184,8 @@ def measure_rates(commands: Sequence[str], formulas: Sequence[str], colour_of_pr
         room_without_article=_share(bare, sum(len(r) for r in rooms)),
         missing_preposition=_share(bare_motions, motions),
         route_only=_share(len(routes), n),
+        object_without_room=_share(sum(not r and any(w in CANDIDATE_OBJECTS for w in t) for r, t in zip(rooms, texts)),
+                                   n),
         door=_share(sum(any(w.startswith("door") for w in t) for t in texts), n),
         screen_directions=_share(screen, screen + compass),
         counted_directions=_share(counted, len(told)),

@@ -19,7 +19,7 @@ RSS2017_RATES = CrowdRates(
     typo_kinds=(("join", 0.3182), ("insert", 0.2424), ("other", 0.1515), ("drop", 0.1212), ("substitute", 0.0758),
                 ("double", 0.0606), ("swap", 0.0303)),
     polite=0.0115, multi_sentence=0.0173, comma=0.2455, room_named_twice=0.1412, room_without_article=0.2299,
-    missing_preposition=0.0079, route_only=0.3376, door=0.3506, screen_directions=0.694, counted_directions=0.3663,
+    missing_preposition=0.0079, route_only=0.3376, object_without_room=0.1101,door=0.3506, screen_directions=0.694, counted_directions=0.3663,
     directions_per_route=5.3, turns=0.0338,
     colour_words=(("blue", (("blue", 0.8196), ("purple", 0.1804))), ("green", (("green", 1.0),)),
                   ("red", (("red", 0.7244), ("pink", 0.2576), ("orange", 0.018)))),

@@ -34,7 +34,12 @@ PUSH = (("push", 8), ("move", 3), ("bring", 1.5), ("take", 1), ("get", 1), ("car
 FETCH = (("get", 3), ("grab", 1.5), ("find", 1), ("locate", 1), ("go to", 2), ("go behind", 1), ("pick up", 0.5),
          ("retrieve", 0.5), ("take", 1))
 INTO = (("to", 5), ("into", 4), ("in", 1), ("back to", 1), ("back into", 1), ("over to", 0.3), ("up into", 0.3),
-        ("all the way to", 0.2), ("through the door into", 0.5))
+        ("all the way to", 0.2), ("through the door into", 0.5), ("towards", 0.3), ("thru the door to", 0.1))
+DOORS = (("the door", 10), ("the doorway", 1.5), ("the open door", 0.8), ("the opening", 0.4),
+         ("the connecting door", 0.4), ("the nearest door", 0.3), ("the door below", 0.2), ("the exit", 0.3))
+OTHER_DOORS = (("the other door", 5), ("the second door", 1), ("another door", 1), ("the next door", 1),
+               ("the other doorway", 0.5), ("the door on the left", 0.3))
+THROUGH = (("through", 8), ("thru", 1), ("out through", 0.3), ("across", 0.3))
 
 
 JOINS_PER_COMMAND = 3
@@ -102,6 +107,13 @@ class Phrasing:
 
     def go(self) -> str:
         return self.weighted(GO)
+
+    def door(self, other: bool = False) -> str:
+        """A doorway, said without a colour: "the doorway", "the open door", "the other door"."""
+        return self.weighted(OTHER_DOORS if other else DOORS)
+
+    def through(self) -> str:
+        return self.weighted(THROUGH)
 
     def then(self) -> str:
         """The words between two clauses: a connective, a comma or a full stop, each per join at the rate that

@@ -48,24 +48,48 @@ def _formula(chair: str | None, robot: str | None, props) -> str:
 
 def _to_chair(say: Phrasing) -> str:
     """Words that bring the robot to the chair first ("go to the pink room", "leave the purple room")."""
-    return say.pick((f"{say.go()} {say.room(CHAIR_ROOM)}", f"go through the door into {say.room(CHAIR_ROOM)}",
+    return say.pick((f"{say.go()} {say.room(CHAIR_ROOM)}", f"go {say.through()} {say.door()} into {say.room(CHAIR_ROOM)}",
                      f"leave {say.room(START_ROOM)}", f"go down to {say.room(CHAIR_ROOM)}",
                      f"{say.go()} {say.room(CHAIR_ROOM)} where {say.chair()} is",
-                     f"go out of {say.room(START_ROOM)} and into {say.room(CHAIR_ROOM)}", "go through the door",
-                     f"{say.go()} the door {say.then()} into {say.room(CHAIR_ROOM)}"))
+                     f"go out of {say.room(START_ROOM)} and into {say.room(CHAIR_ROOM)}",
+                     f"go {say.through()} {say.door()}", f"exit {say.room(START_ROOM)}",
+                     f"{say.go()} {say.door()} {say.then()} into {say.room(CHAIR_ROOM)}",
+                     f"{say.go()} {say.door()} {say.then()} {say.fetch()} {say.chair()}"))
 
 
 def _robot_words(say: Phrasing, robot: str) -> str:
+    if robot == START_ROOM and say.chance(0.3):  # the room it came from, said without its colour
+        return f"{say.pick(('return to', 'go back to', 'come back to', 'head back to'))} " + say.pick((
+            "the room you started in", "where you started", "the starting room", "your original room",
+            "the first room", "the room you came from"))
     core = goal_clause(say, robot)
     if robot == "green" and say.chance(0.3):  # the green room is reached through the red one
         return f"{say.go()} {say.room(CHAIR_ROOM)} {say.then()} {say.room(robot)}"
     if say.chance(0.2):
         return say.pick((f"leave {say.room(START_ROOM)} and {core}", f"from {say.room(START_ROOM)} {core}",
-                         f"go through the {say.pick(('', 'other '))}door {say.then()} {core}"))
+                         f"go {say.through()} {say.door(other=robot == 'green')} {say.then()} {core}"))
     return core
 
 
+_CHAIR_SHARE = sum(n for c, _, n in FORMULA_PRIOR if c) / sum(n for *_, n in FORMULA_PRIOR)
+_OUT = ("up", "through the door", "out of the room", "back", "up through the door", "to the other room",
+        "into the next room", "up and through the door", "out", "into the other room")
+
+
+def _roomless_chair(say: Phrasing) -> str:
+    """The chair moved and no room named ("get the chair and push it up"): the crowd leaves the room unsaid."""
+    chair = say.chair()
+    core = say.pick((f"{say.push()} {chair}", f"{say.fetch()} {chair}", f"{say.push()} {chair} {say.pick(_OUT)}",
+                     f"{say.fetch()} {chair} and {say.push()} it {say.pick(_OUT)}",
+                     f"{say.fetch()} {chair} {say.then()} {say.push()} it {say.pick(_OUT)}"))
+    prefix = say.weighted((("", 4), ("go down", 1), (f"go to {say.door()}", 1), ("go to the other room", 0.5)))
+    return f"{prefix} {say.then()} {core}" if prefix else core
+
+
 def _chair_words(say: Phrasing, chair: str) -> str:
+    """The chair's goal; its room left unsaid at the measured share of commands naming the object but no room."""
+    if say.chance(say.rates.object_without_room / _CHAIR_SHARE):
+        return _roomless_chair(say)
     core = chair_clause(say, chair)
     return f"{_to_chair(say)} {say.then()} {core}" if say.chance(0.5) else core
 

@@ -193,9 +193,10 @@ def tell(say: Phrasing, legs: list[Leg], named: bool) -> str:
         if leg.entered and named and say.chance(0.6):
             clause += f" {say.pick(('into', 'to', 'in'))} {say.room(leg.entered)}"
         elif leg.entered and say.chance(0.5):
-            clause = say.pick((f"{clause} through the door", f"{clause} into the next room",
-                               f"{clause} through the doorway", f"go to the door {say.then()} {clause}",
-                               f"{clause} and through the {say.pick(('', 'other '))}door"))
+            door = say.door(other=leg.entered == "green")  # the green room's door is the second one on the way
+            clause = say.pick((f"{clause} {say.through()} {door}", f"{clause} into the next room",
+                               f"go to {door} {say.then()} {clause}", f"{clause} and {say.through()} {door}",
+                               f"{clause} and out {say.through()} {door}", f"exit {say.through()} {door} {clause}"))
         clauses.append(" ".join(clause.split()))
     return _join(say, clauses)
 
