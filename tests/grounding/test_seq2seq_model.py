@@ -189,7 +189,8 @@ def test_glove_and_sentence_encoder_builders(tmp_path):
 
 @pytest.mark.slow
 def test_full_size_model_on_a_generated_corpus_within_the_fold_budget():
-    """The published architecture on 2,400 generated Cleanup commands: >= 95% on 600 held out, <= 5 min."""
+    """The published architecture on 2,400 generated Cleanup commands: >= 95% on 600 held out, <= 5 min (40 epochs:
+    the generator speaks as the crowd does now, colour synonyms and restated rooms, and 20 gave 92.7%)."""
     import time
 
     from groundplan.grounding.ltl_corpus_gen import generate_cleanup
@@ -198,7 +199,7 @@ def test_full_size_model_on_a_generated_corpus_within_the_fold_budget():
     train, test = pairs[:2400], pairs[2400:]
     start = time.perf_counter()
     translator = LtlTranslator.fit([p.command for p in train], [p.formula for p in train], attention="agnostic",
-                                   training=TrainingConfig(epochs=20, seed=0))
+                                   training=TrainingConfig(epochs=40, seed=0))
     assert time.perf_counter() - start <= 300
     predictions = translator.translate([p.command for p in test])
     assert sum(p == t.formula for p, t in zip(predictions, test)) / len(test) >= 0.95
