@@ -122,8 +122,9 @@ class Architecture:
 
 
 def architecture(arch: str, attention: Optional[str], default_attention: str, encoder: str,
-                 glove: Optional[Path], seed: int) -> Architecture:
-    """``--arch`` with the GRU's ``--attention`` and ``--encoder`` checked against it (usage errors name the flag)."""
+                 glove: Optional[Path], seed: int, frozen_layers: Optional[int] = None) -> Architecture:
+    """``--arch`` with the GRU's ``--attention`` and ``--encoder`` and the pretrained one's ``--frozen-layers``
+    checked against it (usage errors name the flag)."""
     if arch not in ARCHS:
         raise typer.BadParameter(f"{arch!r} is not one of {', '.join(ARCHS)}", param_hint="'--arch'")
     if arch == "pretrained":
@@ -134,8 +135,11 @@ def architecture(arch: str, attention: Optional[str], default_attention: str, en
             if given:
                 raise typer.BadParameter(f"{flag} is the GRU translator's; --arch pretrained is MiniLM under a "
                                          "Transformer decoder with copy attention", param_hint=f"'{flag}'")
-        return Architecture(COPY, {"encoder": "minilm-ft", "decoder": "transformer",
-                                   "frozen_layers": PRETRAINED_FROZEN_LAYERS}, "pretrained", PRETRAINED_MIN_EPOCHS)
+        frozen = PRETRAINED_FROZEN_LAYERS if frozen_layers is None else frozen_layers
+        return Architecture(COPY, {"encoder": "minilm-ft", "decoder": "transformer", "frozen_layers": frozen},
+                            "pretrained" + (f", {frozen} layers frozen" if frozen else ""), PRETRAINED_MIN_EPOCHS)
+    if frozen_layers is not None:
+        raise typer.BadParameter("--frozen-layers is --arch pretrained's", param_hint="'--frozen-layers'")
     attention = attention or default_attention
     _check_attention(attention)
     return Architecture(attention, _encoder_options(encoder, glove, seed), f"{attention} attention", GRU_MIN_EPOCHS)
@@ -197,6 +201,9 @@ MIN_EPOCHS = typer.Option(None, "--min-epochs", min=0, metavar="N",
                           help=f"Never stop early before epoch N (default {GRU_MIN_EPOCHS}; "
                                f"{PRETRAINED_MIN_EPOCHS} for --arch pretrained).")
 ARCH_OPTION = typer.Option("gru", "--arch", metavar="NAME", help=ARCH_HELP)
+FROZEN_LAYERS = typer.Option(None, "--frozen-layers", min=0, max=6, metavar="N",
+                             help=f"With --arch pretrained: MiniLM's embeddings and lowest N of its 6 layers keep "
+                                  f"their pretrained weights (default {PRETRAINED_FROZEN_LAYERS}; 0 fine-tunes all).")
 PATIENCE_GROWTH = typer.Option(0.5, "--patience-growth", min=0.0, metavar="G",
                                help="Patience grows to G x the best epoch so far when that is more than --patience.")
 LR_DECAY = typer.Option(1.0, "--lr-decay", min=0.01, max=1.0, metavar="F",
@@ -216,7 +223,7 @@ PROPOSITIONS = typer.Option(None, "--propositions", "-p", metavar="A,B",
 
 def train_seq2seq(
     corpus: Path = CORPUS,
-    arch: str = ARCH_OPTION,
+    arch: str = ARCH_OPTION, frozen_layers: Optional[int] = FROZEN_LAYERS,
     attention: Optional[str] = typer.Option(None, "--attention", "-a", metavar="KIND",
                                             help=ATTENTION_HELP + " Default: agnostic."),
     out: Path = out_file_option(Path("out/seq2seq/model.pt")),
@@ -234,7 +241,7 @@ def train_seq2seq(
     from ..grounding.seq2seq.lifted import LiftedTranslator
     from ..grounding.seq2seq.translator import LtlTranslator, save_translator
 
-    chosen = architecture(arch, attention, "agnostic", encoder, glove, seed)
+    chosen = architecture(arch, attention, "agnostic", encoder, glove, seed, frozen_layers)
     commands, formulas, declared = _load_corpus(corpus, propositions)
     tagger = build_tagger(formulas, tagger_corpus, tagger_vectors, seed)[0] if lifted else None
     set_torch_threads(threads)

@@ -25,7 +25,7 @@ from . import Apps
 from .options import (Sweep, backend_errors, folds_option, json_option, model_option, plot_option, print_interrupted,
                       runs_option, seed_option, set_torch_threads, with_sweep)
 from .lifted import LIFTED_OPTION, READING_DOMAIN, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger
-from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
+from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, FROZEN_LAYERS, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
                       PATIENCE, PROPOSITIONS, THREADS, LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION,
                       _check_attention, _load_corpus, _training, architecture, stopping_text)
 from .seq2seq_model_eval import eval_model, print_errors
@@ -47,7 +47,7 @@ def eval_seq2seq(
     corpus: Path = CORPUS,
     folds: int = folds_option(5),
     runs: int = runs_option(3, help="Runs with different fold assignments."),
-    arch: str = ARCH_OPTION,
+    arch: str = ARCH_OPTION, frozen_layers: Optional[int] = FROZEN_LAYERS,
     attention: Optional[str] = typer.Option(None, "--attention", "-a", metavar="KIND",
                                             help=ATTENTION_HELP + " Default: none."),
     decoding: str = typer.Option("constrained", "--decoding", metavar="HOW",
@@ -95,7 +95,7 @@ def eval_seq2seq(
     from ..grounding.seq2seq.evaluation import validate as validate_once
     from ..grounding.seq2seq.transfer import synthetic_to_real
 
-    chosen = architecture(arch, attention, "none", encoder, glove, seed)
+    chosen = architecture(arch, attention, "none", encoder, glove, seed, frozen_layers)
     attention = chosen.attention
     if validate is not None and not 0.0 < validate < 1.0:
         raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")

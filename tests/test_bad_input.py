@@ -377,6 +377,20 @@ def test_a_bad_glove_file_is_refused_before_training(tmp_path, content, words):
         assert result.exit_code == 2 and words in result.output, result.output
 
 
+@pytest.mark.parametrize("args, flag", [(["--arch", "pretrained", "--attention", "bahdanau"], "--attention"),
+                                        (["--arch", "pretrained", "--encoder", "minilm"], "--encoder"),
+                                        (["--frozen-layers", "2"], "--frozen-layers"),
+                                        (["--arch", "pretrained", "--frozen-layers", "7"], "--frozen-layers"),
+                                        (["--arch", "t5"], "--arch")])
+def test_the_pretrained_translator_refuses_the_gru_flags_before_training(tmp_path, args, flag):
+    (tmp_path / "L.en").write_text("go to the blue room\ngo to the red room\n")
+    (tmp_path / "L.ml").write_text("F B\nF R\n")
+    for verb in (["train", "seq2seq", "--out", str(tmp_path / "s.pt")], ["eval", "seq2seq", "--folds", "2"]):
+        result = invoke(*verb, "--corpus", str(tmp_path / "L"), *args, "--epochs", "1")
+        assert result.exit_code == 2 and flag in result.output, result.output
+        assert not (tmp_path / "s.pt").exists()
+
+
 @pytest.mark.slow
 def test_a_symbol_model_of_another_robot_is_refused_by_eval_and_demo(tmp_path):
     """Symbols learned from the Turtlebot's scans (25 recorded demonstrations) are not the Movo's."""
