@@ -64,7 +64,7 @@ def _corpus(corpus: Optional[Path]):
     from ..grounding.corpus import CorpusError, corpus_warnings
     from ..grounding.dataset import load_multilevel_corpus
     from ..planning.domains.cleanup_binding import BindingError
-    from .seq2seq import print_blemishes
+    from .ltl_corpus_loading import print_blemishes
 
     path = corpus or DEFAULT_CORPUS
     if corpus is None and not path.exists():

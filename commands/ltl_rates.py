@@ -41,9 +41,9 @@ def print_rates(corpus: Path, json_path: Optional[Path]) -> None:
     from ..grounding.ltl_corpus_gen import CLEANUP_COLOUR_OF
     from ..grounding.ltl_corpus_gen.crowd_rates import measure_rates, minilm_dictionary
     from ..provenance import write_json
-    from .seq2seq import _load_corpus
+    from .ltl_corpus_loading import load_corpus
 
-    commands, formulas, _ = _load_corpus(corpus)
+    commands, formulas, _ = load_corpus(corpus)
     try:
         dictionary = minilm_dictionary()
     except EmbeddingError as err:

@@ -21,6 +21,7 @@ from rich.markup import escape
 from ..console import console, fail as _fail, format_seconds as _fmt_seconds
 from . import Apps
 from .lifted import LIFTED_OPTION, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger
+from .ltl_corpus_loading import load_corpus, print_blemishes
 from .options import (batch_size_option, corpus_option, epochs_option, glove_option, json_option, out_dir_option,
                       out_file_option, patience_option, seed_option, set_torch_threads, threads_option,
                       validation_option)
@@ -49,36 +50,6 @@ def _check_attention(attention: str) -> None:
 
     if attention not in ATTENTIONS:
         raise typer.BadParameter(f"{attention!r} is not one of {', '.join(ATTENTIONS)}", param_hint="'--attention'")
-
-
-def print_blemishes(found) -> None:
-    """The corpus blemishes loading worked around (:mod:`groundplan.grounding.corpus`): the first few
-    with file and line, then the count of each kind."""
-    from ..grounding.corpus import blemish_counts
-
-    for warning in found[:5]:
-        console.print(f"[yellow]warning[/yellow]: {escape(str(warning))}", soft_wrap=True)
-    if found:
-        console.print("[yellow]corpus blemishes[/yellow]: " +
-                      ", ".join(f"{kind} {n}" for kind, n in blemish_counts(found).items()), soft_wrap=True)
-
-
-def _load_corpus(corpus: Path, propositions: Optional[str] = None):
-    """Commands, formulas and the declared propositions (``--propositions`` and ``NAME.props``), or exit 2."""
-    from ..grounding.corpus import CorpusError, corpus_warnings
-    from ..grounding.seq2seq.evaluation import corpus_propositions, load_ltl_corpus
-    from ..grounding.seq2seq.propositions import parse_propositions
-
-    try:
-        with corpus_warnings() as found:
-            declared = corpus_propositions(corpus, parse_propositions(propositions or ""))
-            examples = load_ltl_corpus(corpus, declared)
-    except CorpusError as err:
-        _fail(str(err), code=2)
-    print_blemishes(found)
-    if declared:
-        console.print(f"declared propositions: {' '.join(declared)}")
-    return [e.text for e in examples], [e.label for e in examples], declared
 
 
 def _training(epochs: int, batch_size: int, seed: int, patience: int = 0, validation: float = 0.1,
@@ -242,7 +213,7 @@ def train_seq2seq(
     from ..grounding.seq2seq.translator import LtlTranslator, save_translator
 
     chosen = architecture(arch, attention, "agnostic", encoder, glove, seed, frozen_layers)
-    commands, formulas, declared = _load_corpus(corpus, propositions)
+    commands, formulas, declared = load_corpus(corpus, propositions)
     tagger = build_tagger(formulas, tagger_corpus, tagger_vectors, seed)[0] if lifted else None
     set_torch_threads(threads)
     training = chosen.training(epochs, batch_size, seed, patience, validation, min_epochs, patience_growth, lr_decay)
@@ -324,7 +295,7 @@ def ltl_corpus(
         if not colours:
             raise typer.BadParameter("--expand needs --colour WORD=PROP (or --domain for its colours)",
                                      param_hint="'--colour'")
-        pairs = list(zip(*_load_corpus(expand)[:2]))
+        pairs = list(zip(*load_corpus(expand)[:2]))
         generated = []
     else:
         generated = GENERATORS[domain](size, seed=seed)

@@ -27,7 +27,8 @@ from .options import (Sweep, backend_errors, folds_option, json_option, model_op
 from .lifted import LIFTED_OPTION, READING_DOMAIN, TAGGER_CORPUS, TAGGER_VECTORS, build_tagger
 from .seq2seq import (ARCH_OPTION, ATTENTION_HELP, FROZEN_LAYERS, BATCH, CEILING, CORPUS, ENCODER_OPTION, GLOVE, GRU_MIN_EPOCHS,
                       PATIENCE, PROPOSITIONS, THREADS, LR_DECAY, MIN_EPOCHS, PATIENCE_GROWTH, VALIDATION,
-                      _check_attention, _load_corpus, _training, architecture, stopping_text)
+                      _check_attention, _training, architecture, stopping_text)
+from .ltl_corpus_loading import load_corpus
 from .seq2seq_model_eval import eval_model, print_errors
 
 
@@ -101,7 +102,7 @@ def eval_seq2seq(
         raise typer.BadParameter(f"{validate} is not a share in (0, 1)", param_hint="'--validate'")
     if decoding not in DECODINGS:
         raise typer.BadParameter(f"{decoding!r} is not one of {', '.join(DECODINGS)}", param_hint="'--decoding'")
-    commands, formulas, declared = _load_corpus(corpus, propositions)
+    commands, formulas, declared = load_corpus(corpus, propositions)
     if model is not None:
         eval_model(model, corpus, commands, formulas, decoding, json_path, domain)
         return
@@ -152,7 +153,7 @@ def eval_seq2seq(
 
     stopped = None
     if train_corpus is not None:
-        synthetic, synthetic_formulas, _ = _load_corpus(train_corpus, ",".join(declared) or None)
+        synthetic, synthetic_formulas, _ = load_corpus(train_corpus, ",".join(declared) or None)
         result = synthetic_to_real(synthetic, synthetic_formulas, commands, formulas, annotate, runs, attention,
                                    training, seed, on_fold=progress, declared=declared, **options)
     elif validate is not None:
@@ -260,7 +261,7 @@ def eval_seq2seq_unseen(
     if not values or any(not 0.0 < v < 1.0 for v in values):
         raise typer.BadParameter(f"fractions must lie strictly between 0 and 1, got {fractions!r}",
                                  param_hint="'--fractions'")
-    commands, formulas, declared = _load_corpus(corpus, propositions)
+    commands, formulas, declared = load_corpus(corpus, propositions)
     if len(set(formulas)) < 2:
         _fail(f"{corpus} has {len(set(formulas))} distinct formula: the experiment needs at least two")
     set_torch_threads(threads)
