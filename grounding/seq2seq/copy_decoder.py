@@ -45,7 +45,6 @@ class CopyTransformerDecoder(nn.Module):
         self.generate = nn.Linear(hidden_size, vocabulary_size)
         self.copy_query = nn.Linear(hidden_size, hidden_size)
         self.gate = nn.Linear(2 * hidden_size, 1)
-        self.vocabulary_size = vocabulary_size
 
     def initial(self, start: torch.Tensor) -> torch.Tensor:
         """The decoding state before the first step: an empty prefix (the encoder's pooled state is unused)."""
