@@ -51,8 +51,9 @@ class ModelConfig:
     def __post_init__(self) -> None:
         if self.decoder not in DECODERS:
             raise ValueError(f"decoder must be one of {', '.join(DECODERS)}, got {self.decoder!r}")
-        if self.decoder == "transformer" and self.attention != COPY:
-            raise ValueError(f"the transformer decoder's attention is {COPY!r}, got {self.attention!r}")
+        if self.decoder == "transformer" and (self.attention != COPY or self.encoder != "minilm-ft"):
+            raise ValueError(f"the transformer decoder reads minilm-ft's word pieces with {COPY!r} attention, got "
+                             f"encoder {self.encoder!r} and attention {self.attention!r}")
         if self.decoder == "gru" and self.attention not in ATTENTIONS:
             raise ValueError(f"attention must be one of {', '.join(ATTENTIONS)}, got {self.attention!r}")
         if self.encoder not in ENCODERS:

@@ -171,8 +171,6 @@ def _source_ids(config: ModelConfig, commands: Sequence[str], vocabulary: Vocabu
             copyable = {p.lower(): targets.index(p) for p in reversed(PrefixGrammar(targets, declared).propositions)}
             return pieces.encode_with_copies(list(commands), copyable)
         return pieces.encode(list(commands))
-    if config.decoder == "transformer":
-        raise ValueError("the copy decoder reads the minilm-ft encoder's word pieces")
     return [vocabulary.encode(tokenize_command(c)) for c in commands]
 
 
