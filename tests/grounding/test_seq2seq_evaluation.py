@@ -17,21 +17,11 @@ from groundplan.grounding.seq2seq import unseen as unseen_module
 from groundplan.grounding.seq2seq.evaluation import FoldResult, cross_validate, fold_indices
 from groundplan.grounding.seq2seq.training import TrainingConfig
 from groundplan.grounding.seq2seq.unseen import UnseenPoint, split_by_formula, unseen_formula_experiment
+from ltl_pairs import colour_pairs
 
 torch.set_num_threads(1)
 runner = CliRunner()
 TINY = dict(hidden_size=16, embedding_size=8)
-
-
-def corpus() -> tuple[list[str], list[str]]:
-    rooms = {"red": "R", "green": "C", "blue": "B"}
-    commands, formulas = [], []
-    for a, pa in rooms.items():
-        for b, pb in rooms.items():
-            if a != b:
-                commands += [f"go to the {a} room but avoid the {b} room", f"go to {a} then {b}"]
-                formulas += [f"& F {pa} G ! {pb}", f"F & {pa} F {pb}"]
-    return commands, formulas
 
 
 def test_error_classes():
@@ -47,7 +37,7 @@ def test_error_classes():
     assert [(r.label, r.count) for r in report.by_formula_length] == [("2", 1), ("5", 1)]
 
 
-def test_folds_partition_the_corpus():
+def test_folds_partition_the_colour_pairs(repeat=1):
     parts = fold_indices(11, 3, seed=0)
     assert sorted(np.concatenate(parts).tolist()) == list(range(11))
     assert [len(p) for p in parts] == [4, 4, 3]
@@ -56,7 +46,7 @@ def test_folds_partition_the_corpus():
 
 
 def test_cross_validation_scores_every_fold_and_constrained_output_is_always_valid():
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs(repeat=1)
     result = cross_validate(commands, formulas, folds=2, runs=2, training=TrainingConfig(epochs=1, batch_size=4),
                             **TINY)
     assert len(result.folds) == 4
@@ -67,7 +57,7 @@ def test_cross_validation_scores_every_fold_and_constrained_output_is_always_val
 
 
 def test_unseen_split_keeps_train_and_test_formulas_apart():
-    _, formulas = corpus()
+    _, formulas = colour_pairs(repeat=1)
     train, test = split_by_formula(formulas, 0.5, np.random.default_rng(0))
     assert not {formulas[i] for i in train} & {formulas[i] for i in test}
     assert len(set(formulas[i] for i in train)) == 6 and sorted(train + test) == list(range(len(formulas)))
@@ -79,7 +69,7 @@ def test_unseen_split_keeps_train_and_test_formulas_apart():
 def test_unseen_trials_are_placed_by_job_whatever_order_they_finish_in(monkeypatch):
     """Jobs run (attention, fraction, trial) in order; a fake sweep finishes them backwards and is stopped
     before jobs 1, 6 and 7: each point keeps its own trials, and a fraction with none is left out."""
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs(repeat=1)
     seen = []
 
     def backwards_then_stopped(function, jobs, workers, backend, address, on_result):
@@ -107,7 +97,7 @@ def test_unseen_trials_are_placed_by_job_whatever_order_they_finish_in(monkeypat
 
 
 def test_unseen_trials_give_the_same_models_on_one_and_two_workers():
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs(repeat=1)
     runs = []
     for workers in (1, 2):
         predictions = {}
@@ -149,7 +139,7 @@ def test_cli_corpus_train_eval_and_ground_with_plan(tmp_path: Path):
 
 
 def test_cli_unseen_keeps_a_fixed_epoch_count_and_reports_the_epochs_used(tmp_path: Path):
-    commands, formulas = corpus()
+    commands, formulas = colour_pairs(repeat=1)
     write_corpus(list(zip(commands, formulas)), tmp_path / "corpus", "pairs")
     report = tmp_path / "unseen.json"
     result = invoke("eval", "seq2seq-unseen", "--corpus", str(tmp_path / "corpus"), "-a", "none", "--fractions",
